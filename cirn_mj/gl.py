@@ -1,0 +1,56 @@
+"""Choosing the off-screen OpenGL backend: EGL first, then OSMesa.
+
+MuJoCo reads `MUJOCO_GL` when it is first imported, so the choice is made by loading the
+shared libraries (cheap, no context) before that import; `make_context` then creates the
+context and, where it fails, says which Debian packages provide a working backend.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import importlib
+import os
+
+from cirn_mj.errors import CirnError
+
+_LIBRARIES = {"egl": ("libEGL.so.1", "libEGL.so"), "osmesa": ("libOSMesa.so.8", "libOSMesa.so")}
+_INSTALL_HINT = ("install Debian's libegl1 and libgl1-mesa-dri (EGL, preferred) or libosmesa6 "
+                 "(then set MUJOCO_GL=osmesa)")
+
+
+def _loads(names) -> bool:
+    for name in names:
+        try:
+            ctypes.CDLL(name)
+            return True
+        except OSError:
+            continue
+    return False
+
+
+def select_backend() -> str:
+    """The backend to use: `MUJOCO_GL` when set, else the first of EGL, OSMesa that loads."""
+    chosen = os.environ.get("MUJOCO_GL")
+    if chosen:
+        return chosen
+    for backend, names in _LIBRARIES.items():
+        if _loads(names):
+            if backend == "osmesa":
+                os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
+            return backend
+    return "egl"  # fails in make_context with the install hint
+
+
+def make_context(width: int, height: int):
+    """A current off-screen GL context of at least `width` x `height`."""
+    backend = os.environ.get("MUJOCO_GL", "egl").lower()
+    if backend not in ("egl", "osmesa", "glfw"):
+        raise CirnError(f"unsupported MUJOCO_GL={backend!r}; allowed: egl, osmesa, glfw")
+    try:
+        module = importlib.import_module(f"mujoco.{backend}" if backend != "glfw" else "mujoco.glfw")
+        context = module.GLContext(width, height)
+        context.make_current()
+    except Exception as error:  # the GL stacks raise many types; all mean "no context"
+        raise CirnError(f"cannot create an off-screen OpenGL context with MUJOCO_GL={backend!r} "
+                        f"({error}); {_INSTALL_HINT}") from error
+    return context
