@@ -110,8 +110,14 @@ def geom_corners(geom: Geom) -> np.ndarray:
     if geom.type == "mesh":
         lo, hi = _mesh_bounds(geom.mesh)
     else:
-        half = {"box": s, "cylinder": (s[0], s[0], s[1]), "sphere": (s[0],) * 3,
-                "ellipsoid": s, "capsule": (s[0], s[0], s[1] + s[0])}[geom.type]
+        if geom.type in ("box", "ellipsoid"):
+            half = s
+        elif geom.type == "sphere":
+            half = (s[0],) * 3
+        elif geom.type == "cylinder":
+            half = (s[0], s[0], s[1])
+        else:  # capsule
+            half = (s[0], s[0], s[1] + s[0])
         hi = np.asarray(half, dtype=float)
         lo = -hi
     corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
@@ -309,7 +315,8 @@ def shelving_unit(cls, rng, **_):
     geoms = [box(0.015, hy, h / 2, x=-hx + 0.015, rgb=wood), box(0.015, hy, h / 2, x=hx - 0.015, rgb=wood),
              box(hx, 0.01, h / 2, y=-hy + 0.01, rgb=tuple(c * 0.8 for c in wood))]
     geoms += [box(hx - 0.03, hy - 0.01, 0.015, y=0.01, z=z, rgb=wood) for z in levels]
-    surfaces = [Surface(-hx + 0.05, hx - 0.05, -hy + 0.04, hy - 0.03, z + 0.015) for z in levels[:-1]]
+    surfaces = [Surface(-hx + 0.05, hx - 0.05, -hy + 0.04, hy - 0.03, z + 0.015, clearance=0.38)
+                for z in levels[:-1]]
     return model(cls, geoms, surfaces)
 
 
@@ -442,7 +449,7 @@ def bed(cls, rng, **_):
              box(hx - 0.03, hy - 0.05, 0.1, y=0.02, z=0.42, rgb=sheet),  # mattress
              box(hx - 0.01, hy * 0.62, 0.02, y=hy * 0.36, z=0.53, rgb=cover),  # blanket
              box(hx, 0.04, 0.5, y=-hy + 0.04, z=0.5, rgb=wood)]  # headboard
-    head = Surface(-hx + 0.12, hx - 0.12, -hy + 0.15, -hy + 0.55, 0.52)
+    head = Surface(-hx + 0.1, hx - 0.1, -hy + 0.1, -hy + 0.62, 0.52)
     return model(cls, geoms, [head])
 
 
@@ -579,7 +586,7 @@ def produce(cls, rng, **_):
                            cyl(0.01, 0.003, z=0.064, rgb=(0.2, 0.5, 0.15))])
     if cls == "Potato":
         return model(cls, [ellipsoid(0.055, 0.035, 0.03, rgb=(0.68, 0.52, 0.32))])
-    return model(cls, [ellipsoid(0.022, 0.022, 0.03, rgb=(0.95, 0.9, 0.8))])
+    return model(cls, [ellipsoid(0.03, 0.022, 0.022, rgb=(0.95, 0.9, 0.8))])  # lying down
 
 
 @register("Bread")

@@ -37,6 +37,7 @@ class Surface:
     ymin: float
     ymax: float
     z: float
+    clearance: float = 1.0  # free height above the surface (a shelf under the next one)
 
 
 @dataclass(frozen=True)
@@ -71,6 +72,11 @@ class Placement:
     @property
     def cls(self) -> str:
         return self.model.cls
+
+    @property
+    def yaw(self) -> float:
+        """The rotation about z (placements only ever turn about z before settling)."""
+        return 2 * math.atan2(self.quat[3], self.quat[0])
 
     def moved(self, pos: Vec3, quat: Quat) -> Placement:
         return replace(self, pos=pos, quat=quat)

@@ -1,0 +1,252 @@
+"""The agent in a scene, and rendering what its ego camera sees: RGB, segmentation, detections.
+
+Agent conventions (AI2-THOR's, which the paper used): a cylinder of radius `AGENT_RADIUS`
+for collisions, an ego camera at `CAMERA_HEIGHT` with a vertical field of view of
+`CAMERA_FOVY` degrees and square `IMAGE_SIZE` images. A `Pose` is (x, y, heading, horizon):
+heading 0 looks along +x and grows counter-clockwise (seen from above); horizon > 0 looks
+down. The camera's forward vector is (cos h cos p, sin h cos p, -sin p).
+
+The agent is added to the scene's parsed MJCF (`add_agent`, through `mujoco.MjSpec`, so mesh
+paths stay relative to the scene file) as a body with slide joints x, y and a hinge for the
+heading, and a head body with a hinge for the horizon that carries the camera; the collision
+cylinder is in geom group `AGENT_GEOM_GROUP` (3), which the renderers hide, so the agent
+never sees itself. `set_pose` writes a pose into `MjData` for code that uses MuJoCo's own
+camera machinery (`mujoco.Renderer`, collision checks).
+
+`SceneRenderer.detect` is the fast path used by the environment. The scene is static, so
+`mjv_updateScene` runs once; each view then only overwrites the scene's GL camera, renders
+segment ids with `mjr_render`, reads the pixels into a preallocated buffer and maps ids to
+instance indices through a lookup table, without `MjData` or kinematics.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from cirn_mj.detections import MIN_PIXELS, DetectionExtractor, Detections
+from cirn_mj.errors import CirnError
+from cirn_mj.gl import make_context
+from cirn_mj.scene import Scene, load_scene
+
+AGENT_RADIUS = 0.2
+AGENT_HALF_HEIGHT = 0.75
+AGENT_FLOOR_CLEARANCE = 0.05  # the cylinder floats this high, so it never touches the floor
+CAMERA_HEIGHT = 1.5
+CAMERA_FOVY = 90.0
+IMAGE_SIZE = 300
+AGENT_GEOM_GROUP = 3  # hidden by MuJoCo's default MjvOption.geomgroup (groups 3..5 off)
+
+AGENT_BODY = "agent"
+AGENT_HEAD = "agent_head"
+AGENT_GEOM = "agent_collision"
+AGENT_CAMERA = "agent_eye"
+AGENT_JOINTS = ("agent_x", "agent_y", "agent_heading", "agent_horizon")
+
+
+@dataclass(frozen=True)
+class Pose:
+    """Where the agent stands and looks: metres, and degrees (heading CCW from +x, horizon down)."""
+
+    x: float
+    y: float
+    heading_deg: float = 0.0
+    horizon_deg: float = 0.0
+
+    @property
+    def camera_pos(self) -> np.ndarray:
+        return np.array([self.x, self.y, CAMERA_HEIGHT])
+
+    @property
+    def forward(self) -> np.ndarray:
+        h, p = math.radians(self.heading_deg), math.radians(self.horizon_deg)
+        return np.array([math.cos(h) * math.cos(p), math.sin(h) * math.cos(p), -math.sin(p)])
+
+    @property
+    def up(self) -> np.ndarray:
+        """The camera's up vector: forward pitched up by 90 degrees (never ill-defined)."""
+        h, p = math.radians(self.heading_deg), math.radians(self.horizon_deg)
+        return np.array([math.cos(h) * math.sin(p), math.sin(h) * math.sin(p), math.cos(p)])
+
+
+def add_agent(spec: mujoco.MjSpec) -> None:
+    """Add the agent body, its collision cylinder and its ego camera to a parsed scene."""
+    agent = spec.worldbody.add_body(name=AGENT_BODY)
+    agent.add_joint(name=AGENT_JOINTS[0], type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
+    agent.add_joint(name=AGENT_JOINTS[1], type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 1, 0])
+    agent.add_joint(name=AGENT_JOINTS[2], type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+    agent.add_geom(name=AGENT_GEOM, type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                   size=[AGENT_RADIUS, AGENT_HALF_HEIGHT, 0],
+                   pos=[0, 0, AGENT_FLOOR_CLEARANCE + AGENT_HALF_HEIGHT],
+                   group=AGENT_GEOM_GROUP, rgba=[0.2, 0.6, 1.0, 0.3])
+    head = agent.add_body(name=AGENT_HEAD, pos=[0, 0, CAMERA_HEIGHT])
+    # A joint needs a body with mass; the head has no geom, so give it one explicitly.
+    head.explicitinertial = True
+    head.mass = 1.0
+    head.inertia = [1e-2, 1e-2, 1e-2]
+    head.add_joint(name=AGENT_JOINTS[3], type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 1, 0])
+    # MuJoCo cameras look along their -z with +y up: at heading 0 and horizon 0 that is
+    # camera x = world -y, camera y = world +z (looking along world +x).
+    head.add_camera(name=AGENT_CAMERA, pos=[0, 0, 0], xyaxes=[0, -1, 0, 0, 0, 1],
+                    fovy=CAMERA_FOVY)
+
+
+def compile_with_agent(scene: Scene, size: int = IMAGE_SIZE) -> mujoco.MjModel:
+    """The scene's model with the agent added and an offscreen buffer of at least `size`."""
+    model = scene.compile(add_agent)
+    model.vis.global_.offwidth = max(model.vis.global_.offwidth, size)
+    model.vis.global_.offheight = max(model.vis.global_.offheight, size)
+    return model
+
+
+def set_pose(model: mujoco.MjModel, data: mujoco.MjData, pose: Pose) -> None:
+    """Write `pose` into the agent's joints and update positions of bodies and cameras."""
+    values = (pose.x, pose.y, math.radians(pose.heading_deg), math.radians(pose.horizon_deg))
+    for name, value in zip(AGENT_JOINTS, values):
+        data.qpos[model.jnt_qposadr[model.joint(name).id]] = value
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_camlight(model, data)
+
+
+def _render_option() -> mujoco.MjvOption:
+    """What the agent sees: visual geoms in groups 0..2, no sites or other decorations."""
+    option = mujoco.MjvOption()
+    option.geomgroup[:] = [1, 1, 1, 0, 0, 0]
+    option.sitegroup[:] = 0
+    return option
+
+
+class SceneRenderer:
+    """Off-screen renderer of a scene's ego views: RGB, instance segmentation, detections.
+
+    Owns an OpenGL context (made current before every call, so several renderers and
+    `mujoco.Renderer`s can live in one process). Use as a context manager or call `close`.
+    """
+
+    def __init__(self, scene: Scene | str | os.PathLike, size: int = IMAGE_SIZE,
+                 min_pixels: int = MIN_PIXELS):
+        if int(size) < 1:
+            raise CirnError(f"image size {size!r} must be a positive number of pixels")
+        self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
+        self.size = int(size)
+        self.model = compile_with_agent(self.scene, self.size)
+        self.data = mujoco.MjData(self.model)
+        self.instances = self.scene.instances
+
+        self._gl = make_context(self.size, self.size)
+        self._con = mujoco.MjrContext(self.model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._con)
+        self._rect = mujoco.MjrRect(0, 0, self.size, self.size)
+        self._option = _render_option()
+        self._camera = mujoco.MjvCamera()
+        self._camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
+        self._camera.fixedcamid = self.model.camera(AGENT_CAMERA).id
+        maxgeom = self.model.ngeom + 64
+
+        # The segmentation scene is built once: geoms never move, only the camera does.
+        self._seg_scene = mujoco.MjvScene(self.model, maxgeom)
+        set_pose(self.model, self.data, Pose(*self.scene.bounds[:2]))
+        mujoco.mjv_updateScene(self.model, self.data, self._option, None, self._camera,
+                               mujoco.mjtCatBit.mjCAT_ALL, self._seg_scene)
+        flags = self._seg_scene.flags
+        flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 1
+        flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 1
+        for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
+                     mujoco.mjtRndFlag.mjRND_SKYBOX, mujoco.mjtRndFlag.mjRND_FOG,
+                     mujoco.mjtRndFlag.mjRND_HAZE):
+            flags[flag] = 0
+        # mjr_render renders from the average of the two eye cameras; overwriting both with
+        # the same pose gives a mono view. The frustum (fovy, near, far) stays as computed.
+        self._eyes = (self._seg_scene.camera[0], self._seg_scene.camera[1])
+        self._segid_to_shifted = self._segment_lookup()
+        self._rgb_scene = mujoco.MjvScene(self.model, maxgeom)
+
+        self._pixels = np.empty((self.size, self.size, 3), dtype=np.uint8)  # bottom row first
+        self._shifted = np.empty(self.size * self.size, dtype=np.intp)  # bottom row first
+        self._extract = DetectionExtractor(self.scene.class_ids, self.scene.aabbs, self.size,
+                                           self.size, min_pixels, flip_rows=True)
+
+    def _segment_lookup(self) -> np.ndarray:
+        """Segment colour id (segid + 1; 0 = background) -> instance index + 1 (0: none).
+
+        The shifted values are what `DetectionExtractor.from_shifted` takes, so the lookup
+        itself is the only per-pixel pass between the read-back and the histograms.
+        """
+        body_to_instance = np.full(self.model.nbody, -1, dtype=np.intp)
+        for index, inst in enumerate(self.instances):
+            body_to_instance[self.model.body(inst.body).id] = index
+        # rootid: the body under worldbody that a geom belongs to, even in nested bodies.
+        geom_to_instance = body_to_instance[self.model.body_rootid[self.model.geom_bodyid]]
+        scn = self._seg_scene
+        lookup = np.zeros(scn.ngeom + 1, dtype=np.intp)
+        for i in range(scn.ngeom):
+            geom = scn.geoms[i]
+            if geom.segid >= 0 and geom.objtype == mujoco.mjtObj.mjOBJ_GEOM:
+                lookup[geom.segid + 1] = geom_to_instance[geom.objid] + 1
+        return lookup
+
+    # --- rendering -----------------------------------------------------------------------
+
+    def _render_shifted(self, pose: Pose) -> np.ndarray:
+        """Flat instance labels + 1 of the view (0: none), bottom row first as GL reads."""
+        self._gl.make_current()
+        pos, forward, up = pose.camera_pos, pose.forward, pose.up
+        for eye in self._eyes:
+            eye.pos[:] = pos
+            eye.forward[:] = forward
+            eye.up[:] = up
+        mujoco.mjr_render(self._rect, self._seg_scene, self._con)
+        mujoco.mjr_readPixels(self._pixels, None, self._rect, self._con)
+        lookup, shifted = self._segid_to_shifted, self._shifted
+        if len(lookup) <= 256:  # every id fits the red byte; green and blue are 0
+            np.take(lookup, self._pixels[:, :, 0], out=shifted.reshape(self.size, self.size))
+        else:  # IDCOLOR packs id = r | g << 8 | b << 16
+            ids = self._pixels.astype(np.intp)
+            ids = ids[:, :, 0] | (ids[:, :, 1] << 8) | (ids[:, :, 2] << 16)
+            np.take(lookup, ids.reshape(-1), out=shifted, mode="clip")
+        return shifted
+
+    def detect(self, pose: Pose) -> Detections:
+        """The instances visible from `pose`, with boxes, pixel counts and distances."""
+        return self._extract.from_shifted(self._render_shifted(pose), pose.camera_pos)
+
+    def render_segmentation(self, pose: Pose) -> np.ndarray:
+        """(H, W) int32 instance index per pixel, top row first; -1 for nothing or the shell."""
+        shifted = self._render_shifted(pose).reshape(self.size, self.size)
+        return (shifted[::-1] - 1).astype(np.int32)
+
+    def render_rgb(self, pose: Pose) -> np.ndarray:
+        """(H, W, 3) uint8 colour image, top row first, lit as MuJoCo lights the scene."""
+        self._gl.make_current()
+        set_pose(self.model, self.data, pose)
+        mujoco.mjv_updateScene(self.model, self.data, self._option, None, self._camera,
+                               mujoco.mjtCatBit.mjCAT_ALL, self._rgb_scene)
+        mujoco.mjr_render(self._rect, self._rgb_scene, self._con)
+        rgb = np.empty((self.size, self.size, 3), dtype=np.uint8)
+        mujoco.mjr_readPixels(rgb, None, self._rect, self._con)
+        return rgb[::-1].copy()
+
+    # --- lifetime ------------------------------------------------------------------------
+
+    def close(self) -> None:
+        if self._con is not None:
+            self._gl.make_current()
+            self._con.free()
+            self._con = None
+            self._gl.free()
+
+    def __enter__(self) -> SceneRenderer:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def __del__(self) -> None:
+        try:
+            self.close()
+        except Exception:  # interpreter shutdown may have torn GL down already
+            pass
