@@ -10,8 +10,8 @@ Boxes are in pixels of the image, `x1, y1, x2, y2` with x1/y1 inclusive and x2/y
 *exclusive* (numpy slice style: the instance's pixels lie in `labels[y1:y2, x1:x2]`, the box
 is `x2 - x1` pixels wide), rows counted from the top of the image.
 
-Everything is computed with `np.bincount` over preallocated index arrays (no per-instance
-Python loop, no sorting), so that extraction costs a fraction of a millisecond at 300x300
+Everything is computed with `np.bincount` over the image's runs of equal labels (no
+per-instance Python loop, no sorting), so that extraction costs about 0.1 ms at 300x300
 and does not dominate the render.
 """
 
@@ -78,21 +78,18 @@ class DetectionExtractor:
         if len(self.aabbs) != len(self.class_ids):
             raise ValueError("class_ids and aabbs must have one entry per instance")
         self.height, self.width, self.min_pixels = int(height), int(width), int(min_pixels)
-        n_labels = len(self.class_ids) + 1  # shifted labels: 0 is "nothing", i + 1 instance i
+        self._n_labels = len(self.class_ids) + 1  # shifted: 0 is "nothing", i + 1 instance i
+        n_pixels = self.height * self.width
         rows = np.arange(self.height, dtype=np.intp)
         if flip_rows:
             rows = rows[::-1].copy()
-        # Per pixel its row and column. The histogram keys are label * H + row (and
-        # label * W + col), so one bincount tells, per label, which rows (columns) it
-        # occupies; the first and last occupied ones are the box's edges. Keys are intp,
-        # the type bincount works in, so that it does not convert them on every call.
         self._row_of_pixel = np.repeat(rows, self.width)
         self._col_of_pixel = np.tile(np.arange(self.width, dtype=np.intp), self.height)
-        self._scaled = np.empty(self.height * self.width, dtype=np.intp)
-        self._keys = np.empty(self.height * self.width, dtype=np.intp)
-        self._shifted = np.empty(self.height * self.width, dtype=np.intp)
-        self._n_row_bins = n_labels * self.height
-        self._n_col_bins = n_labels * self.width
+        # A run is a horizontal stretch of one label; each row's first pixel starts one.
+        self._row_start = np.zeros(n_pixels, dtype=bool)
+        self._row_start[:: self.width] = True
+        self._starts_run = np.empty(n_pixels, dtype=bool)
+        self._shifted = np.empty(n_pixels, dtype=np.intp)
 
     def __call__(self, labels: np.ndarray, camera_pos: np.ndarray) -> Detections:
         """Detections in `labels` (H, W) ints, -1 = nothing, seen from `camera_pos` (3,)."""
@@ -108,29 +105,43 @@ class DetectionExtractor:
         """Like calling the extractor, on flat intp labels shifted by one (0 = nothing).
 
         The renderer's id lookup writes shifted labels directly, saving a pass.
+
+        The image is cut into runs (horizontal stretches of one label); there are a few
+        thousand where there are 90,000 pixels, so that after two cheap passes over the
+        pixels (compare neighbours, find run starts) all the work is on runs. Per label, the
+        box's rows are the first and last row holding one of its runs, its columns the
+        smallest run start and the largest run end; each is read off a bincount of
+        `label * size + row (or column)`, whose first and last non-zero bins are the extent.
         """
         H, W = self.height, self.width
-        keys, scaled = self._keys, self._scaled
-        np.multiply(shifted, H, out=scaled)
-        np.add(scaled, self._row_of_pixel, out=keys)
-        row_hist = np.bincount(keys, minlength=self._n_row_bins).reshape(-1, H)
-        counts = row_hist.sum(axis=1)
-        counts[0] = 0  # "nothing" is never a detection
+        starts_run = self._starts_run
+        np.not_equal(shifted[1:], shifted[:-1], out=starts_run[1:])
+        starts_run |= self._row_start
+        starts = np.flatnonzero(starts_run)
+        ends = np.empty_like(starts)  # last pixel of each run (runs never cross rows)
+        ends[:-1] = starts[1:] - 1
+        ends[-1] = len(shifted) - 1
+        label = shifted[starts]
+        keep = label != 0
+        starts, ends, label = starts[keep], ends[keep], label[keep]
+
+        counts = np.bincount(label, weights=ends - starts + 1, minlength=self._n_labels)
         found = np.flatnonzero(counts >= self.min_pixels)
         if len(found) == 0:
             return Detections.empty(H, W)
 
-        if W != H:
-            np.multiply(shifted, W, out=scaled)
-        np.add(scaled, self._col_of_pixel, out=keys)
-        col_hist = np.bincount(keys, minlength=self._n_col_bins).reshape(-1, W)
+        def extent(position: np.ndarray, size: int) -> np.ndarray:
+            """Which of `size` positions each found label's runs occupy, (len(found), size)."""
+            occupied = np.bincount(label * size + position, minlength=self._n_labels * size)
+            return occupied.reshape(-1, size)[found] > 0
 
-        rows_in = row_hist[found] > 0
-        cols_in = col_hist[found] > 0
-        y1 = rows_in.argmax(axis=1)
-        y2 = H - rows_in[:, ::-1].argmax(axis=1)
-        x1 = cols_in.argmax(axis=1)
-        x2 = W - cols_in[:, ::-1].argmax(axis=1)
+        rows = extent(self._row_of_pixel[starts], H)
+        first_cols = extent(self._col_of_pixel[starts], W)
+        last_cols = extent(self._col_of_pixel[ends], W)
+        y1 = rows.argmax(axis=1)
+        y2 = H - rows[:, ::-1].argmax(axis=1)
+        x1 = first_cols.argmax(axis=1)
+        x2 = W - last_cols[:, ::-1].argmax(axis=1)
         instance = (found - 1).astype(np.int32)
         boxes = np.stack([x1, y1, x2, y2], axis=1).astype(np.int32)
         return Detections(instance=instance, class_id=self.class_ids[instance], boxes=boxes,

@@ -165,8 +165,10 @@ class SceneRenderer:
         self._segid_to_shifted = self._segment_lookup()
         self._rgb_scene = mujoco.MjvScene(self.model, maxgeom)
 
+        n_pixels = self.size * self.size
         self._pixels = np.empty((self.size, self.size, 3), dtype=np.uint8)  # bottom row first
-        self._shifted = np.empty(self.size * self.size, dtype=np.intp)  # bottom row first
+        self._ids16 = np.ndarray((n_pixels,), dtype="<u2", buffer=self._pixels, strides=(3,))
+        self._shifted = np.empty(n_pixels, dtype=np.intp)  # bottom row first
         self._extract = DetectionExtractor(self.scene.class_ids, self.scene.aabbs, self.size,
                                            self.size, min_pixels, flip_rows=True)
 
@@ -182,7 +184,10 @@ class SceneRenderer:
         # rootid: the body under worldbody that a geom belongs to, even in nested bodies.
         geom_to_instance = body_to_instance[self.model.body_rootid[self.model.geom_bodyid]]
         scn = self._seg_scene
-        lookup = np.zeros(scn.ngeom + 1, dtype=np.intp)
+        if scn.ngeom + 1 >= 2 ** 16:
+            raise CirnError(f"scene {self.scene.name!r} has {scn.ngeom} visible geoms; at most "
+                            f"{2 ** 16 - 2} can be told apart in a segmentation image")
+        lookup = np.zeros(2 ** 16, dtype=np.intp)
         for i in range(scn.ngeom):
             geom = scn.geoms[i]
             if geom.segid >= 0 and geom.objtype == mujoco.mjtObj.mjOBJ_GEOM:
@@ -201,14 +206,11 @@ class SceneRenderer:
             eye.up[:] = up
         mujoco.mjr_render(self._rect, self._seg_scene, self._con)
         mujoco.mjr_readPixels(self._pixels, None, self._rect, self._con)
-        lookup, shifted = self._segid_to_shifted, self._shifted
-        if len(lookup) <= 256:  # every id fits the red byte; green and blue are 0
-            np.take(lookup, self._pixels[:, :, 0], out=shifted.reshape(self.size, self.size))
-        else:  # IDCOLOR packs id = r | g << 8 | b << 16
-            ids = self._pixels.astype(np.intp)
-            ids = ids[:, :, 0] | (ids[:, :, 1] << 8) | (ids[:, :, 2] << 16)
-            np.take(lookup, ids.reshape(-1), out=shifted, mode="clip")
-        return shifted
+        # IDCOLOR writes id = r | g << 8 | b << 16; ids are < 2**16 (checked in __init__),
+        # so b is 0 and the little-endian uint16 view at each pixel's first byte is the id.
+        # Every uint16 indexes the 2**16-entry lookup, so "wrap" never wraps (and is fast).
+        np.take(self._segid_to_shifted, self._ids16, out=self._shifted, mode="wrap")
+        return self._shifted
 
     def detect(self, pose: Pose) -> Detections:
         """The instances visible from `pose`, with boxes, pixel counts and distances."""

@@ -1,0 +1,80 @@
+"""The canonical scene set in `scenes_xml/`: per room type 20 train, 5 val and 10 test scenes.
+
+Names are `<room_type>_<split>_<index>` and seeds follow from them, so the whole set is a
+pure function of this table and the generator: `cirn-mj generate --canonical` rebuilds it,
+and a test checks that the files do not change.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+from tqdm import tqdm
+
+from cirn_mj.taxonomy import ROOM_TYPES
+
+SPLIT_SIZES = {"train": 20, "val": 5, "test": 10}
+_SPLIT_SEED_OFFSET = {"train": 0, "val": 100, "test": 200}
+
+
+@dataclass(frozen=True)
+class CanonicalScene:
+    name: str
+    room_type: str
+    split: str
+    seed: int
+
+
+def canonical_scenes(split: str | None = None, room_type: str | None = None) -> list[CanonicalScene]:
+    out = []
+    for r, room in enumerate(ROOM_TYPES):
+        for sp, n in SPLIT_SIZES.items():
+            for i in range(n):
+                seed = 1000 * (r + 1) + _SPLIT_SEED_OFFSET[sp] + i
+                out.append(CanonicalScene(f"{room}_{sp}_{i:02d}", room, sp, seed))
+    return [c for c in out if (split is None or c.split == split)
+            and (room_type is None or c.room_type == room_type)]
+
+
+def _generate_one(args) -> str:
+    spec, out_dir = args
+    from cirn_mj.scenegen.pipeline import generate_scene, write_scene
+    scene = generate_scene(spec.room_type, spec.seed, split=spec.split, name=spec.name)
+    write_scene(scene, out_dir)
+    return spec.name
+
+
+def generate_canonical(out_dir: str | Path, specs: list[CanonicalScene] | None = None,
+                       workers: int | None = None, progress: bool = True) -> list[str]:
+    """Generate `specs` (all canonical scenes by default) into `out_dir`, in parallel."""
+    specs = canonical_scenes() if specs is None else specs
+    workers = workers or min(len(specs), os.cpu_count() or 1)
+    jobs = [(s, str(out_dir)) for s in specs]
+    done = []
+    with tqdm(total=len(jobs), desc="generating scenes", unit="scene", disable=not progress) as bar:
+        if workers <= 1:
+            for job in jobs:
+                done.append(_generate_one(job))
+                bar.update()
+        else:
+            with ProcessPoolExecutor(workers) as pool:
+                for name in pool.map(_generate_one, jobs):
+                    done.append(name)
+                    bar.update()
+    if specs == canonical_scenes():
+        write_index(out_dir)
+    return done
+
+
+def write_index(out_dir: str | Path) -> None:
+    """`index.json`: the canonical scene names by split and room type."""
+    from cirn_mj.scenegen.pipeline import GENERATOR_VERSION, _atomic_write
+
+    index = {"generator_version": GENERATOR_VERSION, "scenes": {}}
+    for c in canonical_scenes():
+        index["scenes"].setdefault(c.split, {}).setdefault(c.room_type, []).append(c.name)
+    _atomic_write(Path(out_dir) / "index.json", (json.dumps(index, indent=1) + "\n").encode())

@@ -1,0 +1,109 @@
+<mujoco model="bathroom_train_06">
+  <compiler meshdir="meshes" angle="radian"/>
+  <option timestep="0.002"/>
+  <visual>
+    <global offwidth="640" offheight="640"/>
+    <quality offsamples="0" numslices="12" numstacks="6" numquads="1"/>
+    <headlight ambient="0.45 0.45 0.45" diffuse="0.35 0.35 0.35" specular="0.05 0.05 0.05"/>
+    <map znear="0.01"/>
+  </visual>
+  <asset>
+    <texture name="floor" type="2d" builtin="checker" rgb1="0.9 0.88 0.84" rgb2="0.35 0.35 0.37" width="64" height="64"/>
+    <material name="floor" texture="floor" texrepeat="2 2" texuniform="true"/>
+    <material name="wall" rgba="0.95 0.95 0.95 1"/>
+    <material name="door" rgba="0.4 0.28 0.18 1"/>
+    <mesh name="bottle" file="bottle.obj"/>
+    <mesh name="toilet_bowl" file="toilet_bowl.obj"/>
+  </asset>
+  <worldbody>
+    <light name="shell_light0" directional="false" castshadow="false" pos="0.825 0.825 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
+    <light name="shell_light1" directional="false" castshadow="false" pos="1.925 1.925 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
+    <geom name="shell_floor" type="box" size="1.525 1.525 0.05" material="floor" pos="1.375 1.375 -0.05"/>
+    <geom name="shell_ceiling" type="box" size="1.525 1.525 0.05" material="wall" pos="1.375 1.375 2.55"/>
+    <geom name="shell_wall0_0" type="box" size="1.475 0.05 1.25" material="wall" pos="1.375 -0.05 1.25" euler="0 0 0"/>
+    <geom name="shell_wall1_0" type="box" size="1.475 0.05 1.25" material="wall" pos="2.8 1.375 1.25" euler="0 0 1.5708"/>
+    <geom name="shell_wall2_0" type="box" size="0.36 0.05 1.25" material="wall" pos="2.49 2.8 1.25" euler="0 0 -3.14159"/>
+    <geom name="shell_lintel2_0" type="box" size="0.45 0.05 0.225" material="wall" pos="1.68 2.8 2.275" euler="0 0 -3.14159"/>
+    <geom name="shell_door2_0" type="box" size="0.45 0.02 1.025" material="door" pos="1.68 2.78 1.025" euler="0 0 -3.14159"/>
+    <geom name="shell_handle2_0" type="box" size="0.06 0.02 0.012" pos="1.35 2.735 1" euler="0 0 -3.14159" rgba="0.75 0.75 0.7 1"/>
+    <geom name="shell_wall2_1" type="box" size="0.665 0.05 1.25" material="wall" pos="0.565 2.8 1.25" euler="0 0 -3.14159"/>
+    <geom name="shell_wall3_0" type="box" size="1.475 0.05 1.25" material="wall" pos="-0.05 1.375 1.25" euler="0 0 -1.5708"/>
+    <body name="Bathtub_0" pos="2.37 0.8088 0" quat="0.70711 0 0 0.70711">
+      <geom name="Bathtub_0_g0" type="box" group="1" size="0.80884 0.37 0.05" pos="0 0 0.05" rgba="0.913 0.912 0.897 1"/>
+      <geom name="Bathtub_0_g1" type="box" group="1" size="0.80884 0.03 0.275" pos="0 -0.34 0.275" rgba="0.913 0.912 0.897 1"/>
+      <geom name="Bathtub_0_g2" type="box" group="1" size="0.80884 0.03 0.275" pos="0 0.34 0.275" rgba="0.913 0.912 0.897 1"/>
+      <geom name="Bathtub_0_g3" type="box" group="1" size="0.03 0.37 0.275" pos="-0.77884 0 0.275" rgba="0.913 0.912 0.897 1"/>
+      <geom name="Bathtub_0_g4" type="box" group="1" size="0.03 0.37 0.275" pos="0.77884 0 0.275" rgba="0.913 0.912 0.897 1"/>
+      <geom name="Bathtub_0_g5" type="box" group="1" size="0.74884 0.31 0.003" pos="0 0 0.1" rgba="0.6 0.72 0.8 1"/>
+    </body>
+    <body name="Toilet_0" pos="0.4447 2.38 0" quat="0 0 0 -1">
+      <geom name="Toilet_0_g0" type="mesh" group="1" pos="0 0.08 0" mesh="toilet_bowl" rgba="0.922 0.928 0.898 1"/>
+      <geom name="Toilet_0_g1" type="ellipsoid" group="1" size="0.2 0.25 0.018" pos="0 0.08 0.41" rgba="0.922 0.928 0.898 1"/>
+      <geom name="Toilet_0_g2" type="box" group="1" size="0.2 0.1 0.2" pos="0 -0.25 0.5" rgba="0.922 0.928 0.898 1"/>
+      <geom name="Toilet_0_g3" type="box" group="1" size="0.21 0.11 0.015" pos="0 -0.25 0.715" rgba="0.922 0.928 0.898 1"/>
+    </body>
+    <body name="Sink_0" pos="0.26 0.7805 0" quat="0.70711 0 0 -0.70711">
+      <geom name="Sink_0_g0" type="box" group="1" size="0.39 0.22 0.395" pos="0 -0.03 0.415" rgba="0.551 0.36 0.185 1"/>
+      <geom name="Sink_0_g1" type="box" group="1" size="0.4 0.25 0.02" pos="0 0 0.83" rgba="0.834 0.84 0.808 1"/>
+      <geom name="Sink_0_g2" type="box" group="1" size="0.22 0.16 0.004" pos="0 0.02 0.851" rgba="0.55 0.57 0.6 1"/>
+      <geom name="Sink_0_g3" type="cylinder" group="1" size="0.015 0.1" pos="0 -0.18 0.95" rgba="0.68 0.7 0.73 1"/>
+      <geom name="Sink_0_g4" type="box" group="1" size="0.012 0.06 0.012" pos="0 -0.13 1.04" rgba="0.68 0.7 0.73 1"/>
+    </body>
+    <body name="Mirror_0" pos="0 0.7805 1.25" quat="0.70711 0 0 -0.70711">
+      <geom name="Mirror_0_g0" type="box" group="1" size="0.4 0.012 0.37607" pos="0 0.012 0.37607" rgba="0.525 0.389 0.191 1"/>
+      <geom name="Mirror_0_g1" type="box" group="1" size="0.37 0.003 0.34607" pos="0 0.026 0.37607" rgba="0.72 0.8 0.86 1"/>
+    </body>
+    <body name="TowelHolder_0" pos="2.75 1.8639 1.1231" quat="0.70711 0 0 0.70711">
+      <geom name="TowelHolder_0_g0" type="box" group="1" size="0.012 0.04 0.02" pos="-0.3 0.04 0.02" rgba="0.68 0.7 0.73 1"/>
+      <geom name="TowelHolder_0_g1" type="box" group="1" size="0.012 0.04 0.02" pos="0.3 0.04 0.02" rgba="0.68 0.7 0.73 1"/>
+      <geom name="TowelHolder_0_g2" type="cylinder" group="1" size="0.01 0.3" pos="0 0.075 0.02" euler="0 1.5708 0" rgba="0.68 0.7 0.73 1"/>
+    </body>
+    <body name="Towel_0" pos="2.75 1.8639 1.1531" quat="0.70711 0 0 0.70711">
+      <geom name="Towel_0_g0" type="box" group="1" size="0.26 0.008 0.32" pos="0 0.06 -0.29" rgba="0.601 0.49 0.65 1"/>
+      <geom name="Towel_0_g1" type="box" group="1" size="0.26 0.008 0.224" pos="0 0.09 -0.194" rgba="0.601 0.49 0.65 1"/>
+    </body>
+    <body name="ToiletPaperHanger_0" pos="0.8947 2.75 0.7" quat="0 0 0 -1">
+      <geom name="ToiletPaperHanger_0_g0" type="box" group="1" size="0.02 0.02 0.03" pos="-0.075 0.02 0.03" rgba="0.68 0.7 0.73 1"/>
+      <geom name="ToiletPaperHanger_0_g1" type="cylinder" group="1" size="0.008 0.07" pos="0 0.065 0" euler="0 1.5708 0" rgba="0.68 0.7 0.73 1"/>
+    </body>
+    <body name="ToiletPaper_0" pos="0.8947 2.75 0.7" quat="0 0 0 -1">
+      <geom name="ToiletPaper_0_g0" type="cylinder" group="1" size="0.055 0.05" pos="0 0.065 0" euler="0 1.5708 0" rgba="0.93 0.93 0.91 1"/>
+      <geom name="ToiletPaper_0_g1" type="cylinder" group="1" size="0.02 0.051" pos="0 0.065 0" euler="0 1.5708 0" rgba="0.6 0.5 0.38 1"/>
+    </body>
+    <body name="GarbageCan_0" pos="0.9593 2.58 0" quat="0 0 0 -1">
+      <geom name="GarbageCan_0_g0" type="cylinder" group="1" size="0.15 0.17" pos="0 0 0.17" rgba="0.292 0.489 0.586 1"/>
+      <geom name="GarbageCan_0_g1" type="cylinder" group="1" size="0.16 0.012" pos="0 0 0.34" rgba="0.18 0.18 0.2 1"/>
+    </body>
+    <body name="Window_0" pos="1.545 0 0.95" quat="1 0 0 0">
+      <geom name="Window_0_g0" type="box" group="1" size="0.605 0.02 0.525" pos="0 0 0.525" rgba="0.93 0.93 0.91 1"/>
+      <geom name="Window_0_g1" type="box" group="1" size="0.555 0.004 0.475" pos="0 0.021 0.525" rgba="0.62 0.78 0.92 1"/>
+      <geom name="Window_0_g2" type="box" group="1" size="0.015 0.006 0.475" pos="0 0.026 0.525" rgba="0.93 0.93 0.91 1"/>
+      <geom name="Window_0_g3" type="box" group="1" size="0.645 0.06 0.02" pos="0 0.04 0" rgba="0.93 0.93 0.91 1"/>
+    </body>
+    <body name="LightSwitch_0" pos="1.03 2.75 1.1" quat="0 0 0 -1">
+      <geom name="LightSwitch_0_g0" type="box" group="1" size="0.04 0.006 0.06" pos="0 0.006 0.06" rgba="0.93 0.93 0.91 1"/>
+      <geom name="LightSwitch_0_g1" type="box" group="1" size="0.012 0.006 0.02" pos="0 0.016 0.06" rgba="0.8 0.8 0.78 1"/>
+    </body>
+    <body name="SoapBar_0" pos="0.1945 0.4551 0.8497" quat="0.12454 -3e-05 2e-05 0.99221">
+      <geom name="SoapBar_0_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.963 0.714 0.742 1"/>
+    </body>
+    <body name="SprayBottle_0" pos="0.408 2.6228 0.7297" quat="0.96894 -5e-05 -2e-05 0.24729">
+      <geom name="SprayBottle_0_g0" type="cylinder" group="1" size="0.038 0.09" pos="0 0 0.09" rgba="0.94 0.739 0.202 1"/>
+      <geom name="SprayBottle_0_g1" type="cylinder" group="1" size="0.015 0.025" pos="0 0 0.205" rgba="0.93 0.93 0.91 1"/>
+      <geom name="SprayBottle_0_g2" type="box" group="1" size="0.018 0.04 0.02" pos="0 0.015 0.245" rgba="0.232 0.57 0.847 1"/>
+    </body>
+    <body name="SoapBottle_0" pos="0.2414 1.0745 0.8497" quat="0.63171 0 0 -0.7752">
+      <geom name="SoapBottle_0_g0" type="box" group="1" size="0.04 0.025 0.07" pos="0 0 0.07" rgba="0.948 0.748 0.2 1"/>
+      <geom name="SoapBottle_0_g1" type="cylinder" group="1" size="0.01 0.02" pos="0 0 0.16" rgba="0.93 0.93 0.91 1"/>
+      <geom name="SoapBottle_0_g2" type="box" group="1" size="0.025 0.008 0.006" pos="0 0.01 0.18" rgba="0.93 0.93 0.91 1"/>
+    </body>
+    <body name="Bottle_0" pos="0.3207 0.4752 0.8497" quat="0.42919 -3e-05 -0.00016 -0.90321">
+      <geom name="Bottle_0_g0" type="mesh" group="1" pos="0 0 0" mesh="bottle" rgba="0.314 0.618 0.389 1"/>
+      <geom name="Bottle_0_g1" type="cylinder" group="1" size="0.013 0.012" pos="0 0 0.25" rgba="0.922 0.535 0.149 1"/>
+    </body>
+    <body name="Cup_0" pos="0.1035 1.0847 0.8497" quat="0.91813 0 -4e-05 0.39627">
+      <geom name="Cup_0_g0" type="cylinder" group="1" size="0.035 0.055" pos="0 0 0.055" rgba="0.169 0.175 0.207 1"/>
+      <geom name="Cup_0_g1" type="cylinder" group="1" size="0.03 0.001" pos="0 0 0.1105" rgba="0.8 0.85 0.9 1"/>
+    </body>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,106 @@
+<mujoco model="bathroom_train_14">
+  <compiler meshdir="meshes" angle="radian"/>
+  <option timestep="0.002"/>
+  <visual>
+    <global offwidth="640" offheight="640"/>
+    <quality offsamples="0" numslices="12" numstacks="6" numquads="1"/>
+    <headlight ambient="0.45 0.45 0.45" diffuse="0.35 0.35 0.35" specular="0.05 0.05 0.05"/>
+    <map znear="0.01"/>
+  </visual>
+  <asset>
+    <material name="floor" rgba="0.42 0.3 0.22 1"/>
+    <material name="wall" rgba="0.8 0.85 0.8 1"/>
+    <material name="door" rgba="0.9 0.9 0.88 1"/>
+    <mesh name="toilet_bowl" file="toilet_bowl.obj"/>
+  </asset>
+  <worldbody>
+    <light name="shell_light0" directional="false" castshadow="false" pos="0.9 0.825 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
+    <light name="shell_light1" directional="false" castshadow="false" pos="2.1 1.925 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
+    <geom name="shell_floor" type="box" size="1.65 1.525 0.05" material="floor" pos="1.5 1.375 -0.05"/>
+    <geom name="shell_ceiling" type="box" size="1.65 1.525 0.05" material="wall" pos="1.5 1.375 2.55"/>
+    <geom name="shell_wall0_0" type="box" size="1.6 0.05 1.25" material="wall" pos="1.5 -0.05 1.25" euler="0 0 0"/>
+    <geom name="shell_wall1_0" type="box" size="1.475 0.05 1.25" material="wall" pos="3.05 1.375 1.25" euler="0 0 1.5708"/>
+    <geom name="shell_wall2_0" type="box" size="0.445 0.05 1.25" material="wall" pos="2.655 2.8 1.25" euler="0 0 -3.14159"/>
+    <geom name="shell_lintel2_0" type="box" size="0.45 0.05 0.225" material="wall" pos="1.76 2.8 2.275" euler="0 0 -3.14159"/>
+    <geom name="shell_door2_0" type="box" size="0.45 0.02 1.025" material="door" pos="1.76 2.78 1.025" euler="0 0 -3.14159"/>
+    <geom name="shell_handle2_0" type="box" size="0.06 0.02 0.012" pos="1.43 2.735 1" euler="0 0 -3.14159" rgba="0.75 0.75 0.7 1"/>
+    <geom name="shell_wall2_1" type="box" size="0.705 0.05 1.25" material="wall" pos="0.605 2.8 1.25" euler="0 0 -3.14159"/>
+    <geom name="shell_wall3_0" type="box" size="1.475 0.05 1.25" material="wall" pos="-0.05 1.375 1.25" euler="0 0 -1.5708"/>
+    <body name="ShowerGlass_0" pos="0.45 0.46 0" quat="1 0 0 0">
+      <geom name="ShowerGlass_0_g0" type="box" group="1" size="0.45 0.45 0.04" pos="0 0 0.04" rgba="0.93 0.93 0.91 1"/>
+      <geom name="ShowerGlass_0_g1" type="box" group="1" size="0.005 0.45 0.95" pos="0.445 0 1" rgba="0.75 0.85 0.9 0.35"/>
+      <geom name="ShowerGlass_0_g2" type="box" group="1" size="0.45 0.005 0.95" pos="0 0.445 1" rgba="0.75 0.85 0.9 0.35"/>
+      <geom name="ShowerGlass_0_g3" type="cylinder" group="1" size="0.06 0.01" pos="0 -0.33 1.9" rgba="0.68 0.7 0.73 1"/>
+    </body>
+    <body name="Toilet_0" pos="2.63 0.7451 0" quat="0.70711 0 0 0.70711">
+      <geom name="Toilet_0_g0" type="mesh" group="1" pos="0 0.08 0" mesh="toilet_bowl" rgba="0.95 0.949 0.92 1"/>
+      <geom name="Toilet_0_g1" type="ellipsoid" group="1" size="0.2 0.25 0.018" pos="0 0.08 0.41" rgba="0.95 0.949 0.92 1"/>
+      <geom name="Toilet_0_g2" type="box" group="1" size="0.2 0.1 0.2" pos="0 -0.25 0.5" rgba="0.95 0.949 0.92 1"/>
+      <geom name="Toilet_0_g3" type="box" group="1" size="0.21 0.11 0.015" pos="0 -0.25 0.715" rgba="0.95 0.949 0.92 1"/>
+    </body>
+    <body name="Sink_0" pos="1.7482 0.26 0" quat="1 0 0 0">
+      <geom name="Sink_0_g0" type="box" group="1" size="0.39 0.22 0.395" pos="0 -0.03 0.415" rgba="0.798 0.691 0.516 1"/>
+      <geom name="Sink_0_g1" type="box" group="1" size="0.4 0.25 0.02" pos="0 0 0.83" rgba="0.87 0.858 0.801 1"/>
+      <geom name="Sink_0_g2" type="box" group="1" size="0.22 0.16 0.004" pos="0 0.02 0.851" rgba="0.55 0.57 0.6 1"/>
+      <geom name="Sink_0_g3" type="cylinder" group="1" size="0.015 0.1" pos="0 -0.18 0.95" rgba="0.68 0.7 0.73 1"/>
+      <geom name="Sink_0_g4" type="box" group="1" size="0.012 0.06 0.012" pos="0 -0.13 1.04" rgba="0.68 0.7 0.73 1"/>
+    </body>
+    <body name="Mirror_0" pos="1.7482 0 1.25" quat="1 0 0 0">
+      <geom name="Mirror_0_g0" type="box" group="1" size="0.4 0.012 0.36459" pos="0 0.012 0.36459" rgba="0.7 0.725 0.728 1"/>
+      <geom name="Mirror_0_g1" type="box" group="1" size="0.37 0.003 0.33459" pos="0 0.026 0.36459" rgba="0.72 0.8 0.86 1"/>
+    </body>
+    <body name="TowelHolder_0" pos="3 0.6063 1.1876" quat="0.70711 0 0 0.70711">
+      <geom name="TowelHolder_0_g0" type="box" group="1" size="0.012 0.04 0.02" pos="-0.3 0.04 0.02" rgba="0.68 0.7 0.73 1"/>
+      <geom name="TowelHolder_0_g1" type="box" group="1" size="0.012 0.04 0.02" pos="0.3 0.04 0.02" rgba="0.68 0.7 0.73 1"/>
+      <geom name="TowelHolder_0_g2" type="cylinder" group="1" size="0.01 0.3" pos="0 0.075 0.02" euler="0 1.5708 0" rgba="0.68 0.7 0.73 1"/>
+    </body>
+    <body name="Towel_0" pos="3 0.6063 1.2176" quat="0.70711 0 0 0.70711">
+      <geom name="Towel_0_g0" type="box" group="1" size="0.26 0.008 0.32" pos="0 0.06 -0.29" rgba="0.671 0.349 0.244 1"/>
+      <geom name="Towel_0_g1" type="box" group="1" size="0.26 0.008 0.224" pos="0 0.09 -0.194" rgba="0.671 0.349 0.244 1"/>
+    </body>
+    <body name="ToiletPaperHanger_0" pos="3 1.1951 0.7" quat="0.70711 0 0 0.70711">
+      <geom name="ToiletPaperHanger_0_g0" type="box" group="1" size="0.02 0.02 0.03" pos="-0.075 0.02 0.03" rgba="0.68 0.7 0.73 1"/>
+      <geom name="ToiletPaperHanger_0_g1" type="cylinder" group="1" size="0.008 0.07" pos="0 0.065 0" euler="0 1.5708 0" rgba="0.68 0.7 0.73 1"/>
+    </body>
+    <body name="ToiletPaper_0" pos="3 1.1951 0.7" quat="0.70711 0 0 0.70711">
+      <geom name="ToiletPaper_0_g0" type="cylinder" group="1" size="0.055 0.05" pos="0 0.065 0" euler="0 1.5708 0" rgba="0.93 0.93 0.91 1"/>
+      <geom name="ToiletPaper_0_g1" type="cylinder" group="1" size="0.02 0.051" pos="0 0.065 0" euler="0 1.5708 0" rgba="0.6 0.5 0.38 1"/>
+    </body>
+    <body name="GarbageCan_0" pos="2.6084 0.17 0" quat="1 0 0 0">
+      <geom name="GarbageCan_0_g0" type="cylinder" group="1" size="0.15 0.17" pos="0 0 0.17" rgba="0.218 0.22 0.169 1"/>
+      <geom name="GarbageCan_0_g1" type="cylinder" group="1" size="0.16 0.012" pos="0 0 0.34" rgba="0.18 0.18 0.2 1"/>
+    </body>
+    <body name="Window_0" pos="3 1.685 0.95" quat="0.70711 0 0 0.70711">
+      <geom name="Window_0_g0" type="box" group="1" size="0.605 0.02 0.525" pos="0 0 0.525" rgba="0.93 0.93 0.91 1"/>
+      <geom name="Window_0_g1" type="box" group="1" size="0.555 0.004 0.475" pos="0 0.021 0.525" rgba="0.62 0.78 0.92 1"/>
+      <geom name="Window_0_g2" type="box" group="1" size="0.015 0.006 0.475" pos="0 0.026 0.525" rgba="0.93 0.93 0.91 1"/>
+      <geom name="Window_0_g3" type="box" group="1" size="0.645 0.06 0.02" pos="0 0.04 0" rgba="0.93 0.93 0.91 1"/>
+    </body>
+    <body name="LightSwitch_0" pos="1.11 2.75 1.1" quat="0 0 0 -1">
+      <geom name="LightSwitch_0_g0" type="box" group="1" size="0.04 0.006 0.06" pos="0 0.006 0.06" rgba="0.93 0.93 0.91 1"/>
+      <geom name="LightSwitch_0_g1" type="box" group="1" size="0.012 0.006 0.02" pos="0 0.016 0.06" rgba="0.8 0.8 0.78 1"/>
+    </body>
+    <body name="SoapBar_0" pos="2.046 0.3349 0.8497" quat="0.99248 -0.00014 -8e-05 0.12241">
+      <geom name="SoapBar_0_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.961 0.945 0.886 1"/>
+    </body>
+    <body name="SprayBottle_0" pos="1.447 0.22 0.8497" quat="0.36081 2e-05 -6e-05 0.93264">
+      <geom name="SprayBottle_0_g0" type="cylinder" group="1" size="0.038 0.09" pos="0 0 0.09" rgba="0.92 0.895 0.881 1"/>
+      <geom name="SprayBottle_0_g1" type="cylinder" group="1" size="0.015 0.025" pos="0 0 0.205" rgba="0.93 0.93 0.91 1"/>
+      <geom name="SprayBottle_0_g2" type="box" group="1" size="0.018 0.04 0.02" pos="0 0.015 0.245" rgba="0.202 0.559 0.848 1"/>
+    </body>
+    <body name="Candle_0" pos="2.0328 0.1554 0.8497" quat="0.22386 0 0 -0.97462">
+      <geom name="Candle_0_g0" type="cylinder" group="1" size="0.03 0.05" pos="0 0 0.05" rgba="0.869 0.775 0.466 1"/>
+      <geom name="Candle_0_g1" type="cylinder" group="1" size="0.003 0.008" pos="0 0 0.108" rgba="0.07 0.07 0.08 1"/>
+    </body>
+    <body name="Watch_0" pos="2.8696 0.7391 0.7297" quat="0.9989 0 0 0.0469">
+      <geom name="Watch_0_g0" type="box" group="1" size="0.012 0.09 0.003" pos="0 0 0.003" rgba="0.68 0.718 0.73 1"/>
+      <geom name="Watch_0_g1" type="cylinder" group="1" size="0.02 0.005" pos="0 0 0.008" rgba="0.68 0.7 0.73 1"/>
+      <geom name="Watch_0_g2" type="cylinder" group="1" size="0.016 0.0005" pos="0 0 0.0135" rgba="0.93 0.93 0.91 1"/>
+    </body>
+    <body name="SoapBottle_0" pos="1.4562 0.4455 0.8497" quat="0.99948 0 0 -0.0322">
+      <geom name="SoapBottle_0_g0" type="box" group="1" size="0.04 0.025 0.07" pos="0 0 0.07" rgba="0.329 0.684 0.324 1"/>
+      <geom name="SoapBottle_0_g1" type="cylinder" group="1" size="0.01 0.02" pos="0 0 0.16" rgba="0.93 0.93 0.91 1"/>
+      <geom name="SoapBottle_0_g2" type="box" group="1" size="0.025 0.008 0.006" pos="0 0.01 0.18" rgba="0.93 0.93 0.91 1"/>
+    </body>
+  </worldbody>
+</mujoco>
