@@ -72,9 +72,10 @@ def generate_canonical(out_dir: str | Path, specs: list[CanonicalScene] | None =
 
 def write_index(out_dir: str | Path) -> None:
     """`index.json`: the canonical scene names by split and room type."""
-    from cirn_mj.scenegen.pipeline import GENERATOR_VERSION, _atomic_write
+    from cirn_mj.files import atomic_write
+    from cirn_mj.scenegen.pipeline import GENERATOR_VERSION
 
     index = {"generator_version": GENERATOR_VERSION, "scenes": {}}
     for c in canonical_scenes():
         index["scenes"].setdefault(c.split, {}).setdefault(c.room_type, []).append(c.name)
-    _atomic_write(Path(out_dir) / "index.json", (json.dumps(index, indent=1) + "\n").encode())
+    atomic_write(Path(out_dir) / "index.json", (json.dumps(index, indent=1) + "\n").encode())

@@ -8,12 +8,13 @@ so that regenerating gives the same bytes. Scenes refer to them by name; the fil
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 import trimesh
+
+from cirn_mj.files import atomic_write
 
 SECTIONS = 14  # around the axis of revolved meshes
 
@@ -126,6 +127,4 @@ def write_meshes(directory: Path) -> None:
         path = directory / filename
         if path.exists() and path.read_bytes() == contents:
             continue
-        tmp = path.with_suffix(".obj.tmp")
-        tmp.write_bytes(contents)
-        os.replace(tmp, path)
+        atomic_write(path, contents)

@@ -11,8 +11,6 @@ attempt number; the result depends only on (room type, seed).
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -21,6 +19,7 @@ import mujoco
 import numpy as np
 
 from cirn_mj.errors import CirnError
+from cirn_mj.files import atomic_write
 from cirn_mj.scenegen.compose import compose, mesh_files, to_xml
 from cirn_mj.scenegen.furnish import furnish_stage
 from cirn_mj.scenegen.meshes import write_meshes
@@ -38,7 +37,7 @@ MIN_REACHABLE = 0.35
 AGENT_RADIUS = 0.2
 AGENT_HEIGHT = 1.7  # what the agent's body and camera sweep; higher wall items do not block
 GRID = 0.25
-STAGES = ("footprint", "walls", "style", "furnish", "small_objects", "settle")
+STAGES = ("footprint", "walls", "style", "furnish")
 
 
 @dataclass(frozen=True)
@@ -106,14 +105,20 @@ def reachable_fraction(layout: SceneLayout, aabbs: dict[str, list[float]], res: 
     return float(largest * GRID * GRID / layout.footprint.area)
 
 
-def _attempt(room_type: str, seed: int, split: str, attempt: int) -> SceneLayout:
+def plan_layout(room_type: str, seed: int, split: str = "custom", attempt: int = 0) -> SceneLayout:
+    """Every stage before settling: the room as planned, small objects just above their
+    surfaces. Raises `PlacementError` when a required piece does not fit."""
     rngs = _stage_rngs(seed, attempt)
     footprint = footprint_stage(room_type, rngs["footprint"])
     walls, openings = walls_stage(footprint, room_type, rngs["walls"])
     style = style_stage(room_type, rngs["style"])
     layout = SceneLayout(room_type, seed, split, footprint, walls, openings, style)
     planner = RoomPlanner(layout, room_type)
-    layout = layout.with_placements(furnish_stage(planner, rngs["furnish"]))
+    return layout.with_placements(furnish_stage(planner, rngs["furnish"]))
+
+
+def _attempt(room_type: str, seed: int, split: str, attempt: int) -> SceneLayout:
+    layout = plan_layout(room_type, seed, split, attempt)
     layout = layout.with_placements(settle_stage(layout))
     present = {p.cls for p in layout.placements}
     missing = [c for c in TARGETS[room_type] if c not in present]
@@ -167,17 +172,6 @@ def generate_scene(room_type: str, seed: int, split: str = "custom", name: str |
                        f"last reasons: {reasons[-3:]}")
 
 
-def _atomic_write(path: Path, data: bytes) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-
-
 def manifest_bytes(manifest: dict) -> bytes:
     return (json.dumps(manifest, indent=1) + "\n").encode()
 
@@ -188,6 +182,6 @@ def write_scene(scene: GeneratedScene, out_dir: str | Path) -> Path:
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     write_meshes(out_dir / "meshes")
-    _atomic_write(out_dir / f"{scene.name}.json", manifest_bytes(scene.manifest))
-    _atomic_write(out_dir / f"{scene.name}.xml", scene.xml.encode())
+    atomic_write(out_dir / f"{scene.name}.json", manifest_bytes(scene.manifest))
+    atomic_write(out_dir / f"{scene.name}.xml", scene.xml.encode())
     return out_dir / f"{scene.name}.xml"

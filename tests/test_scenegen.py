@@ -1,0 +1,157 @@
+"""Scene generation: determinism, validity of every canonical scene, physics at rest."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from cirn_mj.errors import CirnError
+from cirn_mj.scenegen import canonical_scenes, generate_canonical, generate_scene, write_scene
+from cirn_mj.scenegen.pipeline import MIN_CLASSES, MIN_REACHABLE, manifest_bytes, plan_layout
+from cirn_mj.scenegen.settle import MAX_DROP, rest_report
+from cirn_mj.scenegen.shell import ROOM_SIZES
+from cirn_mj.taxonomy import ROOM_TYPES, TARGETS, VOCABULARY
+
+SCENES = Path(__file__).resolve().parents[1] / "scenes_xml"
+CANONICAL = canonical_scenes()
+
+
+def _manifest(name: str) -> dict:
+    return json.loads((SCENES / f"{name}.json").read_text())
+
+
+def test_canonical_set_is_complete():
+    assert len(CANONICAL) == 140
+    for room in ROOM_TYPES:
+        for split, n in (("train", 20), ("val", 5), ("test", 10)):
+            names = [c.name for c in canonical_scenes(split, room)]
+            assert len(names) == n
+            for name in names:
+                assert (SCENES / f"{name}.xml").is_file() and (SCENES / f"{name}.json").is_file()
+    index = json.loads((SCENES / "index.json").read_text())
+    assert sorted(index["scenes"]["test"]["kitchen"]) == [f"kitchen_test_{i:02d}" for i in range(10)]
+
+
+@pytest.mark.parametrize("spec", CANONICAL[::7], ids=lambda c: c.name)
+def test_regenerating_gives_identical_bytes(spec, tmp_path):
+    """A sample of the canonical set, regenerated from its seed, is byte-identical."""
+    scene = generate_scene(spec.room_type, spec.seed, split=spec.split, name=spec.name)
+    write_scene(scene, tmp_path)
+    for suffix in (".xml", ".json"):
+        assert (tmp_path / f"{spec.name}{suffix}").read_bytes() == \
+            (SCENES / f"{spec.name}{suffix}").read_bytes(), suffix
+    for mesh in (tmp_path / "meshes").iterdir():
+        assert mesh.read_bytes() == (SCENES / "meshes" / mesh.name).read_bytes()
+
+
+@pytest.mark.slow
+def test_regenerating_the_whole_canonical_set(tmp_path):
+    generate_canonical(tmp_path, progress=False)
+    for spec in CANONICAL:
+        for suffix in (".xml", ".json"):
+            assert (tmp_path / f"{spec.name}{suffix}").read_bytes() == \
+                (SCENES / f"{spec.name}{suffix}").read_bytes()
+
+
+def test_every_canonical_scene_compiles_and_matches_its_manifest():
+    for spec in CANONICAL:
+        model = mujoco.MjModel.from_xml_path(str(SCENES / f"{spec.name}.xml"))
+        m = _manifest(spec.name)
+        assert (m["room_type"], m["seed"], m["split"], m["name"]) == \
+            (spec.room_type, spec.seed, spec.split, spec.name)
+        assert model.njnt == 0, "scene files are static: settling is baked in"
+        bodies = {model.body(i).name for i in range(model.nbody)}
+        for inst in m["instances"]:
+            assert inst["body"] in bodies
+            assert inst["body"].rsplit("_", 1)[0] == inst["class"]
+            assert VOCABULARY[inst["class_id"]] == inst["class"]
+            lo, hi = np.array(inst["aabb"][:3]), np.array(inst["aabb"][3:])
+            assert np.all(hi > lo)
+        # Every object geom belongs to an instance body; the rest is the room's shell.
+        instance_bodies = {model.body(i["body"]).id for i in m["instances"]}
+        for g in range(model.ngeom):
+            name = model.geom(g).name
+            assert name.startswith("shell_") or model.geom_bodyid[g] in instance_bodies, name
+
+
+def test_every_target_class_in_every_scene_of_its_type():
+    for spec in CANONICAL:
+        m = _manifest(spec.name)
+        classes = {i["class"] for i in m["instances"]}
+        missing = set(TARGETS[spec.room_type]) - classes
+        assert not missing, (spec.name, missing)
+        assert len(classes) >= MIN_CLASSES, spec.name
+        assert m["reachable_fraction"] >= MIN_REACHABLE, spec.name
+
+
+def test_room_sizes_follow_room_type():
+    areas = {room: [] for room in ROOM_TYPES}
+    for spec in CANONICAL:
+        x0, y0, x1, y1 = _manifest(spec.name)["bounds"]
+        areas[spec.room_type].append((x1 - x0) * (y1 - y0))
+    assert max(areas["bathroom"]) < min(areas["living_room"])
+    assert np.mean(areas["bathroom"]) < np.mean(areas["bedroom"]) < np.mean(areas["living_room"])
+    for room, ((w0, w1), (d0, d1), _) in ROOM_SIZES.items():
+        assert all(w0 * d0 * 0.6 <= a <= w1 * d1 + 1e-9 for a in areas[room]), room
+
+
+@pytest.mark.parametrize("room", ROOM_TYPES)
+def test_settled_objects_are_at_rest_and_not_interpenetrating(room):
+    for seed in (3, 11):
+        scene = generate_scene(room, seed)
+        report = rest_report(scene.layout, seconds=0.5)
+        assert report["penetration"] < 0.003, report  # MuJoCo's soft contacts sink ~0.2 mm
+        assert report["displacement"] < 0.005, report
+
+
+def test_small_objects_rest_on_their_support():
+    scene = generate_scene("kitchen", 5)
+    m = scene.manifest
+    boxes = {i["body"]: np.array(i["aabb"]) for i in m["instances"]}
+    on_something = 0
+    for inst in m["instances"]:
+        if inst["kind"] != "small":
+            continue
+        support = boxes[inst["support"]]
+        box = boxes[inst["body"]]
+        # Its bottom is at or below the top of its support, its centre above the support.
+        assert box[2] <= support[5] + 0.01
+        cx, cy = (box[0] + box[3]) / 2, (box[1] + box[4]) / 2
+        assert support[0] - 0.02 <= cx <= support[3] + 0.02 and support[1] - 0.02 <= cy <= support[4] + 0.02
+        on_something += 1
+    assert on_something >= 8
+
+
+def test_settling_bakes_simulated_rest_poses():
+    """Small objects are planned just above their surfaces; the scene holds where MuJoCo
+    let them come to rest (a little lower), and objects that fell are gone."""
+    scene = generate_scene("living_room", 2)
+    planned = {p.name: p for p in plan_layout("living_room", 2, attempt=scene.manifest["attempt"]).placements}
+    settled = [p for p in scene.layout.placements if p.kind == "small"]
+    assert settled
+    for p in settled:
+        drop = planned[p.name].pos[2] - p.pos[2]
+        assert 0.0 < drop < MAX_DROP, (p.name, drop)
+    for p in scene.layout.placements:
+        if p.kind != "small":
+            assert p == planned[p.name]
+
+
+def test_seed_changes_the_scene_and_same_seed_does_not():
+    a, b, c = generate_scene("bedroom", 1), generate_scene("bedroom", 1), generate_scene("bedroom", 2)
+    assert a.xml == b.xml and manifest_bytes(a.manifest) == manifest_bytes(b.manifest)
+    assert a.xml != c.xml
+
+
+@pytest.mark.parametrize("room_type, seed, match", [
+    ("garage", 1, "unknown room type 'garage'; allowed: kitchen"),
+    ("kitchen", -3, "seed must be a non-negative integer, got -3"),
+    ("kitchen", 1.5, "seed must be a non-negative integer, got 1.5"),
+])
+def test_bad_generation_input(room_type, seed, match, tmp_path):
+    with pytest.raises(CirnError, match=match):
+        generate_scene(room_type, seed)
