@@ -53,46 +53,62 @@ def _rate(n: int, seconds: float) -> float:
     return n / seconds if seconds > 0 else float("inf")
 
 
-def _time_fast(renderer: SceneRenderer, poses: Sequence[Pose]) -> float:
-    start = time.perf_counter()
-    for pose in poses:
-        renderer.detect(pose)
-    return time.perf_counter() - start
+class _Paths:
+    """The three ways to turn a pose into a view, each timed on its own clock."""
 
+    def __init__(self, renderer: SceneRenderer, size: int):
+        self.renderer = renderer
+        self.raw = mujoco.Renderer(renderer.model, size, size)
+        self.raw.enable_segmentation_rendering()
+        self.seconds = {"fast": 0.0, "limit": 0.0, "raw": 0.0}
 
-def _time_limit(renderer: SceneRenderer, poses: Sequence[Pose]) -> float:
-    """Render + read-back alone: the GL camera of each pose is prepared before the clock."""
-    scn, con, rect, pixels = renderer._seg_scene, renderer._con, renderer._rect, renderer._pixels
-    eyes = renderer._eyes
-    frames = [(p.camera_pos, p.forward, p.up) for p in poses]
-    renderer._gl.make_current()
-    start = time.perf_counter()
-    for pos, forward, up in frames:
-        for eye in eyes:
-            eye.pos[:] = pos
-            eye.forward[:] = forward
-            eye.up[:] = up
-        mujoco.mjr_render(rect, scn, con)
-        mujoco.mjr_readPixels(pixels, None, rect, con)
-    return time.perf_counter() - start
+    # Each path makes its own GL context current before its clock starts: switching
+    # contexts (which only the benchmark does, three paths in one process) costs
+    # milliseconds on Mesa and would be charged to whichever path runs next.
 
+    def fast(self, poses: Sequence[Pose]) -> None:
+        detect = self.renderer.detect
+        self.renderer._gl.make_current()
+        start = time.perf_counter()
+        for pose in poses:
+            detect(pose)
+        self.seconds["fast"] += time.perf_counter() - start
 
-def _time_raw(renderer: SceneRenderer, poses: Sequence[Pose], size: int, warmup: int) -> float:
-    model, data = renderer.model, renderer.data
-    with mujoco.Renderer(model, size, size) as raw:
-        raw.enable_segmentation_rendering()
+    def limit(self, poses: Sequence[Pose]) -> None:
+        """Render + read-back alone; the GL camera vectors are prepared before the clock."""
+        r = self.renderer
+        scn, con, rect, pixels, eyes = r._seg_scene, r._con, r._rect, r._pixels, r._eyes
+        frames = [(p.camera_pos, p.forward, p.up) for p in poses]
+        r._gl.make_current()
+        start = time.perf_counter()
+        for pos, forward, up in frames:
+            for eye in eyes:
+                eye.pos[:] = pos
+                eye.forward[:] = forward
+                eye.up[:] = up
+            mujoco.mjr_render(rect, scn, con)
+            mujoco.mjr_readPixels(pixels, None, rect, con)
+        self.seconds["limit"] += time.perf_counter() - start
 
-        def view(pose: Pose) -> None:
+    def raw_views(self, poses: Sequence[Pose]) -> None:
+        """What a user of `mujoco.Renderer` would write: pose the agent, update, render."""
+        model, data, raw = self.renderer.model, self.renderer.data, self.raw
+        if raw._gl_context:
+            raw._gl_context.make_current()
+        start = time.perf_counter()
+        for pose in poses:
             set_pose(model, data, pose)
             raw.update_scene(data, camera=AGENT_CAMERA)
             raw.render()
+        self.seconds["raw"] += time.perf_counter() - start
 
-        for pose in poses[:warmup]:
-            view(pose)
-        start = time.perf_counter()
-        for pose in poses:
-            view(pose)
-        return time.perf_counter() - start
+    def run(self, poses: Sequence[Pose]) -> None:
+        self.fast(poses)
+        self.limit(poses)
+        self.raw_views(poses)
+
+    def close(self) -> None:
+        self.raw.close()
 
 
 def _gl_renderer_name() -> str:
@@ -104,7 +120,7 @@ def _gl_renderer_name() -> str:
 
 
 def bench_render(scenes: Sequence[Scene | str | os.PathLike], views_per_scene: int = 200,
-                 size: int = IMAGE_SIZE, warmup: int = 10) -> dict:
+                 size: int = IMAGE_SIZE, warmup: int = 10, block: int = 25) -> dict:
     """Views per second of the fast, raw and limit paths (medians over `scenes`)."""
     per_scene = []
     gl_name = "unknown"
@@ -113,15 +129,21 @@ def bench_render(scenes: Sequence[Scene | str | os.PathLike], views_per_scene: i
         poses = bench_poses(scene, views_per_scene)
         with SceneRenderer(scene, size) as renderer:
             gl_name = _gl_renderer_name()
-            for pose in poses[:warmup]:
-                renderer.detect(pose)
-            fast = _time_fast(renderer, poses)
-            limit = _time_limit(renderer, poses)
-            raw = _time_raw(renderer, poses, size, warmup)
-            n = len(poses)
+            paths = _Paths(renderer, size)
+            try:
+                paths.run(poses[:warmup])
+                paths.seconds = dict.fromkeys(paths.seconds, 0.0)
+                # Blocks of poses take turns, so that a machine whose speed drifts (a shared
+                # VM, frequency scaling) slows all three paths alike and the ratio holds.
+                for k in range(0, len(poses), block):
+                    paths.run(poses[k:k + block])
+            finally:
+                paths.close()
+            n, seconds = len(poses), paths.seconds
             per_scene.append({"scene": scene.name, "geoms": int(renderer.model.ngeom),
-                              "views_per_s": _rate(n, fast), "raw_views_per_s": _rate(n, raw),
-                              "limit_views_per_s": _rate(n, limit)})
+                              "views_per_s": _rate(n, seconds["fast"]),
+                              "raw_views_per_s": _rate(n, seconds["raw"]),
+                              "limit_views_per_s": _rate(n, seconds["limit"])})
     if not per_scene:
         raise ValueError("bench_render needs at least one scene")
 
@@ -137,7 +159,8 @@ def bench_render(scenes: Sequence[Scene | str | os.PathLike], views_per_scene: i
         "per_scene": per_scene,
         "machine": {"platform": platform.platform(), "cpu_count": os.cpu_count(),
                     "mujoco": mujoco.__version__,
-                    "gl_backend": os.environ.get("MUJOCO_GL", "egl"), "gl_renderer": gl_name},
+                    "gl_backend": os.environ.get("MUJOCO_GL", "egl"), "gl_renderer": gl_name,
+                    "lp_num_threads": os.environ.get("LP_NUM_THREADS")},
     })
     return result
 
@@ -172,8 +195,11 @@ def _fmt(values) -> str:
     return " ".join(f"{float(v):.6g}" for v in values)
 
 
+BoxSpec = tuple[str, Sequence[float], Sequence[float]]  # class, centre xyz, half-sizes xyz
+
+
 def write_synthetic_scene(directory: str | os.PathLike, name: str = "synthetic_room",
-                          boxes: Sequence[tuple[str, Sequence[float], Sequence[float]]] | None = None,
+                          boxes: Sequence[BoxSpec] | None = None,
                           n_instances: int = 40, geoms_per_instance: int = 4,
                           room: tuple[float, float] = (4.0, 3.0), room_type: str = "kitchen",
                           seed: int = 0, with_mesh: bool = True) -> Path:
@@ -249,6 +275,7 @@ def write_synthetic_scene(directory: str | os.PathLike, name: str = "synthetic_r
   <visual>
     <quality offsamples="0" numslices="12" numstacks="6"/>
     <global offwidth="{IMAGE_SIZE}" offheight="{IMAGE_SIZE}"/>
+    <headlight ambient="0.4 0.4 0.4" diffuse="0.4 0.4 0.4"/>
   </visual>
   <asset><mesh name="cube" file="cube.obj" scale="0.2 0.2 0.2"/></asset>
   <worldbody>

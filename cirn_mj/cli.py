@@ -123,7 +123,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("bench", help="speed benchmarks")
     b.add_argument("what", help="render")
-    b.add_argument("scenes", nargs="*", help="scenes (default: the canonical test scenes)")
+    b.add_argument("--scenes", nargs="+", help="scene names or paths (default: the canonical test scenes)")
     b.add_argument("--views", type=int, default=200, help="views per scene")
     b.add_argument("--size", type=int, default=300)
     b.add_argument("--json", action="store_true", help="print one JSON object")

@@ -10,9 +10,9 @@ Boxes are in pixels of the image, `x1, y1, x2, y2` with x1/y1 inclusive and x2/y
 *exclusive* (numpy slice style: the instance's pixels lie in `labels[y1:y2, x1:x2]`, the box
 is `x2 - x1` pixels wide), rows counted from the top of the image.
 
-Everything is computed with `np.bincount` over the image's runs of equal labels (no
-per-instance Python loop, no sorting), so that extraction costs about 0.1 ms at 300x300
-and does not dominate the render.
+Everything is computed with numpy over the image's runs of equal labels (no per-instance
+Python loop), so that extraction costs about 0.1-0.2 ms at 300x300, a small fraction of
+the render.
 """
 
 from __future__ import annotations
@@ -60,15 +60,24 @@ class Detections:
 def aabb_distance(point: np.ndarray, aabbs: np.ndarray) -> np.ndarray:
     """Distance from `point` (3,) to the closest point of each box of `aabbs` (n, 6)."""
     point = np.asarray(point, dtype=np.float64)
-    closest = np.clip(point, aabbs[:, :3], aabbs[:, 3:])
-    return np.sqrt(((closest - point) ** 2).sum(axis=1))
+    # Per axis, how far the point lies outside the box's slab (0 inside); cheaper than clip.
+    outside = np.maximum(aabbs[:, :3] - point, point - aabbs[:, 3:])
+    np.maximum(outside, 0.0, out=outside)
+    outside *= outside
+    return np.sqrt(outside.sum(axis=1))
 
 
 class DetectionExtractor:
     """Reusable buffers for extracting detections from label images of one size.
 
-    `flip_rows=True` takes label images stored bottom row first (as `glReadPixels` returns
-    them) and reports boxes in top-down rows all the same, so the caller need not flip.
+    The image is cut into runs (horizontal stretches of one value); there are a couple of
+    thousand where there are 90,000 pixels, so after two cheap passes over the pixels
+    (compare neighbours, find run starts) all the work is on runs: a pixel count per label
+    is a `bincount` of run lengths, and box edges are the first and last True of small
+    label x row and label x column presence tables. Nothing is sorted.
+
+    `flip_rows=True` takes images stored bottom row first (as `glReadPixels` returns them)
+    and reports boxes in top-down rows all the same, so the caller need not flip.
     """
 
     def __init__(self, class_ids: Sequence[int] | np.ndarray, aabbs: np.ndarray,
@@ -77,19 +86,17 @@ class DetectionExtractor:
         self.aabbs = np.asarray(aabbs, dtype=np.float64).reshape(-1, 6)
         if len(self.aabbs) != len(self.class_ids):
             raise ValueError("class_ids and aabbs must have one entry per instance")
+        if len(self.class_ids) >= 2 ** 16 - 1:
+            raise ValueError(f"at most {2 ** 16 - 2} instances; got {len(self.class_ids)}")
         self.height, self.width, self.min_pixels = int(height), int(width), int(min_pixels)
-        self._n_labels = len(self.class_ids) + 1  # shifted: 0 is "nothing", i + 1 instance i
+        self.flip_rows = bool(flip_rows)
         n_pixels = self.height * self.width
-        rows = np.arange(self.height, dtype=np.intp)
-        if flip_rows:
-            rows = rows[::-1].copy()
-        self._row_of_pixel = np.repeat(rows, self.width)
-        self._col_of_pixel = np.tile(np.arange(self.width, dtype=np.intp), self.height)
-        # A run is a horizontal stretch of one label; each row's first pixel starts one.
-        self._row_start = np.zeros(n_pixels, dtype=bool)
-        self._row_start[:: self.width] = True
         self._starts_run = np.empty(n_pixels, dtype=bool)
-        self._shifted = np.empty(n_pixels, dtype=np.intp)
+        self._shifted = np.empty(n_pixels, dtype=np.uint16)
+        self._n_labels = len(self.class_ids) + 1
+        self._rows = np.zeros((self._n_labels, self.height), dtype=bool)
+        self._first_col = np.zeros((self._n_labels, self.width), dtype=bool)
+        self._last_col = np.zeros((self._n_labels, self.width), dtype=bool)
 
     def __call__(self, labels: np.ndarray, camera_pos: np.ndarray) -> Detections:
         """Detections in `labels` (H, W) ints, -1 = nothing, seen from `camera_pos` (3,)."""
@@ -98,54 +105,69 @@ class DetectionExtractor:
         if labels.size and not -1 <= labels.min() <= labels.max() < len(self.class_ids):
             raise ValueError(f"labels must lie in -1..{len(self.class_ids) - 1}, one per "
                              f"instance; got {labels.min()}..{labels.max()}")
-        np.add(labels.reshape(-1), 1, out=self._shifted, casting="unsafe")
-        return self.from_shifted(self._shifted, camera_pos)
+        np.add(labels.reshape(-1), 1, out=self._shifted, casting="unsafe")  # -1 -> 0
+        starts = self._run_starts(self._shifted)
+        return self._from_runs(starts, self._shifted[starts].astype(np.intp), camera_pos)
 
-    def from_shifted(self, shifted: np.ndarray, camera_pos: np.ndarray) -> Detections:
-        """Like calling the extractor, on flat intp labels shifted by one (0 = nothing).
+    def from_segment_ids(self, ids: np.ndarray, lookup: np.ndarray,
+                         camera_pos: np.ndarray) -> Detections:
+        """Detections in a flat image of segment ids, `lookup[id]` = instance index + 1 (0:
+        nothing; ids past its end read its last entry). Runs are cut on the ids themselves,
+        so only one id per run is looked up. `ids` should be contiguous: comparing
+        neighbours in a strided array is much slower.
+        """
+        starts = self._run_starts(ids)
+        return self._from_runs(starts, np.take(lookup, ids[starts], mode="clip"), camera_pos)
 
-        The renderer's id lookup writes shifted labels directly, saving a pass.
+    def _run_starts(self, values: np.ndarray) -> np.ndarray:
+        """Flat indices where a run begins: the value changes, or a new row begins."""
+        starts_run = self._starts_run
+        np.not_equal(values[1:], values[:-1], out=starts_run[1:])
+        starts_run[:: self.width] = True  # every row begins a run (starts_run[0] included)
+        return np.flatnonzero(starts_run)
 
-        The image is cut into runs (horizontal stretches of one label); there are a few
-        thousand where there are 90,000 pixels, so that after two cheap passes over the
-        pixels (compare neighbours, find run starts) all the work is on runs. Per label, the
-        box's rows are the first and last row holding one of its runs, its columns the
-        smallest run start and the largest run end; each is read off a bincount of
-        `label * size + row (or column)`, whose first and last non-zero bins are the extent.
+    def _from_runs(self, starts: np.ndarray, label: np.ndarray,
+                   camera_pos: np.ndarray) -> Detections:
+        """`starts`: first pixel of every run; `label`: its instance index + 1 (0: none).
+
+        No sorting: pixel counts are a `bincount` over runs weighted by their lengths, and
+        box edges come from small (labels x rows) and (labels x columns) presence tables
+        filled by fancy assignment, whose first and last True per row are the box edges.
         """
         H, W = self.height, self.width
-        starts_run = self._starts_run
-        np.not_equal(shifted[1:], shifted[:-1], out=starts_run[1:])
-        starts_run |= self._row_start
-        starts = np.flatnonzero(starts_run)
-        ends = np.empty_like(starts)  # last pixel of each run (runs never cross rows)
-        ends[:-1] = starts[1:] - 1
-        ends[-1] = len(shifted) - 1
-        label = shifted[starts]
-        keep = label != 0
-        starts, ends, label = starts[keep], ends[keep], label[keep]
-
-        counts = np.bincount(label, weights=ends - starts + 1, minlength=self._n_labels)
-        found = np.flatnonzero(counts >= self.min_pixels)
-        if len(found) == 0:
+        lengths = np.empty_like(starts)  # runs tile the image: each ends where the next starts
+        np.subtract(starts[1:], starts[:-1], out=lengths[:-1])
+        lengths[-1] = H * W - starts[-1]
+        counts = np.bincount(label, weights=lengths, minlength=self._n_labels)
+        counts[0] = 0  # label 0: nothing, or the room's shell
+        big = np.flatnonzero(counts >= self.min_pixels)
+        if len(big) == 0:
             return Detections.empty(H, W)
-
-        def extent(position: np.ndarray, size: int) -> np.ndarray:
-            """Which of `size` positions each found label's runs occupy, (len(found), size)."""
-            occupied = np.bincount(label * size + position, minlength=self._n_labels * size)
-            return occupied.reshape(-1, size)[found] > 0
-
-        rows = extent(self._row_of_pixel[starts], H)
-        first_cols = extent(self._col_of_pixel[starts], W)
-        last_cols = extent(self._col_of_pixel[ends], W)
-        y1 = rows.argmax(axis=1)
-        y2 = H - rows[:, ::-1].argmax(axis=1)
-        x1 = first_cols.argmax(axis=1)
-        x2 = W - last_cols[:, ::-1].argmax(axis=1)
-        instance = (found - 1).astype(np.int32)
-        boxes = np.stack([x1, y1, x2, y2], axis=1).astype(np.int32)
+        row = starts // W
+        col = starts - row * W
+        rows, first_col, last_col = self._rows, self._first_col, self._last_col
+        rows.fill(False)
+        first_col.fill(False)
+        last_col.fill(False)
+        # Flat indices: much cheaper than 2-D fancy indexing for a few thousand runs.
+        rows.reshape(-1)[label * H + row] = True
+        at_col = label * W + col
+        first_col.reshape(-1)[at_col] = True
+        last_col.reshape(-1)[at_col + (lengths - 1)] = True
+        low = rows[big].argmax(axis=1)  # lowest stored row holding the label
+        high = (H - 1) - rows[big, ::-1].argmax(axis=1)
+        boxes = np.empty((len(big), 4), dtype=np.int32)
+        boxes[:, 0] = first_col[big].argmax(axis=1)
+        boxes[:, 2] = W - last_col[big, ::-1].argmax(axis=1)  # exclusive
+        if self.flip_rows:  # stored row r is image row H - 1 - r
+            boxes[:, 1] = (H - 1) - high
+            boxes[:, 3] = H - low
+        else:
+            boxes[:, 1] = low
+            boxes[:, 3] = high + 1
+        instance = (big - 1).astype(np.int32)
         return Detections(instance=instance, class_id=self.class_ids[instance], boxes=boxes,
-                          pixels=counts[found].astype(np.int32),
+                          pixels=counts[big].astype(np.int32),
                           distance=aabb_distance(camera_pos, self.aabbs[instance]),
                           height=H, width=W)
 

@@ -28,6 +28,17 @@ def _loads(names) -> bool:
     return False
 
 
+def limit_rasteriser_threads() -> None:
+    """Let Mesa's software rasteriser (llvmpipe) use one worker thread unless told otherwise.
+
+    On the 2-core machines this benchmark targets, one rasteriser thread leaves the other
+    core to the Python side of each step (detections, the policy), and parallel processes
+    (cache building, evaluation) do not oversubscribe the cores: `cirn-mj bench render`
+    measured ratio 0.82 with one thread against 0.74 with two. Hardware GL ignores it.
+    """
+    os.environ.setdefault("LP_NUM_THREADS", "1")
+
+
 def select_backend() -> str:
     """The backend to use: `MUJOCO_GL` when set, else the first of EGL, OSMesa that loads."""
     chosen = os.environ.get("MUJOCO_GL")

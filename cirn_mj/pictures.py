@@ -85,13 +85,16 @@ def best_view(renderer: SceneRenderer, rng: np.random.Generator, candidates: int
     if not points:
         x0, y0, x1, y1 = renderer.scene.bounds
         points = [((x0 + x1) / 2, (y0 + y1) / 2)]
-    best, best_score = None, -1.0
+    best, best_score = Pose(*points[0]), -np.inf
     for _ in range(candidates):
         x, y = points[int(rng.integers(len(points)))]
         pose = Pose(x, y, 45.0 * int(rng.integers(8)), 30.0 * int(rng.integers(2)))
         det = renderer.detect(pose)
-        score = len(set(det.class_id.tolist())) + 0.001 * float(det.pixels.sum()) / det.pixels.size \
-            if len(det) else 0.0
+        if len(det) == 0:
+            continue
+        # Many classes in view; a close-up where one object fills the frame scores low.
+        crowding = float(det.pixels.max()) / (renderer.size * renderer.size)
+        score = len(set(det.class_id.tolist())) - (10.0 if crowding > 0.3 else 0.0)
         if score > best_score:
             best, best_score = pose, score
     return best

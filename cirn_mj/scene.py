@@ -132,7 +132,7 @@ class Scene:
             model = spec.compile()
         except ValueError as error:
             raise CirnError(f"cannot compile MJCF {str(self.xml_path)!r}: "
-                            f"{_first_line(error)}") from error
+                            f"{_mujoco_message(error)}") from error
         for inst in self.instances:  # the file may have changed since load_scene
             if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, inst.body) < 0:
                 raise _missing_body(self, inst.body)
@@ -158,16 +158,18 @@ def load_scene(name_or_path: str | os.PathLike) -> Scene:
 
 # --- helpers -----------------------------------------------------------------------------
 
-def _first_line(error: Exception) -> str:
-    text = str(error).strip()
-    return text.splitlines()[0] if text else type(error).__name__
+def _mujoco_message(error: Exception) -> str:
+    """MuJoCo's message on one line (its first line alone can be just "XML parse error 6:")."""
+    lines = [line.strip() for line in str(error).splitlines() if line.strip()]
+    text = " ".join(lines) or type(error).__name__
+    return text if len(text) <= 300 else text[:297] + "..."
 
 
 def _parse_mjcf(xml_path: Path) -> mujoco.MjSpec:
     try:
         return mujoco.MjSpec.from_file(str(xml_path))
     except ValueError as error:
-        raise CirnError(f"cannot parse MJCF {str(xml_path)!r}: {_first_line(error)}") from error
+        raise CirnError(f"cannot parse MJCF {str(xml_path)!r}: {_mujoco_message(error)}") from error
 
 
 def _missing_body(scene: Scene, body: str) -> CirnError:
@@ -226,7 +228,7 @@ def _scene_from_manifest(manifest: dict, manifest_path: Path, xml_path: Path) ->
         _require(record, _INSTANCE_KEYS, iwhere)
         cls = record["class"]
         if cls not in CLASS_ID:
-            raise unknown(f"object class in {iwhere}", cls, VOCABULARY)
+            raise CirnError(f"{iwhere}: {unknown('object class', cls, VOCABULARY)}")
         if record["class_id"] != CLASS_ID[cls]:
             raise CirnError(f"{iwhere}: class_id {record['class_id']!r} does not match class "
                             f"{cls!r}, whose id in the vocabulary is {CLASS_ID[cls]}")

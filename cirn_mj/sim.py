@@ -168,15 +168,16 @@ class SceneRenderer:
         n_pixels = self.size * self.size
         self._pixels = np.empty((self.size, self.size, 3), dtype=np.uint8)  # bottom row first
         self._ids16 = np.ndarray((n_pixels,), dtype="<u2", buffer=self._pixels, strides=(3,))
-        self._shifted = np.empty(n_pixels, dtype=np.intp)  # bottom row first
+        self._ids = np.empty(n_pixels, dtype=np.uint16)  # bottom row first
         self._extract = DetectionExtractor(self.scene.class_ids, self.scene.aabbs, self.size,
                                            self.size, min_pixels, flip_rows=True)
 
     def _segment_lookup(self) -> np.ndarray:
         """Segment colour id (segid + 1; 0 = background) -> instance index + 1 (0: none).
 
-        The shifted values are what `DetectionExtractor.from_shifted` takes, so the lookup
-        itself is the only per-pixel pass between the read-back and the histograms.
+        The extractor looks up one id per run (not per pixel). The table is as small as the
+        scene (so it stays in cache); it is read with `np.take(..., mode="clip")`, and its
+        last entry is 0, so an id past the scene's geoms can only ever mean "nothing".
         """
         body_to_instance = np.full(self.model.nbody, -1, dtype=np.intp)
         for index, inst in enumerate(self.instances):
@@ -187,7 +188,7 @@ class SceneRenderer:
         if scn.ngeom + 1 >= 2 ** 16:
             raise CirnError(f"scene {self.scene.name!r} has {scn.ngeom} visible geoms; at most "
                             f"{2 ** 16 - 2} can be told apart in a segmentation image")
-        lookup = np.zeros(2 ** 16, dtype=np.intp)
+        lookup = np.zeros(scn.ngeom + 2, dtype=np.intp)
         for i in range(scn.ngeom):
             geom = scn.geoms[i]
             if geom.segid >= 0 and geom.objtype == mujoco.mjtObj.mjOBJ_GEOM:
@@ -196,8 +197,8 @@ class SceneRenderer:
 
     # --- rendering -----------------------------------------------------------------------
 
-    def _render_shifted(self, pose: Pose) -> np.ndarray:
-        """Flat instance labels + 1 of the view (0: none), bottom row first as GL reads."""
+    def _render_ids(self, pose: Pose) -> np.ndarray:
+        """Flat segment colour ids of the view (0: background), bottom row first as GL reads."""
         self._gl.make_current()
         pos, forward, up = pose.camera_pos, pose.forward, pose.up
         for eye in self._eyes:
@@ -207,18 +208,20 @@ class SceneRenderer:
         mujoco.mjr_render(self._rect, self._seg_scene, self._con)
         mujoco.mjr_readPixels(self._pixels, None, self._rect, self._con)
         # IDCOLOR writes id = r | g << 8 | b << 16; ids are < 2**16 (checked in __init__),
-        # so b is 0 and the little-endian uint16 view at each pixel's first byte is the id.
-        # Every uint16 indexes the 2**16-entry lookup, so "wrap" never wraps (and is fast).
-        np.take(self._segid_to_shifted, self._ids16, out=self._shifted, mode="wrap")
-        return self._shifted
+        # so b is 0 and the little-endian uint16 at each pixel's first byte is the id. A
+        # contiguous copy makes the extractor's neighbour comparison several times faster.
+        np.copyto(self._ids, self._ids16)
+        return self._ids
 
     def detect(self, pose: Pose) -> Detections:
         """The instances visible from `pose`, with boxes, pixel counts and distances."""
-        return self._extract.from_shifted(self._render_shifted(pose), pose.camera_pos)
+        return self._extract.from_segment_ids(self._render_ids(pose), self._segid_to_shifted,
+                                              pose.camera_pos)
 
     def render_segmentation(self, pose: Pose) -> np.ndarray:
         """(H, W) int32 instance index per pixel, top row first; -1 for nothing or the shell."""
-        shifted = self._render_shifted(pose).reshape(self.size, self.size)
+        shifted = np.take(self._segid_to_shifted, self._render_ids(pose), mode="clip")
+        shifted = shifted.reshape(self.size, self.size)
         return (shifted[::-1] - 1).astype(np.int32)
 
     def render_rgb(self, pose: Pose) -> np.ndarray:

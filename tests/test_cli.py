@@ -1,0 +1,80 @@
+"""The command line as a user runs it: outputs on success, one clear sentence and exit 2 on bad input."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import cv2
+import pytest
+
+from cirn_mj.cli import main
+
+SCENES = Path(__file__).resolve().parents[1] / "scenes_xml"
+
+
+def run_cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "cirn_mj.cli", *args], capture_output=True, text=True)
+
+
+def test_generate_writes_a_loadable_scene(tmp_path):
+    out = tmp_path / "new"
+    assert main(["generate", "--room-type", "kitchen", "--seed", "7", "--out", str(out)]) == 0
+    manifest = json.loads((out / "kitchen_seed7.json").read_text())
+    assert manifest["seed"] == 7 and manifest["room_type"] == "kitchen"
+    assert (out / "meshes" / "mug_handle.obj").is_file()
+    import mujoco
+    mujoco.MjModel.from_xml_path(str(out / "kitchen_seed7.xml"))
+
+
+@pytest.mark.parametrize("args, message", [
+    (["generate", "--room-type", "garage", "--seed", "1"], "unknown room type 'garage'; allowed: kitchen"),
+    (["generate", "--room-type", "kitchen", "--seed", "-2"], "seed must be a non-negative integer, got -2"),
+    (["render", "no_such_scene", "--pose", "1", "1", "0", "0"], "no_such_scene"),
+    (["render", "kitchen_test_00", "--pose", "1", "1", "0", "45"], "horizon 45 is not allowed"),
+    (["render", "kitchen_test_00", "--pose", "-5", "1", "0", "0"], "outside the room"),
+    (["bench", "physics"], "unknown benchmark 'physics'; allowed: render"),
+])
+def test_bad_input_is_one_sentence_and_exit_2(args, message, tmp_path):
+    out = tmp_path / "out"
+    result = run_cli(*args, "--out", str(out)) if args[0] != "bench" else run_cli(*args)
+    assert result.returncode == 2, result.stderr
+    lines = [line for line in result.stderr.splitlines() if line.startswith("cirn-mj: error:")]
+    assert len(lines) == 1 and message in lines[0], result.stderr
+    assert "Traceback" not in result.stderr
+    assert not out.exists() or not any(out.iterdir()), "nothing half-written"
+
+
+def test_render_of_a_malformed_scene_names_the_file(tmp_path):
+    bad = tmp_path / "broken.xml"
+    bad.write_text("<mujoco><worldbody><geom type='box'/></worldbody")  # not even XML
+    shutil.copy(SCENES / "kitchen_test_00.json", tmp_path / "broken.json")
+    result = run_cli("render", str(bad), "--pose", "1", "1", "0", "0", "--out", str(tmp_path / "o"))
+    assert result.returncode == 2 and "broken.xml" in result.stderr
+    assert not (tmp_path / "o").exists()
+
+
+def test_render_without_manifest(tmp_path):
+    shutil.copy(SCENES / "kitchen_test_00.xml", tmp_path / "lonely.xml")
+    result = run_cli("render", str(tmp_path / "lonely.xml"), "--pose", "1", "1", "0", "0")
+    assert result.returncode == 2 and "lonely.json" in result.stderr
+
+
+def test_render_saves_three_pictures(tmp_path):
+    assert main(["render", "bedroom_test_01", "--pose", "1.5", "1.5", "90", "30",
+                 "--out", str(tmp_path), "--size", "120"]) == 0
+    for name in ("rgb.png", "segmentation.png", "boxes.png"):
+        image = cv2.imread(str(tmp_path / name))
+        assert image is not None and image.shape == (120, 120, 3)
+        assert image.std() > 5, f"{name} is blank"
+    assert not (cv2.imread(str(tmp_path / "rgb.png")) == cv2.imread(str(tmp_path / "boxes.png"))).all()
+
+
+def test_contact_sheet_has_a_row_per_room_type(tmp_path):
+    out = tmp_path / "sheet.png"
+    assert main(["contact-sheet", "--out", str(out), "--per-room", "2", "--size", "96"]) == 0
+    image = cv2.imread(str(out))
+    assert image.shape == (4 * 96, 2 * 96, 3)
