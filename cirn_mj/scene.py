@@ -22,6 +22,7 @@ import mujoco
 import numpy as np
 
 from cirn_mj.errors import CirnError, unknown
+from cirn_mj.geometry import point_in_polygon
 from cirn_mj.taxonomy import CLASS_ID, VOCABULARY, check_room_type
 
 MANIFEST_FORMAT = 1
@@ -110,14 +111,8 @@ class Scene:
         return np.array([i.aabb for i in self.instances], dtype=np.float64).reshape(-1, 6)
 
     def contains(self, x: float, y: float) -> bool:
-        """Whether (x, y) lies inside the footprint polygon (even-odd rule)."""
-        inside = False
-        pts = self.footprint
-        for i in range(len(pts)):
-            (x1, y1), (x2, y2) = pts[i], pts[(i + 1) % len(pts)]
-            if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
-                inside = not inside
-        return inside
+        """Whether (x, y) lies inside the footprint polygon (see `point_in_polygon`)."""
+        return point_in_polygon(x, y, self.footprint)
 
     def spec(self) -> mujoco.MjSpec:
         """A fresh, editable parse of the scene's MJCF (mesh paths relative to its file)."""

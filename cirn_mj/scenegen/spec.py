@@ -11,6 +11,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
+from cirn_mj.geometry import point_in_polygon
+
 Vec3 = tuple[float, float, float]
 Quat = tuple[float, float, float, float]  # (w, x, y, z), MuJoCo's order
 
@@ -101,14 +103,8 @@ class Footprint:
                              - pts[(i + 1) % len(pts)][0] * pts[i][1] for i in range(len(pts))))
 
     def contains(self, x: float, y: float) -> bool:
-        """Even-odd rule; points on an edge count as inside."""
-        inside = False
-        pts = self.polygon
-        for i in range(len(pts)):
-            (x1, y1), (x2, y2) = pts[i], pts[(i + 1) % len(pts)]
-            if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
-                inside = not inside
-        return inside
+        """Whether (x, y) lies inside the footprint polygon (see `point_in_polygon`)."""
+        return point_in_polygon(x, y, self.polygon)
 
 
 @dataclass(frozen=True)
