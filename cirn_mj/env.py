@@ -1,0 +1,305 @@
+"""`ObjectNavEnv`: zero-shot object-goal navigation as a gymnasium environment.
+
+Rules (DESIGN.md, after the paper and its released code):
+- Actions: MoveAhead (0.25 m on the grid, both axes at 45 degrees), RotateLeft, RotateRight
+  (45 degrees), LookUp, LookDown (horizon 0 or 30 degrees down; a look past them is a failed
+  no-op), Done. A blocked MoveAhead leaves the agent where it is.
+- Done always ends the episode (`terminated`); it succeeds when an instance of the target
+  class is visible: detected (at least `MIN_PIXELS` pixels) and within 1.5 m of the camera.
+- Reward: +5 on success; -0.01 on every other step (a failed Done too), except that a step
+  on which the highest cosine similarity to the target among the classes seen so far in
+  the episode rises earns +0.1 x that new maximum instead. The reset view sets the start.
+- Episodes end by truncation after `max_steps` actions: by default 100 (200 in living
+  rooms), the evaluation lengths; training uses 30 (`max_steps=30`).
+
+`mode="online"` renders every observation with MuJoCo; `mode="cached"` reads the
+detections that the same renderer stored in the scene's cache. Both read moves and the
+goal distances from the cached navigation graph, and give identical observations.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from gymnasium.error import InvalidAction, ResetNeeded
+
+from cirn_mj.detections import SUCCESS_DISTANCE
+from cirn_mj.embeddings import load_embeddings
+from cirn_mj.errors import CirnError, unknown
+from cirn_mj.navcache import SceneCache, load_scene_cache
+from cirn_mj.navgraph import (ACTIONS, DONE, HEADINGS, HORIZONS, N_ACTIONS, UNREACHABLE, NavGraph)
+from cirn_mj.scene import available_scenes
+from cirn_mj.sim import IMAGE_SIZE, Pose
+from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
+
+MAX_DETECTIONS = 48
+SUCCESS_REWARD = 5.0
+STEP_PENALTY = -0.01
+SHAPING_SCALE = 0.1
+TRAIN_STEPS = 30
+
+
+def eval_steps(room_type: str) -> int:
+    """Evaluation episode length: 100 actions, 200 in living rooms."""
+    return 200 if room_type == "living_room" else 100
+
+
+class BadAction(CirnError, InvalidAction):
+    """An action outside 0..5 or not an integer."""
+
+
+class EpisodeOver(CirnError, ResetNeeded):
+    """`step` after the episode ended."""
+
+
+@dataclass
+class Episode:
+    """What one episode is: where it starts, what it looks for, how short it could be."""
+
+    scene: str
+    target: str
+    start: tuple[float, float, float, float]  # x, y, heading degrees, horizon degrees
+    optimal_length: int  # actions on a shortest path, the final Done included
+
+
+def pack_detections(instance, boxes, pixels, distance, class_of_instance, k: int = MAX_DETECTIONS):
+    """Fixed-size observation arrays from one view's detections (instance order). Views
+    with more than `k` detections keep the `k` with most pixels."""
+    n = len(instance)
+    if n > k:
+        keep = np.sort(np.argsort(-np.asarray(pixels), kind="stable")[:k])
+        instance, boxes, pixels, distance = instance[keep], boxes[keep], pixels[keep], distance[keep]
+        n = k
+    obs_class = np.full(k, -1, dtype=np.int32)
+    obs_boxes = np.zeros((k, 4), dtype=np.int32)
+    obs_pixels = np.zeros(k, dtype=np.int32)
+    obs_distance = np.zeros(k, dtype=np.float32)
+    obs_instance = np.full(k, -1, dtype=np.int32)
+    obs_instance[:n] = instance
+    obs_class[:n] = class_of_instance[np.asarray(instance, dtype=np.intp)]
+    obs_boxes[:n] = boxes
+    obs_pixels[:n] = pixels
+    obs_distance[:n] = distance
+    return {"count": n, "class_id": obs_class, "instance": obs_instance, "boxes": obs_boxes,
+            "pixels": obs_pixels, "distance": obs_distance}
+
+
+class ObjectNavEnv(gym.Env):
+    """See the module docstring. `scenes`: names the env draws from when `reset` is not
+    told one (default: the canonical test scenes)."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
+
+    def __init__(self, scenes=None, mode: str = "cached", max_steps: int | None = None,
+                 image_obs: bool = False, render_mode: str | None = None, embeddings=None,
+                 cache_directory=None, size: int = IMAGE_SIZE):
+        if mode not in ("online", "cached"):
+            raise unknown("mode", mode, ("online", "cached"))
+        if image_obs and mode != "online":
+            raise CirnError("image_obs=True needs mode='online' (caches hold no images)")
+        if render_mode not in (None, "rgb_array"):
+            raise unknown("render mode", render_mode, ("rgb_array",))
+        self.scenes = list(scenes) if scenes is not None else \
+            sorted(n for n in available_scenes() if "_test_" in n)
+        if not self.scenes:
+            raise CirnError("no scenes to draw episodes from")
+        self.mode, self.image_obs, self.render_mode, self.size = mode, image_obs, render_mode, size
+        self.max_steps_override = max_steps
+        self.embeddings = embeddings or load_embeddings()
+        self.cache_directory = cache_directory
+        self._caches: dict[str, SceneCache] = {}
+        self._renderers: dict[str, object] = {}
+        self._similarity: dict[str, np.ndarray] = {}
+        self._distances: dict[tuple[str, int], np.ndarray] = {}
+        self.action_space = spaces.Discrete(N_ACTIONS)
+        k, v = MAX_DETECTIONS, len(VOCABULARY)
+        obs = {
+            "count": spaces.Discrete(k + 1),
+            "class_id": spaces.Box(-1, v - 1, (k,), np.int32),
+            "instance": spaces.Box(-1, np.iinfo(np.int32).max, (k,), np.int32),
+            "boxes": spaces.Box(0, size, (k, 4), np.int32),
+            "pixels": spaces.Box(0, size * size, (k,), np.int32),
+            "distance": spaces.Box(0.0, 100.0, (k,), np.float32),  # metres; rooms are < 15 m
+            "target": spaces.Discrete(v),
+            "target_name": spaces.Text(max_length=64),
+        }
+        if image_obs:
+            obs["rgb"] = spaces.Box(0, 255, (size, size, 3), np.uint8)
+            obs["segmentation"] = spaces.Box(-1, np.iinfo(np.int32).max, (size, size), np.int32)
+        self.observation_space = spaces.Dict(obs)
+        self._state: int | None = None
+        self._done = True
+        self.cache: SceneCache | None = None
+
+    # --- scenes and their tables ----------------------------------------------------------
+    def scene_cache(self, name: str) -> SceneCache:
+        if name not in self._caches:
+            self._caches[name] = load_scene_cache(name, self.cache_directory, size=self.size)
+        return self._caches[name]
+
+    def goal_distances(self, name: str, class_id: int) -> np.ndarray:
+        key = (name, class_id)
+        if key not in self._distances:
+            graph = self.scene_cache(name).graph
+            self._distances[key] = graph.distances_to(graph.goal_states(class_id))
+        return self._distances[key]
+
+    def _similarities(self, target: str) -> np.ndarray:
+        """Cosine of every vocabulary class to `target`, indexed by class id."""
+        if target not in self._similarity:
+            self._similarity[target] = self.embeddings.similarities(target, VOCABULARY).astype(np.float32)
+        return self._similarity[target]
+
+    def _renderer(self, name: str):
+        from cirn_mj.sim import SceneRenderer  # online mode only: needs a GL context
+        if name not in self._renderers:
+            self._renderers[name] = SceneRenderer(self.scene_cache(name).scene, self.size)
+        return self._renderers[name]
+
+    # --- gymnasium API --------------------------------------------------------------------
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        options = dict(options or {})
+        unknown_keys = set(options) - {"scene", "target", "start"}
+        if unknown_keys:
+            raise unknown("reset option", sorted(unknown_keys)[0], ("scene", "target", "start"))
+        rng = self.np_random
+        name = options.get("scene") or self.scenes[int(rng.integers(len(self.scenes)))]
+        cache = self.scene_cache(name)  # an unknown scene fails here, clearly
+        graph = cache.graph
+        present = sorted({c for c in graph.instance_class.tolist()})
+        target = options.get("target")
+        if target is None:
+            choices = [c for c in TARGETS[cache.scene.room_type] if CLASS_ID[c] in present]
+            target = choices[int(rng.integers(len(choices)))]
+        if target not in CLASS_ID:
+            raise unknown("target class", target, VOCABULARY)
+        target_id = CLASS_ID[target]
+        if target_id not in present:
+            raise CirnError(f"target class {target!r} is not in scene {name!r}; its classes: "
+                            f"{', '.join(VOCABULARY[c] for c in present)}")
+        dist = self.goal_distances(name, target_id)
+        if options.get("start") is not None:
+            state = self._start_state(graph, cache, options["start"])
+        else:
+            starts = np.flatnonzero((dist > 0) & (np.arange(graph.n_states) % len(HORIZONS) == 0))
+            if len(starts) == 0:
+                raise CirnError(f"no start in {name!r} from which {target!r} is reachable and "
+                                f"not already visible")
+            state = int(starts[int(rng.integers(len(starts)))])
+        self.cache, self.graph, self._dist = cache, graph, dist
+        self.scene_name, self.target, self.target_id = name, target, target_id
+        self._sim = self._similarities(target)
+        self._state, self._steps, self._done = state, 0, False
+        self._start = state
+        self._optimal = int(dist[state]) + 1 if dist[state] != UNREACHABLE else UNREACHABLE
+        self._path = [state]
+        self.max_steps = self.max_steps_override or eval_steps(cache.scene.room_type)
+        obs = self._observe()
+        self._best_sim = self._view_similarity(obs)
+        return obs, self._info(False)
+
+    def step(self, action):
+        if self._done:
+            raise EpisodeOver("the episode has ended; call reset() before step()")
+        action = self._check_action(action)
+        self._steps += 1
+        if action == DONE:
+            obs = self._observe()
+            success = self._sees_target(obs)
+            reward = SUCCESS_REWARD if success else STEP_PENALTY
+            terminated = True
+        else:
+            self._state = int(self.graph.next_state[self._state, action])
+            self._path.append(self._state)
+            obs = self._observe()
+            success = False
+            best = max(self._best_sim, self._view_similarity(obs))
+            reward = SHAPING_SCALE * best if best > self._best_sim else STEP_PENALTY
+            self._best_sim = best
+            terminated = False
+        truncated = not terminated and self._steps >= self.max_steps
+        self._done = terminated or truncated
+        return obs, float(reward), terminated, truncated, self._info(success)
+
+    def render(self):
+        if self.render_mode != "rgb_array" or self._state is None:
+            return None
+        return self._renderer(self.scene_name).render_rgb(Pose(*self.graph.pose_of(self._state)))
+
+    def close(self):
+        for renderer in self._renderers.values():
+            renderer.close()
+        self._renderers.clear()
+
+    # --- pieces -----------------------------------------------------------------------------
+    @staticmethod
+    def _check_action(action) -> int:
+        if isinstance(action, (bool, np.bool_)) or not isinstance(action, (int, np.integer)) \
+                and not (isinstance(action, np.ndarray) and action.shape == ()
+                         and np.issubdtype(action.dtype, np.integer)):
+            raise BadAction(f"action {action!r} is not an integer; allowed: 0..5 "
+                            f"({', '.join(ACTIONS)})")
+        action = int(action)
+        if not 0 <= action < N_ACTIONS:
+            raise BadAction(f"action {action} is out of range; allowed: 0..5 ({', '.join(ACTIONS)})")
+        return action
+
+    def _start_state(self, graph: NavGraph, cache: SceneCache, start) -> int:
+        try:
+            x, y, heading, horizon = (float(v) for v in start)
+        except (TypeError, ValueError):
+            raise CirnError(f"start {start!r} must be (x, y, heading degrees, horizon degrees)") from None
+        state = graph.state_at(x, y, heading, horizon)
+        if state is not None:
+            return state
+        if horizon not in HORIZONS or (heading / 45.0) % 1:
+            raise CirnError(f"start heading {heading:g} / horizon {horizon:g} not allowed; headings "
+                            f"are multiples of 45, horizons {', '.join(f'{h:g}' for h in HORIZONS)}")
+        if (x / 0.25) % 1 or (y / 0.25) % 1:
+            raise CirnError(f"start ({x:g}, {y:g}) is off the 0.25 m grid")
+        raise CirnError(f"start ({x:g}, {y:g}) is not a free grid point of {cache.scene.name!r} "
+                        f"(inside furniture, outside the room, or cut off from the rest)")
+
+    def _observe(self) -> dict:
+        cache, state = self.cache, self._state
+        if self.mode == "cached":
+            instance, boxes, pixels, distance = cache.detections(state)
+        else:
+            det = self._renderer(self.scene_name).detect(Pose(*self.graph.pose_of(state)))
+            instance, boxes, pixels, distance = (det.instance.astype(np.int16), det.boxes.astype(np.int16),
+                                                 det.pixels, det.distance.astype(np.float32))
+        obs = pack_detections(instance, boxes, pixels, distance, self.graph.instance_class)
+        obs["target"] = self.target_id
+        obs["target_name"] = self.target
+        if self.image_obs:
+            renderer, pose = self._renderer(self.scene_name), Pose(*self.graph.pose_of(state))
+            obs["rgb"] = renderer.render_rgb(pose)
+            obs["segmentation"] = renderer.render_segmentation(pose)
+        return obs
+
+    def _view_similarity(self, obs) -> float:
+        n = obs["count"]
+        if n == 0:
+            return -np.inf
+        return float(self._sim[obs["class_id"][:n]].max())
+
+    def _sees_target(self, obs) -> bool:
+        n = obs["count"]
+        return bool(np.any((obs["class_id"][:n] == self.target_id)
+                           & (obs["distance"][:n] <= np.float32(SUCCESS_DISTANCE))))
+
+    def _info(self, success: bool) -> dict:
+        d = self._dist[self._state]
+        return {"success": success, "scene": self.scene_name, "target": self.target,
+                "pose": self.graph.pose_of(self._state), "state": self._state,
+                "distance_to_goal": int(d), "optimal_length": self._optimal,
+                "steps": self._steps, "path": list(self._path)}
+
+
+gym.register(id="cirn_mj/ObjectNav-v0", entry_point="cirn_mj.env:ObjectNavEnv")
+
+__all__ = ["ACTIONS", "HEADINGS", "Episode", "ObjectNavEnv", "TRAIN_STEPS", "eval_steps"]

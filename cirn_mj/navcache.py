@@ -1,0 +1,169 @@
+"""Per-scene navigation caches: the graph, every state's detections and the visibility table.
+
+A cache is one compressed `.npz` in the cache directory (`$CIRN_MJ_CACHE`, by default
+`~/.cache/cirn-mj`), named `<scene>-<key>.npz` where the key hashes the scene's MJCF and
+manifest bytes with the render settings, so that a changed scene is rebuilt and never
+read stale. Detections come from the same `SceneRenderer.detect` that online mode uses.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from cirn_mj.detections import MIN_PIXELS, SUCCESS_DISTANCE
+from cirn_mj.errors import CirnError
+from cirn_mj.files import atomic_write
+from cirn_mj.navgraph import NavGraph, build_transitions
+from cirn_mj.scene import Scene, load_scene
+from cirn_mj.sim import IMAGE_SIZE, Pose, SceneRenderer
+
+CACHE_VERSION = 1
+
+
+def cache_dir() -> Path:
+    return Path(os.environ.get("CIRN_MJ_CACHE") or Path.home() / ".cache" / "cirn-mj")
+
+
+def scene_key(scene: Scene, size: int = IMAGE_SIZE) -> str:
+    h = hashlib.sha256()
+    h.update(Path(scene.xml_path).read_bytes())
+    h.update(Path(scene.xml_path).with_suffix(".json").read_bytes())
+    h.update(f"v{CACHE_VERSION}:size{size}:min{MIN_PIXELS}:dist{SUCCESS_DISTANCE}".encode())
+    return h.hexdigest()[:16]
+
+
+@dataclass
+class SceneCache:
+    """A scene's graph and the detections of each of its states (flat, with offsets)."""
+
+    scene: Scene
+    key: str
+    graph: NavGraph
+    det_offsets: np.ndarray  # (n_states + 1,) int64: state s owns rows offsets[s]:offsets[s+1]
+    det_instance: np.ndarray  # (n,) int16
+    det_boxes: np.ndarray  # (n, 4) int16 x1, y1, x2, y2 (x2, y2 exclusive)
+    det_pixels: np.ndarray  # (n,) int32
+    det_distance: np.ndarray  # (n,) float32
+    build_seconds: float
+
+    def detections(self, state: int):
+        """(instance, boxes, pixels, distance) of one state's view."""
+        a, b = self.det_offsets[state], self.det_offsets[state + 1]
+        return self.det_instance[a:b], self.det_boxes[a:b], self.det_pixels[a:b], self.det_distance[a:b]
+
+
+def _cache_path(scene: Scene, key: str, directory: Path) -> Path:
+    return directory / f"{scene.name}-{key}.npz"
+
+
+def build_scene_cache(scene: Scene | str, size: int = IMAGE_SIZE) -> SceneCache:
+    """Build (without saving) the cache of one scene: graph, detections, visibility."""
+    scene = scene if isinstance(scene, Scene) else load_scene(scene)
+    start = time.perf_counter()
+    cells, next_state = build_transitions(scene)
+    graph_stub = NavGraph(cells, next_state, np.zeros((0, 0), bool), scene.class_ids)
+    offsets = np.zeros(graph_stub.n_states + 1, dtype=np.int64)
+    parts = []
+    with SceneRenderer(scene, size) as renderer:
+        for s in range(graph_stub.n_states):
+            det = renderer.detect(Pose(*graph_stub.pose_of(s)))
+            parts.append(det)
+            offsets[s + 1] = offsets[s] + len(det)
+    det_instance = np.concatenate([d.instance for d in parts]).astype(np.int16) if parts else np.zeros(0, np.int16)
+    det_boxes = np.concatenate([d.boxes for d in parts]).astype(np.int16).reshape(-1, 4)
+    det_pixels = np.concatenate([d.pixels for d in parts]).astype(np.int32)
+    det_distance = np.concatenate([d.distance for d in parts]).astype(np.float32)
+    visible = np.zeros((graph_stub.n_states, len(scene.instances)), dtype=bool)
+    rows = np.repeat(np.arange(graph_stub.n_states), np.diff(offsets))
+    near = det_distance <= np.float32(SUCCESS_DISTANCE)
+    visible[rows[near], det_instance[near]] = True
+    graph = NavGraph(cells, next_state, visible, scene.class_ids)
+    return SceneCache(scene, scene_key(scene, size), graph, offsets, det_instance, det_boxes,
+                      det_pixels, det_distance, time.perf_counter() - start)
+
+
+def save_scene_cache(cache: SceneCache, directory: Path | None = None) -> Path:
+    directory = directory or cache_dir()
+    meta = {"version": CACHE_VERSION, "scene": cache.scene.name, "key": cache.key,
+            "build_seconds": cache.build_seconds}
+    buffer = io.BytesIO()
+    np.savez_compressed(buffer, meta=np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8),
+                        cells=cache.graph.cells, next_state=cache.graph.next_state,
+                        visible=np.packbits(cache.graph.visible, axis=1),
+                        n_instances=np.int64(cache.graph.visible.shape[1]),
+                        det_offsets=cache.det_offsets, det_instance=cache.det_instance,
+                        det_boxes=cache.det_boxes, det_pixels=cache.det_pixels,
+                        det_distance=cache.det_distance)
+    path = atomic_write(_cache_path(cache.scene, cache.key, directory), buffer.getvalue())
+    for old in directory.glob(f"{cache.scene.name}-*.npz"):  # stale keys of this scene
+        if old != path:
+            old.unlink(missing_ok=True)
+    return path
+
+
+def load_scene_cache(scene: Scene | str, directory: Path | None = None, build: bool = True,
+                     size: int = IMAGE_SIZE) -> SceneCache:
+    """The scene's cache, built and saved first when missing or stale (if `build`)."""
+    scene = scene if isinstance(scene, Scene) else load_scene(scene)
+    directory = directory or cache_dir()
+    key = scene_key(scene, size)
+    path = _cache_path(scene, key, directory)
+    if not path.exists():
+        if not build:
+            raise CirnError(f"no navigation cache for scene {scene.name!r} in {directory}; "
+                            f"run `cirn-mj build-cache {scene.name}`")
+        cache = build_scene_cache(scene, size)
+        save_scene_cache(cache, directory)
+        return cache
+    with np.load(path) as z:
+        meta = json.loads(z["meta"].tobytes())
+        n_inst = int(z["n_instances"])
+        visible = np.unpackbits(z["visible"], axis=1, count=n_inst).astype(bool)
+        graph = NavGraph(z["cells"], z["next_state"], visible, scene.class_ids)
+        return SceneCache(scene, key, graph, z["det_offsets"], z["det_instance"], z["det_boxes"],
+                          z["det_pixels"], z["det_distance"], float(meta["build_seconds"]))
+
+
+def _build_one(args) -> tuple[str, float, int]:
+    name, directory, size = args
+    scene = load_scene(name)
+    path = _cache_path(scene, scene_key(scene, size), Path(directory))
+    if path.exists():
+        return scene.name, 0.0, -1
+    cache = build_scene_cache(scene, size)
+    save_scene_cache(cache, Path(directory))
+    return scene.name, cache.build_seconds, cache.graph.n_states
+
+
+def build_caches(scenes: list[str], directory: Path | None = None, workers: int | None = None,
+                 size: int = IMAGE_SIZE, progress: bool = True) -> list[tuple[str, float, int]]:
+    """Build the missing or stale caches of `scenes` in parallel; (name, seconds, states)
+    per scene (seconds 0 and states -1 where the cache was already up to date)."""
+    directory = directory or cache_dir()
+    directory.mkdir(parents=True, exist_ok=True)
+    for name in scenes:  # bad names fail here, before any worker starts
+        load_scene(name)
+    workers = workers or min(len(scenes), os.cpu_count() or 1)
+    jobs = [(name, str(directory), size) for name in scenes]
+    results = []
+    with tqdm(total=len(jobs), desc="building caches", unit="scene", disable=not progress) as bar:
+        if workers <= 1:
+            for job in jobs:
+                results.append(_build_one(job))
+                bar.update()
+        else:
+            with ProcessPoolExecutor(workers) as pool:
+                for result in pool.map(_build_one, jobs):
+                    results.append(result)
+                    bar.update()
+    return results

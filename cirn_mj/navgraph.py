@@ -1,0 +1,217 @@
+"""The navigation graph: grid states, MoveAhead edges decided by MuJoCo collisions,
+visibility of every instance from every state, and shortest paths to the nearest goal.
+
+States are `(cell, heading, horizon)`: cells are free points of a 0.25 m grid (x and y
+multiples of 0.25), headings 8 steps of 45 degrees counter-clockwise from +x, horizons
+0 and 30 degrees down. State index = `cell * 16 + heading * 2 + horizon`.
+
+A cell is free when the agent's collision cylinder standing there touches no scene geom,
+as MuJoCo's own collision detection says; a MoveAhead edge also checks the swept path
+(the cylinder at points at most `SWEEP_STEP` apart along the move). The graph keeps the
+cells connected by moves to the largest group of free cells: the agent never starts
+where it could not walk to the rest of the room.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from cirn_mj.detections import MIN_PIXELS, SUCCESS_DISTANCE
+from cirn_mj.scene import Scene
+from cirn_mj.sim import AGENT_GEOM, AGENT_JOINTS, compile_with_agent
+
+GRID = 0.25
+HEADINGS = 8
+HORIZONS = (0.0, 30.0)
+STATES_PER_CELL = HEADINGS * len(HORIZONS)
+SWEEP_STEP = 0.05  # metres between collision checks along a move
+
+# Actions, in the order of DESIGN.md (and the paper's released code).
+ACTIONS = ("MoveAhead", "RotateLeft", "RotateRight", "LookUp", "LookDown", "Done")
+MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT, LOOK_UP, LOOK_DOWN, DONE = range(6)
+N_ACTIONS = len(ACTIONS)
+UNREACHABLE = -1
+
+
+def heading_step(heading: int) -> tuple[int, int]:
+    """Grid offset of one MoveAhead at `heading` (0..7): at 45 degrees both axes change."""
+    angle = math.radians(45.0 * heading)
+    return int(round(math.cos(angle))), int(round(math.sin(angle)))
+
+
+class CollisionChecker:
+    """Whether the agent's cylinder at (x, y) touches any scene geom, by MuJoCo."""
+
+    def __init__(self, scene: Scene):
+        self.model = compile_with_agent(scene)
+        self.data = mujoco.MjData(self.model)
+        self._qx = self.model.jnt_qposadr[self.model.joint(AGENT_JOINTS[0]).id]
+        self._qy = self.model.jnt_qposadr[self.model.joint(AGENT_JOINTS[1]).id]
+        self._geom = self.model.geom(AGENT_GEOM).id
+        self._cache: dict[tuple[int, int], bool] = {}
+
+    def collides(self, x: float, y: float) -> bool:
+        key = (round(x * 1000), round(y * 1000))  # millimetre keys: sweep points repeat
+        hit = self._cache.get(key)
+        if hit is None:
+            d = self.data
+            d.qpos[self._qx], d.qpos[self._qy] = x, y
+            mujoco.mj_kinematics(self.model, d)
+            mujoco.mj_collision(self.model, d)
+            contacts = d.contact[: d.ncon]
+            touching = ((contacts.geom1 == self._geom) | (contacts.geom2 == self._geom)) \
+                & (contacts.dist < 0)
+            hit = bool(np.any(touching))
+            self._cache[key] = hit
+        return hit
+
+    def path_free(self, a: tuple[float, float], b: tuple[float, float]) -> bool:
+        n = max(1, math.ceil(math.dist(a, b) / SWEEP_STEP))
+        return not any(self.collides(a[0] + (b[0] - a[0]) * t / n, a[1] + (b[1] - a[1]) * t / n)
+                       for t in range(n + 1))
+
+
+@dataclass
+class NavGraph:
+    """Cells, transitions and visibility of one scene (see the module docstring)."""
+
+    cells: np.ndarray  # (n_cells, 2) int32 grid indices (i, j): x = i * GRID, y = j * GRID
+    next_state: np.ndarray  # (n_states, 5) int32: the state after actions 0..4
+    visible: np.ndarray  # (n_states, n_instances) bool: the success rule's "visible"
+    instance_class: np.ndarray  # (n_instances,) int32 class id of each instance
+
+    @property
+    def n_states(self) -> int:
+        return len(self.next_state)
+
+    @property
+    def n_cells(self) -> int:
+        return len(self.cells)
+
+    # --- states <-> poses ---------------------------------------------------------------
+    @staticmethod
+    def state_of(cell: int, heading: int, horizon: int) -> int:
+        return cell * STATES_PER_CELL + heading * len(HORIZONS) + horizon
+
+    @staticmethod
+    def split_state(state: int) -> tuple[int, int, int]:
+        cell, rest = divmod(int(state), STATES_PER_CELL)
+        heading, horizon = divmod(rest, len(HORIZONS))
+        return cell, heading, horizon
+
+    def pose_of(self, state: int) -> tuple[float, float, float, float]:
+        """(x, y, heading degrees, horizon degrees) of a state."""
+        cell, heading, horizon = self.split_state(state)
+        i, j = self.cells[cell]
+        return float(i * GRID), float(j * GRID), 45.0 * heading, HORIZONS[horizon]
+
+    def cell_at(self, x: float, y: float) -> int | None:
+        i, j = x / GRID, y / GRID
+        if abs(i - round(i)) > 1e-6 or abs(j - round(j)) > 1e-6:
+            return None
+        hit = np.flatnonzero((self.cells[:, 0] == round(i)) & (self.cells[:, 1] == round(j)))
+        return int(hit[0]) if len(hit) else None
+
+    def state_at(self, x: float, y: float, heading_deg: float, horizon_deg: float) -> int | None:
+        """The state of a pose on the grid, or None when the pose is not one."""
+        cell = self.cell_at(x, y)
+        k = heading_deg / 45.0
+        if cell is None or abs(k - round(k)) > 1e-6 or horizon_deg not in HORIZONS:
+            return None
+        return self.state_of(cell, int(round(k)) % HEADINGS, HORIZONS.index(horizon_deg))
+
+    # --- goals and shortest paths -------------------------------------------------------
+    def goal_states(self, class_id: int) -> np.ndarray:
+        """(n_states,) bool: where Done would succeed for class `class_id`."""
+        instances = self.instance_class == class_id
+        return self.visible[:, instances].any(axis=1)
+
+    def distances_to(self, goal: np.ndarray) -> np.ndarray:
+        """Fewest actions (without the final Done) from each state to a goal state;
+        UNREACHABLE where none can be reached. Breadth-first from the goals backwards."""
+        dist = np.full(self.n_states, UNREACHABLE, dtype=np.int32)
+        dist[goal] = 0
+        frontier = goal.copy()
+        level = 0
+        while frontier.any():
+            level += 1
+            reaches = frontier[self.next_state].any(axis=1) & (dist == UNREACHABLE)
+            dist[reaches] = level
+            frontier = reaches
+        return dist
+
+    def shortest_path(self, start: int, dist: np.ndarray) -> list[int]:
+        """Actions from `start` to the nearest goal, ending with Done; [] if unreachable.
+        Ties go to the first action in ACTIONS order, so the path is deterministic."""
+        if dist[start] == UNREACHABLE:
+            return []
+        path, state = [], int(start)
+        while dist[state] > 0:
+            for action in range(DONE):
+                nxt = int(self.next_state[state, action])
+                if dist[nxt] == dist[state] - 1:
+                    path.append(action)
+                    state = nxt
+                    break
+        return path + [DONE]
+
+
+def build_transitions(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
+    """Free cells (largest move-connected group) and the (n_states, 5) transition table."""
+    checker = CollisionChecker(scene)
+    x0, y0, x1, y1 = scene.bounds
+    candidates = [(i, j) for i in range(math.ceil(x0 / GRID), math.floor(x1 / GRID) + 1)
+                  for j in range(math.ceil(y0 / GRID), math.floor(y1 / GRID) + 1)
+                  if scene.contains(i * GRID, j * GRID)]
+    free = [c for c in candidates if not checker.collides(c[0] * GRID, c[1] * GRID)]
+    free_set = set(free)
+    moves: dict[tuple[int, int], list[tuple[int, int] | None]] = {}
+    for c in free:
+        row = []
+        for h in range(HEADINGS):
+            di, dj = heading_step(h)
+            n = (c[0] + di, c[1] + dj)
+            ok = n in free_set and checker.path_free((c[0] * GRID, c[1] * GRID),
+                                                     (n[0] * GRID, n[1] * GRID))
+            row.append(n if ok else None)
+        moves[c] = row
+    # Keep the largest group of cells connected by moves.
+    best: list[tuple[int, int]] = []
+    seen: set[tuple[int, int]] = set()
+    for c in free:
+        if c in seen:
+            continue
+        group, stack = [], [c]
+        seen.add(c)
+        while stack:
+            cur = stack.pop()
+            group.append(cur)
+            for n in moves[cur]:
+                if n is not None and n not in seen:
+                    seen.add(n)
+                    stack.append(n)
+        if len(group) > len(best):
+            best = group
+    cells = sorted(best)
+    index = {c: k for k, c in enumerate(cells)}
+    nxt = np.empty((len(cells) * STATES_PER_CELL, DONE), dtype=np.int32)
+    for k, c in enumerate(cells):
+        for h in range(HEADINGS):
+            for v in range(len(HORIZONS)):
+                s = NavGraph.state_of(k, h, v)
+                target = moves[c][h]
+                nxt[s, MOVE_AHEAD] = NavGraph.state_of(index[target], h, v) if target else s
+                nxt[s, ROTATE_LEFT] = NavGraph.state_of(k, (h + 1) % HEADINGS, v)
+                nxt[s, ROTATE_RIGHT] = NavGraph.state_of(k, (h - 1) % HEADINGS, v)
+                nxt[s, LOOK_UP] = NavGraph.state_of(k, h, max(v - 1, 0))
+                nxt[s, LOOK_DOWN] = NavGraph.state_of(k, h, min(v + 1, len(HORIZONS) - 1))
+    return np.array(cells, dtype=np.int32).reshape(-1, 2), nxt
+
+
+def visibility_from(detections_distance: np.ndarray, detections_pixels: np.ndarray) -> np.ndarray:
+    """The success rule on detections: enough pixels and within SUCCESS_DISTANCE."""
+    return (detections_pixels >= MIN_PIXELS) & (detections_distance <= SUCCESS_DISTANCE)
