@@ -1,0 +1,254 @@
+"""`VectorObjectNavEnv`: N cached episodes stepped at once in numpy, for training.
+
+It follows `ObjectNavEnv`'s rules exactly (tested against it): the same transitions, the
+same observations (fixed-size detection arrays, `MAX_DETECTIONS` per view), the same
+reward, success, termination and truncation. Everything an episode can need is put in
+flat tables over all states of all its scenes when it is built:
+
+- `next_state` (all states x 5), scenes' state ids shifted to one global range;
+- every state's detections, flat with offsets (observations are gathered per step);
+- per (state, target): the best similarity to the target among the classes in view, whether
+  Done succeeds, and the distance to the nearest goal.
+
+Finished episodes are reset in the same `step` call (gymnasium's "same-step" autoreset):
+`terminated` / `truncated` / `info["success"]` describe the step that ended the old
+episode, while the observation returned is the new episode's first. New episodes are drawn
+as `ObjectNavEnv.reset` draws them: a scene uniformly, a target class uniformly among the
+allowed ones present in it, a start uniformly among the horizon-0 states from which the
+target is reachable and not yet visible.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cirn_mj.detections import SUCCESS_DISTANCE
+from cirn_mj.embeddings import load_embeddings
+from cirn_mj.env import (MAX_DETECTIONS, SHAPING_SCALE, STEP_PENALTY, SUCCESS_REWARD, BadAction,
+                         eval_steps)
+from cirn_mj.errors import CirnError
+from cirn_mj.navcache import load_scene_cache
+from cirn_mj.navgraph import DONE, HORIZONS, N_ACTIONS, UNREACHABLE
+from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
+
+
+class VectorObjectNavEnv:
+    def __init__(self, scenes, num_envs: int, max_steps: int | None = None, targets=None,
+                 seed: int | None = None, embeddings=None, cache_directory=None):
+        """`targets`: allowed target classes per room type (a dict, e.g. a class split's
+        `train`), or None for every target of DESIGN.md. `max_steps`: episode length
+        (None: the evaluation lengths, 100 or 200 by room type)."""
+        if num_envs < 1:
+            raise CirnError(f"num_envs must be at least 1, got {num_envs}")
+        self.num_envs = int(num_envs)
+        self.scenes = list(scenes)
+        targets = dict(TARGETS if targets is None else targets)
+        embeddings = embeddings or load_embeddings()
+        self.rng = np.random.default_rng(seed)
+        caches = [load_scene_cache(name, cache_directory) for name in self.scenes]
+        # The target classes in play, and each class's similarity to each of them.
+        self.target_classes = sorted({CLASS_ID[c] for cs in targets.values() for c in cs})
+        if not self.target_classes:
+            raise CirnError("no target classes given")
+        t_index = {c: i for i, c in enumerate(self.target_classes)}
+        sim = np.stack([embeddings.similarities(VOCABULARY[c], VOCABULARY)
+                        for c in self.target_classes]).astype(np.float32)  # (T, V)
+        n_t = len(self.target_classes)
+
+        offsets, nxt, det_parts, view_sim, goal, dist = [0], [], [], [], [], []
+        scene_targets, start_lists = [], []
+        self.scene_max_steps = np.empty(len(caches), dtype=np.int32)
+        for k, cache in enumerate(caches):
+            g = cache.graph
+            base = offsets[-1]
+            nxt.append(g.next_state + base)
+            offsets.append(base + g.n_states)
+            det_parts.append(self._truncated_detections(cache))
+            inst, _, _, distance = (det_parts[-1][i] for i in range(4))
+            counts = np.diff(det_parts[-1][4])
+            cls = g.instance_class[inst]
+            # Best similarity in view, per state and target (-inf: nothing in view).
+            vs = np.full((g.n_states, n_t), -np.inf, dtype=np.float32)
+            nonempty = counts > 0
+            starts = det_parts[-1][4][:-1][nonempty]
+            for ti in range(n_t):
+                if len(cls):
+                    vs[nonempty, ti] = np.maximum.reduceat(sim[ti, cls], starts)
+            view_sim.append(vs)
+            gl = np.zeros((g.n_states, n_t), dtype=bool)
+            dd = np.full((g.n_states, n_t), UNREACHABLE, dtype=np.int32)
+            allowed = [t for t in targets.get(cache.scene.room_type, ()) if CLASS_ID[t] in g.instance_class]
+            for c in allowed:
+                ti = t_index[CLASS_ID[c]]
+                # Success as ObjectNavEnv decides it: from the observation's float32 distances.
+                near = (cls == CLASS_ID[c]) & (distance <= np.float32(SUCCESS_DISTANCE))
+                rows = np.repeat(np.arange(g.n_states), counts)
+                gl[np.unique(rows[near]), ti] = True
+                dd[:, ti] = g.distances_to(gl[:, ti])
+            goal.append(gl)
+            dist.append(dd)
+            valid = [(t_index[CLASS_ID[c]], np.flatnonzero((dd[:, t_index[CLASS_ID[c]]] > 0)
+                      & (np.arange(g.n_states) % len(HORIZONS) == 0)) + base) for c in allowed]
+            valid = [(ti, s) for ti, s in valid if len(s)]
+            if not valid:
+                raise CirnError(f"scene {cache.scene.name!r} has no reachable target among {targets}")
+            scene_targets.append([ti for ti, _ in valid])
+            start_lists.append([s for _, s in valid])
+            self.scene_max_steps[k] = max_steps or eval_steps(cache.scene.room_type)
+
+        self.state_offsets = np.array(offsets, dtype=np.int64)
+        self.next_state = np.concatenate(nxt).astype(np.int64)
+        self.view_sim = np.concatenate(view_sim)
+        self.goal = np.concatenate(goal)
+        self.dist = np.concatenate(dist)
+        self.instance_class = [c.graph.instance_class for c in caches]
+        self._flatten_detections(det_parts, caches)
+        # Episode draws: per scene its targets; per (scene, target) its starts, flat.
+        self._n_targets = np.array([len(t) for t in scene_targets], dtype=np.int64)
+        width = int(self._n_targets.max())
+        self._targets_of = np.zeros((len(caches), width), dtype=np.int64)
+        self._start_off = np.zeros((len(caches), width), dtype=np.int64)
+        self._start_cnt = np.zeros((len(caches), width), dtype=np.int64)
+        flat, pos = [], 0
+        for k, (ts, ss) in enumerate(zip(scene_targets, start_lists)):
+            for j, (ti, s) in enumerate(zip(ts, ss)):
+                self._targets_of[k, j] = ti
+                self._start_off[k, j], self._start_cnt[k, j] = pos, len(s)
+                flat.append(s)
+                pos += len(s)
+        self._starts = np.concatenate(flat)
+        self._target_ids = np.array(self.target_classes, dtype=np.int32)
+
+        n = self.num_envs
+        self.scene = np.zeros(n, dtype=np.int64)
+        self.target = np.zeros(n, dtype=np.int64)  # index into target_classes
+        self.state = np.zeros(n, dtype=np.int64)
+        self.steps = np.zeros(n, dtype=np.int64)
+        self.best_sim = np.zeros(n, dtype=np.float32)
+        self.optimal = np.zeros(n, dtype=np.int64)
+
+    # --- tables -------------------------------------------------------------------------------
+    @staticmethod
+    def _truncated_detections(cache):
+        """The cache's flat detections, with views of more than MAX_DETECTIONS cut as
+        `pack_detections` cuts them (the most pixels kept, in instance order)."""
+        off = cache.det_offsets
+        counts = np.diff(off)
+        arrays = [cache.det_instance, cache.det_boxes, cache.det_pixels, cache.det_distance]
+        if counts.max(initial=0) <= MAX_DETECTIONS:
+            return (*arrays, off)
+        keep = np.ones(len(cache.det_instance), dtype=bool)
+        for s in np.flatnonzero(counts > MAX_DETECTIONS):
+            a, b = off[s], off[s + 1]
+            order = np.argsort(-cache.det_pixels[a:b], kind="stable")
+            keep[a + order[MAX_DETECTIONS:]] = False
+        new_counts = np.add.reduceat(keep.astype(np.int64), off[:-1]) * (counts > 0)
+        return (*(x[keep] for x in arrays), np.concatenate([[0], np.cumsum(new_counts)]))
+
+    def _flatten_detections(self, parts, caches) -> None:
+        shift = 0
+        inst, cls, boxes, pixels, distance, offs = [], [], [], [], [], []
+        for (i, b, p, d, off), cache in zip(parts, caches):
+            inst.append(i.astype(np.int32))
+            cls.append(cache.graph.instance_class[i].astype(np.int32))
+            boxes.append(b.astype(np.int32))
+            pixels.append(p.astype(np.int32))
+            distance.append(d.astype(np.float32))
+            offs.append(off[:-1] + shift)
+            shift += int(off[-1])
+        self.det_offset = np.concatenate(offs).astype(np.int64)
+        self.det_count = np.diff(np.concatenate([self.det_offset, [shift]]))
+        # One record per detection, so that a step gathers each slot with one row copy:
+        # class, instance, x1, y1, x2, y2, pixels, distance (float32 bits). A last
+        # all-padding row is what every empty slot reads.
+        records = np.zeros((shift + 1, 8), dtype=np.int32)
+        records[:shift, 0] = np.concatenate(cls)
+        records[:shift, 1] = np.concatenate(inst)
+        records[:shift, 2:6] = np.concatenate(boxes)
+        records[:shift, 6] = np.concatenate(pixels)
+        records[:shift, 7] = np.concatenate(distance).view(np.int32)
+        records[shift, :2] = -1
+        self._records = records
+        self._pad_row = shift
+        # Observations are as wide as the busiest view of these scenes (at most
+        # MAX_DETECTIONS, as in ObjectNavEnv); slots past `count` are padding in both.
+        self.max_detections = int(min(MAX_DETECTIONS, max(1, self.det_count.max(initial=0))))
+        self._arange_k = np.arange(self.max_detections)
+
+    # --- API ----------------------------------------------------------------------------------
+    def reset(self, seed: int | None = None):
+        if seed is not None:
+            self.rng = np.random.default_rng(seed)
+        self._new_episodes(np.ones(self.num_envs, dtype=bool))
+        return self._observe(), self._info(np.zeros(self.num_envs, dtype=bool))
+
+    def step(self, actions):
+        actions = np.asarray(actions)
+        if actions.shape != (self.num_envs,) or not np.issubdtype(actions.dtype, np.integer):
+            raise BadAction(f"actions must be {self.num_envs} integers in 0..5; got shape "
+                            f"{actions.shape} of {actions.dtype}")
+        if actions.min() < 0 or actions.max() >= N_ACTIONS:
+            raise BadAction(f"action {int(actions[(actions < 0) | (actions >= N_ACTIONS)][0])} is "
+                            f"out of range; allowed: 0..5")
+        self.steps += 1
+        done = actions == DONE
+        moving = ~done
+        rows = self.state[moving]
+        self.state[moving] = self.next_state[rows, actions[moving]]
+        success = done & self.goal[self.state, self.target]
+        view = self.view_sim[self.state, self.target]
+        rises = moving & (view > self.best_sim)
+        reward = np.where(rises, SHAPING_SCALE * view, STEP_PENALTY).astype(np.float32)
+        reward[success] = SUCCESS_REWARD
+        np.maximum(self.best_sim, np.where(moving, view, self.best_sim), out=self.best_sim)
+        terminated = done
+        truncated = ~done & (self.steps >= self.scene_max_steps[self.scene])
+        info = self._info(success)
+        ended = terminated | truncated
+        if ended.any():
+            self._new_episodes(ended)
+        return self._observe(), reward, terminated, truncated, info
+
+    # --- pieces -------------------------------------------------------------------------------
+    def _new_episodes(self, which: np.ndarray) -> None:
+        idx = np.flatnonzero(which)
+        n = len(idx)
+        scene = self.rng.integers(len(self._n_targets), size=n)
+        j = (self.rng.random(n) * self._n_targets[scene]).astype(np.int64)
+        pick = (self.rng.random(n) * self._start_cnt[scene, j]).astype(np.int64)
+        self.scene[idx] = scene
+        self.target[idx] = self._targets_of[scene, j]
+        self.state[idx] = self._starts[self._start_off[scene, j] + pick]
+        self.steps[idx] = 0
+        self.best_sim[idx] = self.view_sim[self.state[idx], self.target[idx]]
+        self.optimal[idx] = self.dist[self.state[idx], self.target[idx]] + 1
+
+    def set_episodes(self, scene, target_class, state) -> None:
+        """Start episodes at given (scene index, target class id, global state) — for
+        replaying the single env's episodes in tests and evaluation."""
+        t_index = {c: i for i, c in enumerate(self.target_classes)}
+        self.scene[:] = scene
+        self.target[:] = [t_index[int(c)] for c in np.atleast_1d(target_class)]
+        self.state[:] = state
+        self.steps[:] = 0
+        self.best_sim[:] = self.view_sim[self.state, self.target]
+        self.optimal[:] = self.dist[self.state, self.target] + 1
+
+    def _observe(self) -> dict:
+        count = np.minimum(self.det_count[self.state], self.max_detections)
+        slot = self.det_offset[self.state][:, None] + self._arange_k
+        slot[self._arange_k >= count[:, None]] = self._pad_row
+        rec = np.take(self._records, slot, axis=0)  # (N, K, 8)
+        return {"count": count, "class_id": rec[..., 0], "instance": rec[..., 1],
+                "boxes": rec[..., 2:6], "pixels": rec[..., 6], "distance": rec[..., 7].view(np.float32),
+                "target": self._target_ids[self.target]}
+
+    def _info(self, success: np.ndarray) -> dict:
+        return {"success": success, "scene": self.scene.copy(), "state": self.state.copy(),
+                "steps": self.steps.copy(), "optimal_length": self.optimal.copy(),
+                "distance_to_goal": self.dist[self.state, self.target]}
+
+    def local_state(self, global_state: int) -> tuple[int, int]:
+        """(scene index, the scene's own state id) of a global state id."""
+        k = int(np.searchsorted(self.state_offsets, global_state, side="right") - 1)
+        return k, int(global_state - self.state_offsets[k])
