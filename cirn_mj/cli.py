@@ -10,6 +10,8 @@ import json
 import sys
 from pathlib import Path
 
+import numpy as np
+
 from cirn_mj.errors import CirnError
 
 DEFAULT_SHEET = "contact_sheet.png"
@@ -74,21 +76,84 @@ def _cmd_contact_sheet(args) -> None:
     print(f"wrote {path}")
 
 
-def _cmd_bench(args) -> None:
-    from cirn_mj.bench_render import bench_render
+def _test_scenes() -> list[str]:
     from cirn_mj.scene import available_scenes
 
-    if args.what != "render":
-        raise CirnError(f"unknown benchmark {args.what!r}; allowed: render")
-    scenes = args.scenes or sorted(n for n in available_scenes() if "_test_" in n)
+    scenes = sorted(n for n in available_scenes() if "_test_" in n)
     if not scenes:
         raise CirnError("no canonical test scenes found; run `cirn-mj generate --canonical`")
-    result = bench_render(scenes, views_per_scene=args.views, size=args.size)
+    return scenes
+
+
+def _cmd_bench(args) -> None:
+    if args.what == "render":
+        from cirn_mj.bench_render import bench_render
+        result = bench_render(args.scenes or _test_scenes(), views_per_scene=args.views, size=args.size)
+        keys = ("views_per_s", "raw_views_per_s", "limit_views_per_s", "ratio")
+    elif args.what == "env":
+        from cirn_mj.bench_env import bench_env
+        result = bench_env(args.scenes or _test_scenes(), steps_per_scene=args.views)
+        keys = ("online_steps_per_s", "limit_render_per_s", "online_ratio", "cached_steps_per_s",
+                "vector_steps_per_s", "cache_build_s_per_scene", "states_per_scene")
+    else:
+        raise CirnError(f"unknown benchmark {args.what!r}; allowed: render, env")
     if args.json:
         print(json.dumps(result))
     else:
-        for key in ("views_per_s", "raw_views_per_s", "limit_views_per_s", "ratio"):
-            print(f"{key:>18}: {result[key]:.3f}" if key == "ratio" else f"{key:>18}: {result[key]:.1f}")
+        for key in keys:
+            print(f"{key:>24}: {result[key]:,.3f}")
+
+
+def _cmd_build_cache(args) -> None:
+    from cirn_mj.navcache import build_caches, cache_dir
+    from cirn_mj.scenegen import canonical_scenes
+
+    scenes = args.scenes or [c.name for c in canonical_scenes(args.split)]
+    results = build_caches(scenes, workers=args.workers)
+    built = [r for r in results if r[2] >= 0]
+    print(f"{len(built)} caches built, {len(results) - len(built)} already up to date, in {cache_dir()}")
+
+
+def _cmd_episodes(args) -> None:
+    from cirn_mj.episodes import (length_histogram, load_episodes, random_policy_success,
+                                  sample_episodes, save_episodes)
+    from cirn_mj.scenegen import canonical_scenes
+    from cirn_mj.taxonomy import ROOM_TYPES, check_room_type
+
+    rooms = [check_room_type(r) for r in args.room_type] if args.room_type else list(ROOM_TYPES)
+    if args.action == "sample":
+        scenes = args.scenes or [c.name for r in rooms for c in canonical_scenes(args.split, r)]
+        episodes = sample_episodes(scenes, args.count, args.seed)
+        out = Path(args.out or f"episodes_{args.split}_seed{args.seed}.json.gz")
+        save_episodes(out, episodes, meta={"seed": args.seed, "scenes": scenes})
+        print(f"wrote {len(episodes)} episodes to {out}")
+        return
+    if args.action == "show":
+        if not args.file:
+            raise CirnError("episodes show needs --file PATH")
+        for e in load_episodes(args.file)[: args.count]:
+            print(f"{e.scene:24} {e.target:14} start={e.start} L={e.optimal_length}")
+        return
+    if args.action != "stats":
+        raise CirnError(f"unknown episodes action {args.action!r}; allowed: sample, stats, show")
+    report = {}
+    for room in rooms:
+        scenes = [c.name for c in canonical_scenes(args.split, room)]
+        episodes = sample_episodes(scenes, args.count, args.seed)
+        success = random_policy_success(episodes, seed=args.seed)
+        lengths = np.array([e.optimal_length for e in episodes])
+        long = lengths >= 5
+        report[room] = {"episodes": len(episodes), "L_histogram": length_histogram(episodes),
+                        "share_L>=5": round(float(long.mean()), 3),
+                        "random_SR_L>=1": round(float(success.mean()), 3),
+                        "random_SR_L>=5": round(float(success[long].mean()) if long.any() else 0.0, 3)}
+    if args.json:
+        print(json.dumps(report))
+        return
+    for room, r in report.items():
+        print(f"{room}: {r['episodes']} episodes, L>=5: {r['share_L>=5']:.0%}, random SR "
+              f"{r['random_SR_L>=1']:.1%} (L>=1) {r['random_SR_L>=5']:.1%} (L>=5)")
+        print("   L histogram: " + ", ".join(f"{k}: {v}" for k, v in r["L_histogram"].items()))
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -122,12 +187,30 @@ def build_parser() -> argparse.ArgumentParser:
     c.set_defaults(run=_cmd_contact_sheet)
 
     b = sub.add_parser("bench", help="speed benchmarks")
-    b.add_argument("what", help="render")
+    b.add_argument("what", help="render or env")
     b.add_argument("--scenes", nargs="+", help="scene names or paths (default: the canonical test scenes)")
-    b.add_argument("--views", type=int, default=200, help="views per scene")
+    b.add_argument("--views", type=int, default=200, help="views (render) or steps (env) per scene")
     b.add_argument("--size", type=int, default=300)
     b.add_argument("--json", action="store_true", help="print one JSON object")
     b.set_defaults(run=_cmd_bench)
+
+    k = sub.add_parser("build-cache", help="build the navigation caches (graph, detections, visibility)")
+    k.add_argument("scenes", nargs="*", help="scene names (default: all canonical scenes)")
+    k.add_argument("--split", default=None, help="only this split of the canonical scenes")
+    k.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    k.set_defaults(run=_cmd_build_cache)
+
+    e = sub.add_parser("episodes", help="sample episodes, or print their calibration statistics")
+    e.add_argument("action", help="sample, stats or show")
+    e.add_argument("--split", default="test")
+    e.add_argument("--room-type", nargs="+", help="room types (default: all)")
+    e.add_argument("--scenes", nargs="+", help="scenes to sample from (default: the split's)")
+    e.add_argument("--count", type=int, default=1000, help="episodes (per room type for stats)")
+    e.add_argument("--seed", type=int, default=0)
+    e.add_argument("--out", help="output .json.gz (sample)")
+    e.add_argument("--file", help="episode file (show)")
+    e.add_argument("--json", action="store_true")
+    e.set_defaults(run=_cmd_episodes)
     return parser
 
 

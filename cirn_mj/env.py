@@ -19,8 +19,6 @@ goal distances from the cached navigation graph, and give identical observations
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
@@ -53,16 +51,6 @@ class BadAction(CirnError, InvalidAction):
 
 class EpisodeOver(CirnError, ResetNeeded):
     """`step` after the episode ended."""
-
-
-@dataclass
-class Episode:
-    """What one episode is: where it starts, what it looks for, how short it could be."""
-
-    scene: str
-    target: str
-    start: tuple[float, float, float, float]  # x, y, heading degrees, horizon degrees
-    optimal_length: int  # actions on a shortest path, the final Done included
 
 
 def pack_detections(instance, boxes, pixels, distance, class_of_instance, k: int = MAX_DETECTIONS):
@@ -302,4 +290,4 @@ class ObjectNavEnv(gym.Env):
 
 gym.register(id="cirn_mj/ObjectNav-v0", entry_point="cirn_mj.env:ObjectNavEnv")
 
-__all__ = ["ACTIONS", "HEADINGS", "Episode", "ObjectNavEnv", "TRAIN_STEPS", "eval_steps"]
+__all__ = ["ACTIONS", "HEADINGS", "ObjectNavEnv", "TRAIN_STEPS", "eval_steps"]

@@ -1,0 +1,110 @@
+"""How fast the environment steps: online (MuJoCo renders each step), cached, vectorised.
+
+For each scene, a fixed random action sequence (no Done, so episodes run on) is stepped in
+online mode, and the views it visited are rendered again with `mjr_render` +
+`mjr_readPixels` alone (`limit_render_per_s`, as in `bench render`); `online_ratio` is
+the online rate over that limit. The same sequence is stepped in cached mode, and a
+vectorised env of 4096 episodes over all the scenes steps random actions. Cache build
+time and size are read from the caches (built first where missing). Medians over scenes.
+"""
+
+from __future__ import annotations
+
+import os
+import platform
+import statistics
+import time
+
+import mujoco
+import numpy as np
+
+from cirn_mj.env import ObjectNavEnv
+from cirn_mj.navcache import build_caches, load_scene_cache
+from cirn_mj.navgraph import DONE
+from cirn_mj.sim import Pose
+from cirn_mj.vector_env import VectorObjectNavEnv
+
+VECTOR_ENVS = 4096
+
+
+def _run(env: ObjectNavEnv, scene: str, actions: np.ndarray) -> tuple[float, list[int]]:
+    env.reset(seed=0, options={"scene": scene})
+    states = []
+    start = time.perf_counter()
+    for a in actions:
+        _, _, terminated, truncated, info = env.step(int(a))
+        states.append(info["state"])
+        if terminated or truncated:
+            env.reset(seed=len(states), options={"scene": scene})
+    return time.perf_counter() - start, states
+
+
+def _limit(env: ObjectNavEnv, scene: str, states: list[int]) -> float:
+    renderer = env._renderer(scene)
+    graph = env.scene_cache(scene).graph
+    frames = [Pose(*graph.pose_of(s)) for s in states]
+    frames = [(p.camera_pos, p.forward, p.up) for p in frames]
+    scn, con, rect, pixels, eyes = (renderer._seg_scene, renderer._con, renderer._rect,
+                                    renderer._pixels, renderer._eyes)
+    renderer._gl.make_current()
+    start = time.perf_counter()
+    for pos, forward, up in frames:
+        for eye in eyes:
+            eye.pos[:] = pos
+            eye.forward[:] = forward
+            eye.up[:] = up
+        mujoco.mjr_render(rect, scn, con)
+        mujoco.mjr_readPixels(pixels, None, rect, con)
+    return time.perf_counter() - start
+
+
+def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int = 100,
+              seed: int = 0) -> dict:
+    build_caches(scenes, progress=False)
+    rng = np.random.default_rng(seed)
+    online = ObjectNavEnv(scenes=scenes, mode="online", max_steps=10 ** 9)
+    cached = ObjectNavEnv(scenes=scenes, mode="cached", max_steps=10 ** 9)
+    per_scene = []
+    try:
+        for scene in scenes:
+            actions = rng.integers(0, DONE, size=steps_per_scene)
+            _run(online, scene, actions[:10])  # warm up: renderer, tables
+            t_online, states = _run(online, scene, actions)
+            t_limit = _limit(online, scene, states)
+            _run(cached, scene, actions[:10])
+            t_cached, _ = _run(cached, scene, actions)
+            cache = load_scene_cache(scene)
+            per_scene.append({"scene": scene, "online_steps_per_s": steps_per_scene / t_online,
+                              "limit_render_per_s": steps_per_scene / t_limit,
+                              "cached_steps_per_s": steps_per_scene / t_cached,
+                              "cache_build_s": cache.build_seconds, "states": cache.graph.n_states})
+    finally:
+        online.close()
+    vector = VectorObjectNavEnv(scenes, VECTOR_ENVS, max_steps=30, seed=seed)
+    vector.reset()
+    all_actions = rng.integers(0, 6, size=(vector_steps, VECTOR_ENVS))
+    vector.step(all_actions[0])
+    start = time.perf_counter()
+    for a in all_actions:
+        vector.step(a)
+    vector_rate = vector_steps * VECTOR_ENVS / (time.perf_counter() - start)
+
+    def median(key):
+        return float(statistics.median(s[key] for s in per_scene))
+
+    return {
+        "online_steps_per_s": median("online_steps_per_s"),
+        "limit_render_per_s": median("limit_render_per_s"),
+        "online_ratio": float(statistics.median(s["online_steps_per_s"] / s["limit_render_per_s"]
+                                                for s in per_scene)),
+        "cached_steps_per_s": median("cached_steps_per_s"),
+        "vector_steps_per_s": vector_rate,
+        "vector_envs": VECTOR_ENVS,
+        "cache_build_s_per_scene": median("cache_build_s"),
+        "states_per_scene": median("states"),
+        "scenes": len(per_scene), "steps_per_scene": steps_per_scene,
+        "per_scene": per_scene,
+        "machine": {"platform": platform.platform(), "cpu_count": os.cpu_count(),
+                    "mujoco": mujoco.__version__, "gl_backend": os.environ.get("MUJOCO_GL"),
+                    "lp_num_threads": os.environ.get("LP_NUM_THREADS")},
+    }

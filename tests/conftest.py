@@ -1,0 +1,39 @@
+"""Shared fixtures: a session-wide temporary navigation-cache directory, and the caches of
+one small canonical scene per room type, built once per session (about 17 s in all)."""
+
+from __future__ import annotations
+
+import pytest
+
+# One canonical scene per room type, the smallest ones: caches build in ~2 s (bathroom)
+# to ~7 s (kitchen) on two cores.
+SCENES = {
+    "bathroom": "bathroom_test_00",
+    "bedroom": "bedroom_test_00",
+    "kitchen": "kitchen_test_00",
+    "living_room": "living_room_test_00",
+}
+
+
+@pytest.fixture(scope="session", autouse=True)
+def navcache_dir(tmp_path_factory):
+    """Every test reads and writes navigation caches here, never in ~/.cache/cirn-mj."""
+    directory = tmp_path_factory.mktemp("navcache")
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("CIRN_MJ_CACHE", str(directory))
+        yield directory
+
+
+@pytest.fixture(scope="session")
+def scene_cache(navcache_dir):
+    """`scene_cache(name)`: the scene's `SceneCache`, built into `navcache_dir` on first use."""
+    from cirn_mj.navcache import load_scene_cache
+
+    caches = {}
+
+    def get(name: str):
+        if name not in caches:
+            caches[name] = load_scene_cache(name, navcache_dir)
+        return caches[name]
+
+    return get
