@@ -241,6 +241,8 @@ class ObjectNavEnv(gym.Env):
             x, y, heading, horizon = (float(v) for v in start)
         except (TypeError, ValueError):
             raise CirnError(f"start {start!r} must be (x, y, heading degrees, horizon degrees)") from None
+        if not np.isfinite([x, y, heading, horizon]).all():  # NaN would crash round() below
+            raise CirnError(f"start {tuple(start)!r} must be finite numbers")
         state = graph.state_at(x, y, heading, horizon)
         if state is not None:
             return state

@@ -8,10 +8,13 @@ read stale. Detections come from the same `SceneRenderer.detect` that online mod
 
 from __future__ import annotations
 
+import glob
 import hashlib
 import io
 import json
+import multiprocessing
 import os
+import re
 import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -105,8 +108,10 @@ def save_scene_cache(cache: SceneCache, directory: Path | None = None) -> Path:
                         det_boxes=cache.det_boxes, det_pixels=cache.det_pixels,
                         det_distance=cache.det_distance)
     path = atomic_write(_cache_path(cache.scene, cache.key, directory), buffer.getvalue())
-    for old in directory.glob(f"{cache.scene.name}-*.npz"):  # stale keys of this scene
-        if old != path:
+    # Stale keys of this scene only: "room-<key>" must not match scene "room-2"'s files.
+    for old in directory.glob(f"{glob.escape(cache.scene.name)}-*.npz"):
+        stale_key = old.stem[len(cache.scene.name) + 1:]
+        if old != path and re.fullmatch(r"[0-9a-f]{16}", stale_key):
             old.unlink(missing_ok=True)
     return path
 
@@ -162,7 +167,9 @@ def build_caches(scenes: list[str], directory: Path | None = None, workers: int 
                 results.append(_build_one(job))
                 bar.update()
         else:
-            with ProcessPoolExecutor(workers) as pool:
+            # Spawn, not fork: a process that has rendered holds GL/llvmpipe threads, and a
+            # forked child can block forever on a lock one of them held.
+            with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
                 for result in pool.map(_build_one, jobs):
                     results.append(result)
                     bar.update()

@@ -115,5 +115,10 @@
       <geom name="Bottle_0_g0" type="mesh" group="1" pos="0 0 0" mesh="bottle" rgba="0.514 0.686 0.865 1"/>
       <geom name="Bottle_0_g1" type="cylinder" group="1" size="0.013 0.012" pos="0 0 0.25" rgba="0.198 0.559 0.854 1"/>
     </body>
+    <body name="SprayBottle_1" pos="2.6409 0.5444 0.7297" quat="0.10228 -3e-05 3e-05 -0.99476">
+      <geom name="SprayBottle_1_g0" type="cylinder" group="1" size="0.038 0.09" pos="0 0 0.09" rgba="0.577 0.26 0.693 1"/>
+      <geom name="SprayBottle_1_g1" type="cylinder" group="1" size="0.015 0.025" pos="0 0 0.205" rgba="0.93 0.93 0.91 1"/>
+      <geom name="SprayBottle_1_g2" type="box" group="1" size="0.018 0.04 0.02" pos="0 0.015 0.245" rgba="0.267 0.708 0.323 1"/>
+    </body>
   </worldbody>
 </mujoco>

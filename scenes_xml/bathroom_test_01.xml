@@ -96,7 +96,7 @@
     <body name="SoapBar_0" pos="2.7058 1.3785 0.8498" quat="0.97514 -3e-05 -1e-05 -0.2216">
       <geom name="SoapBar_0_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.95 0.68 0.779 1"/>
     </body>
-    <body name="SprayBottle_0" pos="0.3477 2.6367 0.73" quat="0.75126 -0.0001 -5e-05 0.66">
+    <body name="SprayBottle_0" pos="0.3477 2.6367 0.73" quat="0.75126 -0.00011 -7e-05 0.66">
       <geom name="SprayBottle_0_g0" type="cylinder" group="1" size="0.038 0.09" pos="0 0 0.09" rgba="0.874 0.535 0.168 1"/>
       <geom name="SprayBottle_0_g1" type="cylinder" group="1" size="0.015 0.025" pos="0 0 0.205" rgba="0.93 0.93 0.91 1"/>
       <geom name="SprayBottle_0_g2" type="box" group="1" size="0.018 0.04 0.02" pos="0 0.015 0.245" rgba="0.927 0.732 0.211 1"/>
@@ -105,11 +105,11 @@
       <geom name="DishSponge_0_g0" type="box" group="1" size="0.05 0.035 0.012" pos="0 0 0.012" rgba="0.95 0.85 0.25 1"/>
       <geom name="DishSponge_0_g1" type="box" group="1" size="0.05 0.035 0.005" pos="0 0 0.029" rgba="0.25 0.55 0.3 1"/>
     </body>
-    <body name="ScrubBrush_0" pos="0.6806 2.6832 1.3436" quat="0.98094 -4e-05 -2e-05 0.19431">
+    <body name="ScrubBrush_0" pos="0.6806 2.6832 1.3436" quat="0.98094 0 0 0.19431">
       <geom name="ScrubBrush_0_g0" type="cylinder" group="1" size="0.06 0.06" pos="0 0 0.06" rgba="0.93 0.93 0.91 1"/>
       <geom name="ScrubBrush_0_g1" type="cylinder" group="1" size="0.012 0.12" pos="0 0 0.22" rgba="0.93 0.93 0.91 1"/>
     </body>
-    <body name="Bottle_0" pos="0.4902 2.7157 1.3436" quat="0.61483 0.00027 8e-05 0.78866">
+    <body name="Bottle_0" pos="0.4902 2.7157 1.3436" quat="0.61484 0.00027 7e-05 0.78866">
       <geom name="Bottle_0_g0" type="mesh" group="1" pos="0 0 0" mesh="bottle" rgba="0.301 0.583 0.333 1"/>
       <geom name="Bottle_0_g1" type="cylinder" group="1" size="0.013 0.012" pos="0 0 0.25" rgba="0.867 0.235 0.235 1"/>
     </body>

@@ -103,5 +103,8 @@
       <geom name="DishSponge_0_g0" type="box" group="1" size="0.05 0.035 0.012" pos="0 0 0.012" rgba="0.95 0.85 0.25 1"/>
       <geom name="DishSponge_0_g1" type="box" group="1" size="0.05 0.035 0.005" pos="0 0 0.029" rgba="0.25 0.55 0.3 1"/>
     </body>
+    <body name="SoapBar_1" pos="1.9357 2.6256 0.7297" quat="0.77576 0.00015 0.00039 -0.63102">
+      <geom name="SoapBar_1_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.954 0.709 0.775 1"/>
+    </body>
   </worldbody>
 </mujoco>

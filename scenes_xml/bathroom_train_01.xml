@@ -101,18 +101,21 @@
     <body name="SoapBar_0" pos="0.8793 2.2024 1.2985" quat="0.98524 2e-05 3e-05 0.17118">
       <geom name="SoapBar_0_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.912 0.957 0.908 1"/>
     </body>
-    <body name="SprayBottle_0" pos="2.6248 0.3404 0.73" quat="0.32529 -8e-05 0 -0.94561">
+    <body name="SprayBottle_0" pos="2.6248 0.3404 0.73" quat="0.32529 -6e-05 0 -0.94561">
       <geom name="SprayBottle_0_g0" type="cylinder" group="1" size="0.038 0.09" pos="0 0 0.09" rgba="0.277 0.679 0.355 1"/>
       <geom name="SprayBottle_0_g1" type="cylinder" group="1" size="0.015 0.025" pos="0 0 0.205" rgba="0.93 0.93 0.91 1"/>
       <geom name="SprayBottle_0_g2" type="box" group="1" size="0.018 0.04 0.02" pos="0 0.015 0.245" rgba="0.865 0.464 0.122 1"/>
     </body>
-    <body name="Cup_0" pos="0.6807 2.215 1.2987" quat="0.99923 -4e-05 -2e-05 0.03931">
+    <body name="Cup_0" pos="0.6807 2.215 1.2987" quat="0.99923 -7e-05 -2e-05 0.03932">
       <geom name="Cup_0_g0" type="cylinder" group="1" size="0.035 0.055" pos="0 0 0.055" rgba="0.899 0.492 0.118 1"/>
       <geom name="Cup_0_g1" type="cylinder" group="1" size="0.03 0.001" pos="0 0 0.1105" rgba="0.8 0.85 0.9 1"/>
     </body>
     <body name="Bottle_0" pos="2.6134 0.4652 0.73" quat="0.03965 0.00018 0.00022 0.99921">
       <geom name="Bottle_0_g0" type="mesh" group="1" pos="0 0 0" mesh="bottle" rgba="0.471 0.732 0.849 1"/>
       <geom name="Bottle_0_g1" type="cylinder" group="1" size="0.013 0.012" pos="0 0 0.25" rgba="0.862 0.511 0.122 1"/>
+    </body>
+    <body name="SoapBar_1" pos="0.9843 2.2023 1.2985" quat="0.87235 -5e-05 3e-05 0.48889">
+      <geom name="SoapBar_1_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.988 0.872 0.568 1"/>
     </body>
   </worldbody>
 </mujoco>

@@ -112,10 +112,8 @@
       <geom name="SoapBottle_0_g1" type="cylinder" group="1" size="0.01 0.02" pos="0 0 0.16" rgba="0.93 0.93 0.91 1"/>
       <geom name="SoapBottle_0_g2" type="box" group="1" size="0.025 0.008 0.006" pos="0 0.01 0.18" rgba="0.93 0.93 0.91 1"/>
     </body>
-    <body name="SprayBottle_1" pos="2.3137 0.8741 0.85" quat="0.64234 -0.0001 2e-05 -0.76642">
-      <geom name="SprayBottle_1_g0" type="cylinder" group="1" size="0.038 0.09" pos="0 0 0.09" rgba="0.302 0.72 0.388 1"/>
-      <geom name="SprayBottle_1_g1" type="cylinder" group="1" size="0.015 0.025" pos="0 0 0.205" rgba="0.93 0.93 0.91 1"/>
-      <geom name="SprayBottle_1_g2" type="box" group="1" size="0.018 0.04 0.02" pos="0 0.015 0.245" rgba="0.922 0.725 0.167 1"/>
+    <body name="SoapBar_1" pos="2.3294 0.8733 0.8498" quat="0.64234 -0.00014 5e-05 -0.76642">
+      <geom name="SoapBar_1_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.79 0.902 0.97 1"/>
     </body>
   </worldbody>
 </mujoco>

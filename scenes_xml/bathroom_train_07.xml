@@ -105,10 +105,13 @@
       <geom name="SoapBottle_0_g1" type="cylinder" group="1" size="0.01 0.02" pos="0 0 0.16" rgba="0.93 0.93 0.91 1"/>
       <geom name="SoapBottle_0_g2" type="box" group="1" size="0.025 0.008 0.006" pos="0 0.01 0.18" rgba="0.93 0.93 0.91 1"/>
     </body>
-    <body name="SprayBottle_1" pos="2.8165 2.0335 0.85" quat="0.90481 -0.00012 -2e-05 0.42582">
-      <geom name="SprayBottle_1_g0" type="cylinder" group="1" size="0.038 0.09" pos="0 0 0.09" rgba="0.23 0.539 0.822 1"/>
+    <body name="SoapBar_1" pos="2.8162 1.8866 0.8498" quat="0.93595 0 1e-05 0.35212">
+      <geom name="SoapBar_1_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.917 0.88 0.589 1"/>
+    </body>
+    <body name="SprayBottle_1" pos="2.795 2.1481 0.85" quat="0.11626 3e-05 1e-05 0.99322">
+      <geom name="SprayBottle_1_g0" type="cylinder" group="1" size="0.038 0.09" pos="0 0 0.09" rgba="0.927 0.766 0.237 1"/>
       <geom name="SprayBottle_1_g1" type="cylinder" group="1" size="0.015 0.025" pos="0 0 0.205" rgba="0.93 0.93 0.91 1"/>
-      <geom name="SprayBottle_1_g2" type="box" group="1" size="0.018 0.04 0.02" pos="0 0.015 0.245" rgba="0.86 0.469 0.132 1"/>
+      <geom name="SprayBottle_1_g2" type="box" group="1" size="0.018 0.04 0.02" pos="0 0.015 0.245" rgba="0.838 0.173 0.24 1"/>
     </body>
   </worldbody>
 </mujoco>

@@ -112,5 +112,8 @@
       <geom name="Watch_0_g1" type="cylinder" group="1" size="0.02 0.005" pos="0 0 0.008" rgba="0.68 0.7 0.73 1"/>
       <geom name="Watch_0_g2" type="cylinder" group="1" size="0.016 0.0005" pos="0 0 0.0135" rgba="0.93 0.93 0.91 1"/>
     </body>
+    <body name="SoapBar_1" pos="0.0354 1.1562 1.1927" quat="0.83854 0 -2e-05 -0.54484">
+      <geom name="SoapBar_1_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.935 0.715 0.789 1"/>
+    </body>
   </worldbody>
 </mujoco>

@@ -83,10 +83,10 @@
       <geom name="LightSwitch_0_g0" type="box" group="1" size="0.04 0.006 0.06" pos="0 0.006 0.06" rgba="0.93 0.93 0.91 1"/>
       <geom name="LightSwitch_0_g1" type="box" group="1" size="0.012 0.006 0.02" pos="0 0.016 0.06" rgba="0.8 0.8 0.78 1"/>
     </body>
-    <body name="SoapBar_0" pos="2.1193 0.0364 1.3923" quat="0.96725 -0.00015 0.00015 -0.25382">
+    <body name="SoapBar_0" pos="2.1193 0.0364 1.3923" quat="0.96725 -0.00014 1e-05 -0.25382">
       <geom name="SoapBar_0_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.76 0.891 0.975 1"/>
     </body>
-    <body name="SprayBottle_0" pos="1.9446 0.0384 1.3925" quat="0.9989 1e-05 -3e-05 -0.04685">
+    <body name="SprayBottle_0" pos="1.9446 0.0384 1.3925" quat="0.9989 0 -2e-05 -0.04685">
       <geom name="SprayBottle_0_g0" type="cylinder" group="1" size="0.038 0.09" pos="0 0 0.09" rgba="0.921 0.506 0.143 1"/>
       <geom name="SprayBottle_0_g1" type="cylinder" group="1" size="0.015 0.025" pos="0 0 0.205" rgba="0.93 0.93 0.91 1"/>
       <geom name="SprayBottle_0_g2" type="box" group="1" size="0.018 0.04 0.02" pos="0 0.015 0.245" rgba="0.987 0.729 0.24 1"/>
@@ -103,6 +103,9 @@
       <geom name="SoapBottle_0_g0" type="box" group="1" size="0.04 0.025 0.07" pos="0 0 0.07" rgba="0.586 0.338 0.681 1"/>
       <geom name="SoapBottle_0_g1" type="cylinder" group="1" size="0.01 0.02" pos="0 0 0.16" rgba="0.93 0.93 0.91 1"/>
       <geom name="SoapBottle_0_g2" type="box" group="1" size="0.025 0.008 0.006" pos="0 0.01 0.18" rgba="0.93 0.93 0.91 1"/>
+    </body>
+    <body name="SoapBar_1" pos="2.2422 0.0484 1.3923" quat="0.56815 -6e-05 1e-05 0.82293">
+      <geom name="SoapBar_1_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.972 0.827 0.561 1"/>
     </body>
   </worldbody>
 </mujoco>

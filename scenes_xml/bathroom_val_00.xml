@@ -118,5 +118,8 @@
       <geom name="SoapBottle_0_g1" type="cylinder" group="1" size="0.01 0.02" pos="0 0 0.16" rgba="0.93 0.93 0.91 1"/>
       <geom name="SoapBottle_0_g2" type="box" group="1" size="0.025 0.008 0.006" pos="0 0.01 0.18" rgba="0.93 0.93 0.91 1"/>
     </body>
+    <body name="SoapBar_1" pos="2.3764 0.1935 0.8498" quat="0.65224 4e-05 -2e-05 -0.75801">
+      <geom name="SoapBar_1_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.939 0.715 0.722 1"/>
+    </body>
   </worldbody>
 </mujoco>

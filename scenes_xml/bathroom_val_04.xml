@@ -122,9 +122,17 @@
       <geom name="Cup_0_g0" type="cylinder" group="1" size="0.035 0.055" pos="0 0 0.055" rgba="0.926 0.51 0.127 1"/>
       <geom name="Cup_0_g1" type="cylinder" group="1" size="0.03 0.001" pos="0 0 0.1105" rgba="0.8 0.85 0.9 1"/>
     </body>
-    <body name="ScrubBrush_0" pos="2.1899 1.5735 1.42" quat="0.72961 -2e-05 -2e-05 -0.68386">
+    <body name="ScrubBrush_0" pos="2.1899 1.5735 1.42" quat="0.72961 -2e-05 -1e-05 -0.68386">
       <geom name="ScrubBrush_0_g0" type="cylinder" group="1" size="0.06 0.06" pos="0 0 0.06" rgba="0.93 0.93 0.91 1"/>
       <geom name="ScrubBrush_0_g1" type="cylinder" group="1" size="0.012 0.12" pos="0 0 0.22" rgba="0.93 0.93 0.91 1"/>
+    </body>
+    <body name="SoapBar_1" pos="1.5027 2.4797 0.8498" quat="0.05184 2e-05 0 -0.99866">
+      <geom name="SoapBar_1_g0" type="ellipsoid" group="1" size="0.045 0.03 0.016" pos="0 0 0.016" rgba="0.817 0.938 0.925 1"/>
+    </body>
+    <body name="SprayBottle_1" pos="2.098 2.3986 0.8499" quat="0.98838 -2e-05 -5e-05 -0.152">
+      <geom name="SprayBottle_1_g0" type="cylinder" group="1" size="0.038 0.09" pos="0 0 0.09" rgba="0.951 0.738 0.166 1"/>
+      <geom name="SprayBottle_1_g1" type="cylinder" group="1" size="0.015 0.025" pos="0 0 0.205" rgba="0.93 0.93 0.91 1"/>
+      <geom name="SprayBottle_1_g2" type="box" group="1" size="0.018 0.04 0.02" pos="0 0.015 0.245" rgba="0.838 0.19 0.171 1"/>
     </body>
   </worldbody>
 </mujoco>

@@ -8,153 +8,150 @@
     <map znear="0.01"/>
   </visual>
   <asset>
-    <material name="floor" rgba="0.8 0.8 0.78 1"/>
-    <material name="wall" rgba="0.92 0.9 0.85 1"/>
+    <material name="floor" rgba="0.62 0.55 0.45 1"/>
+    <material name="wall" rgba="0.95 0.95 0.95 1"/>
     <material name="door" rgba="0.55 0.38 0.22 1"/>
     <mesh name="bowl" file="bowl.obj"/>
+    <mesh name="lampshade" file="lampshade.obj"/>
+    <mesh name="mug_handle" file="mug_handle.obj"/>
     <mesh name="small_lampshade" file="small_lampshade.obj"/>
-    <mesh name="vase" file="vase.obj"/>
   </asset>
   <worldbody>
-    <light name="shell_light0" directional="false" castshadow="false" pos="1.275 1.125 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
-    <light name="shell_light1" directional="false" castshadow="false" pos="2.975 2.625 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
-    <geom name="shell_floor" type="box" size="2.275 2.025 0.05" material="floor" pos="2.125 1.875 -0.05"/>
-    <geom name="shell_ceiling" type="box" size="2.275 2.025 0.05" material="wall" pos="2.125 1.875 2.55"/>
-    <geom name="shell_wall0_0" type="box" size="2.225 0.05 1.25" material="wall" pos="2.125 -0.05 1.25" euler="0 0 0"/>
-    <geom name="shell_wall1_0" type="box" size="1.225 0.05 1.25" material="wall" pos="4.3 1.125 1.25" euler="0 0 1.5708"/>
-    <geom name="shell_wall2_0" type="box" size="0.675 0.05 1.25" material="wall" pos="3.675 2.3 1.25" euler="0 0 -3.14159"/>
-    <geom name="shell_wall3_0" type="box" size="0.8 0.05 1.25" material="wall" pos="3.05 3.05 1.25" euler="0 0 1.5708"/>
-    <geom name="shell_wall4_0" type="box" size="1.6 0.05 1.25" material="wall" pos="1.5 3.8 1.25" euler="0 0 -3.14159"/>
-    <geom name="shell_wall5_0" type="box" size="0.415 0.05 1.25" material="wall" pos="-0.05 3.435 1.25" euler="0 0 -1.5708"/>
-    <geom name="shell_lintel5_0" type="box" size="0.45 0.05 0.225" material="wall" pos="-0.05 2.57 2.275" euler="0 0 -1.5708"/>
-    <geom name="shell_door5_0" type="box" size="0.45 0.02 1.025" material="door" pos="-0.03 2.57 1.025" euler="0 0 -1.5708"/>
-    <geom name="shell_handle5_0" type="box" size="0.06 0.02 0.012" pos="0.015 2.24 1" euler="0 0 -1.5708" rgba="0.75 0.75 0.7 1"/>
-    <geom name="shell_wall5_1" type="box" size="1.11 0.05 1.25" material="wall" pos="-0.05 1.01 1.25" euler="0 0 -1.5708"/>
-    <body name="Bed_0" pos="3.21 1.0123 0" quat="0.70711 0 0 0.70711">
-      <geom name="Bed_0_g0" type="box" group="1" size="0.9 1.03 0.15" pos="0 0 0.17" rgba="0.647 0.462 0.333 1"/>
-      <geom name="Bed_0_g1" type="box" group="1" size="0.87 0.98 0.1" pos="0 0.02 0.42" rgba="0.837 0.905 0.944 1"/>
-      <geom name="Bed_0_g2" type="box" group="1" size="0.89 0.6386 0.02" pos="0 0.3708 0.53" rgba="0.341 0.425 0.566 1"/>
-      <geom name="Bed_0_g3" type="box" group="1" size="0.9 0.04 0.5" pos="0 -0.99 0.5" rgba="0.647 0.462 0.333 1"/>
+    <light name="shell_light0" directional="false" castshadow="false" pos="1.125 1.2 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
+    <light name="shell_light1" directional="false" castshadow="false" pos="2.625 2.8 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
+    <geom name="shell_floor" type="box" size="2.025 2.15 0.05" material="floor" pos="1.875 2 -0.05"/>
+    <geom name="shell_ceiling" type="box" size="2.025 2.15 0.05" material="wall" pos="1.875 2 2.55"/>
+    <geom name="shell_wall0_0" type="box" size="1.975 0.05 1.25" material="wall" pos="1.875 -0.05 1.25" euler="0 0 0"/>
+    <geom name="shell_wall1_0" type="box" size="0.495 0.05 1.25" material="wall" pos="3.8 0.395 1.25" euler="0 0 1.5708"/>
+    <geom name="shell_lintel1_0" type="box" size="0.45 0.05 0.225" material="wall" pos="3.8 1.34 2.275" euler="0 0 1.5708"/>
+    <geom name="shell_door1_0" type="box" size="0.45 0.02 1.025" material="door" pos="3.78 1.34 1.025" euler="0 0 1.5708"/>
+    <geom name="shell_handle1_0" type="box" size="0.06 0.02 0.012" pos="3.735 1.67 1" euler="0 0 1.5708" rgba="0.75 0.75 0.7 1"/>
+    <geom name="shell_wall1_1" type="box" size="0.405 0.05 1.25" material="wall" pos="3.8 2.195 1.25" euler="0 0 1.5708"/>
+    <geom name="shell_wall2_0" type="box" size="0.8 0.05 1.25" material="wall" pos="3.05 2.55 1.25" euler="0 0 -3.14159"/>
+    <geom name="shell_wall3_0" type="box" size="0.8 0.05 1.25" material="wall" pos="2.3 3.3 1.25" euler="0 0 1.5708"/>
+    <geom name="shell_wall4_0" type="box" size="1.225 0.05 1.25" material="wall" pos="1.125 4.05 1.25" euler="0 0 -3.14159"/>
+    <geom name="shell_wall5_0" type="box" size="2.1 0.05 1.25" material="wall" pos="-0.05 2 1.25" euler="0 0 -1.5708"/>
+    <body name="Bed_0" pos="1.04 3.19 0" quat="0.70711 0 0 -0.70711">
+      <geom name="Bed_0_g0" type="box" group="1" size="0.8 1.03 0.15" pos="0 0 0.17" rgba="0.81 0.668 0.484 1"/>
+      <geom name="Bed_0_g1" type="box" group="1" size="0.77 0.98 0.1" pos="0 0.02 0.42" rgba="0.835 0.872 0.924 1"/>
+      <geom name="Bed_0_g2" type="box" group="1" size="0.79 0.6386 0.02" pos="0 0.3708 0.53" rgba="0.731 0.682 0.575 1"/>
+      <geom name="Bed_0_g3" type="box" group="1" size="0.8 0.04 0.5" pos="0 -0.99 0.5" rgba="0.81 0.668 0.484 1"/>
     </body>
-    <body name="Desk_0" pos="0.7391 3.44 0" quat="0 0 0 -1">
-      <geom name="Desk_0_g0" type="box" group="1" size="0.599 0.3 0.025" pos="0 0 0.725" rgba="0.748 0.621 0.503 1"/>
-      <geom name="Desk_0_g1" type="box" group="1" size="0.015 0.28 0.35" pos="-0.569 0 0.35" rgba="0.748 0.621 0.503 1"/>
-      <geom name="Desk_0_g2" type="box" group="1" size="0.015 0.28 0.35" pos="0.569 0 0.35" rgba="0.748 0.621 0.503 1"/>
-      <geom name="Desk_0_g3" type="box" group="1" size="0.549 0.01 0.06" pos="0 0.27 0.64" rgba="0.648 0.477 0.333 1"/>
+    <body name="SideTable_0" pos="0.235 2.121 0" quat="0.70711 0 0 -0.70711">
+      <geom name="SideTable_0_g0" type="box" group="1" size="0.229 0.225 0.025" pos="0 0 0.546" rgba="0.397 0.317 0.154 1"/>
+      <geom name="SideTable_0_g1" type="box" group="1" size="0.015 0.205 0.2605" pos="-0.199 0 0.2605" rgba="0.397 0.317 0.154 1"/>
+      <geom name="SideTable_0_g2" type="box" group="1" size="0.015 0.205 0.2605" pos="0.199 0 0.2605" rgba="0.397 0.317 0.154 1"/>
+      <geom name="SideTable_0_g3" type="box" group="1" size="0.179 0.01 0.06" pos="0 0.195 0.461" rgba="0.562 0.417 0.257 1"/>
     </body>
-    <body name="Dresser_0" pos="0.26 1.3971 0" quat="0.70711 0 0 -0.70711">
-      <geom name="Dresser_0_g0" type="box" group="1" size="0.51526 0.25 0.44365" pos="0 0 0.44365" rgba="0.744 0.643 0.477 1"/>
-      <geom name="Dresser_0_g1" type="box" group="1" size="0.48526 0.006 0.12788" pos="0 0.253 0.14788" rgba="0.529 0.395 0.254 1"/>
-      <geom name="Dresser_0_g2" type="box" group="1" size="0.48526 0.006 0.12788" pos="0 0.253 0.44365" rgba="0.529 0.395 0.254 1"/>
-      <geom name="Dresser_0_g3" type="box" group="1" size="0.48526 0.006 0.12788" pos="0 0.253 0.73942" rgba="0.529 0.395 0.254 1"/>
+    <body name="Desk_0" pos="3.0766 0.31 0" quat="1 0 0 0">
+      <geom name="Desk_0_g0" type="box" group="1" size="0.557 0.3 0.025" pos="0 0 0.725" rgba="0.645 0.528 0.353 1"/>
+      <geom name="Desk_0_g1" type="box" group="1" size="0.015 0.28 0.35" pos="-0.527 0 0.35" rgba="0.645 0.528 0.353 1"/>
+      <geom name="Desk_0_g2" type="box" group="1" size="0.015 0.28 0.35" pos="0.527 0 0.35" rgba="0.645 0.528 0.353 1"/>
+      <geom name="Desk_0_g3" type="box" group="1" size="0.507 0.01 0.06" pos="0 0.27 0.64" rgba="0.764 0.671 0.519 1"/>
     </body>
-    <body name="LaundryHamper_0" pos="0.9905 0.24 0" quat="1 0 0 0">
-      <geom name="LaundryHamper_0_g0" type="cylinder" group="1" size="0.22 0.3" pos="0 0 0.3" rgba="0.764 0.671 0.428 1"/>
-      <geom name="LaundryHamper_0_g1" type="cylinder" group="1" size="0.23 0.012" pos="0 0 0.6" rgba="0.18 0.18 0.2 1"/>
+    <body name="Dresser_0" pos="3.1019 2.24 0" quat="0 0 0 -1">
+      <geom name="Dresser_0_g0" type="box" group="1" size="0.55609 0.25 0.42297" pos="0 0 0.42297" rgba="0.63 0.529 0.363 1"/>
+      <geom name="Dresser_0_g1" type="box" group="1" size="0.52609 0.006 0.12099" pos="0 0.253 0.14099" rgba="0.697 0.475 0.352 1"/>
+      <geom name="Dresser_0_g2" type="box" group="1" size="0.52609 0.006 0.12099" pos="0 0.253 0.42297" rgba="0.697 0.475 0.352 1"/>
+      <geom name="Dresser_0_g3" type="box" group="1" size="0.52609 0.006 0.12099" pos="0 0.253 0.70494" rgba="0.697 0.475 0.352 1"/>
     </body>
-    <body name="Mirror_0" pos="2.2659 0 1.0763" quat="1 0 0 0">
-      <geom name="Mirror_0_g0" type="box" group="1" size="0.3 0.012 0.35439" pos="0 0.012 0.35439" rgba="0.963 0.905 0.925 1"/>
-      <geom name="Mirror_0_g1" type="box" group="1" size="0.27 0.003 0.32439" pos="0 0.026 0.35439" rgba="0.72 0.8 0.86 1"/>
+    <body name="FloorLamp_0" pos="2.0858 0.15 0" quat="1 0 0 0">
+      <geom name="FloorLamp_0_g0" type="cylinder" group="1" size="0.14 0.015" pos="0 0 0.015" rgba="0.18 0.18 0.2 1"/>
+      <geom name="FloorLamp_0_g1" type="cylinder" group="1" size="0.012 0.7" pos="0 0 0.72" rgba="0.68 0.7 0.73 1"/>
+      <geom name="FloorLamp_0_g2" type="mesh" group="1" pos="0 0 1.38" mesh="lampshade" rgba="0.989 0.876 0.766 1"/>
     </body>
-    <body name="Painting_0" pos="4.25 1.5737 1.2154" quat="0.70711 0 0 0.70711">
-      <geom name="Painting_0_g0" type="box" group="1" size="0.36728 0.015 0.2927" pos="0 0.015 0.2927" rgba="0.78 0.717 0.394 1"/>
-      <geom name="Painting_0_g1" type="box" group="1" size="0.31728 0.003 0.2427" pos="0 0.032 0.2927" rgba="0.732 0.699 0.564 1"/>
-      <geom name="Painting_0_g2" type="box" group="1" size="0.14277 0.003 0.09708" pos="-0.09518 0.036 0.35125" rgba="0.304 0.699 0.341 1"/>
-      <geom name="Painting_0_g3" type="ellipsoid" group="1" size="0.09518 0.003 0.08495" pos="0.11105 0.036 0.23416" rgba="0.222 0.539 0.854 1"/>
+    <body name="Mirror_0" pos="2.25 3.2421 1.2032" quat="0.70711 0 0 0.70711">
+      <geom name="Mirror_0_g0" type="box" group="1" size="0.3 0.012 0.3058" pos="0 0.012 0.3058" rgba="0.698 0.68 0.697 1"/>
+      <geom name="Mirror_0_g1" type="box" group="1" size="0.27 0.003 0.2758" pos="0 0.026 0.3058" rgba="0.72 0.8 0.86 1"/>
     </body>
-    <body name="Window_0" pos="1.305 3.75 0.95" quat="0 0 0 -1">
-      <geom name="Window_0_g0" type="box" group="1" size="0.445 0.02 0.525" pos="0 0 0.525" rgba="0.93 0.93 0.91 1"/>
-      <geom name="Window_0_g1" type="box" group="1" size="0.395 0.004 0.475" pos="0 0.021 0.525" rgba="0.62 0.78 0.92 1"/>
+    <body name="Window_0" pos="0.975 4 0.95" quat="0 0 0 -1">
+      <geom name="Window_0_g0" type="box" group="1" size="0.465 0.02 0.525" pos="0 0 0.525" rgba="0.93 0.93 0.91 1"/>
+      <geom name="Window_0_g1" type="box" group="1" size="0.415 0.004 0.475" pos="0 0.021 0.525" rgba="0.62 0.78 0.92 1"/>
       <geom name="Window_0_g2" type="box" group="1" size="0.015 0.006 0.475" pos="0 0.026 0.525" rgba="0.93 0.93 0.91 1"/>
-      <geom name="Window_0_g3" type="box" group="1" size="0.485 0.06 0.02" pos="0 0.04 0" rgba="0.93 0.93 0.91 1"/>
+      <geom name="Window_0_g3" type="box" group="1" size="0.505 0.06 0.02" pos="0 0.04 0" rgba="0.93 0.93 0.91 1"/>
     </body>
-    <body name="Blinds_0" pos="1.305 3.75 1.37" quat="0 0 0 -1">
-      <geom name="Blinds_0_g0" type="box" group="1" size="0.435 0.03 0.025" pos="0 0.07 0.63" rgba="0.586 0.584 0.638 1"/>
-      <geom name="Blinds_0_g1" type="box" group="1" size="0.415 0.022 0.012" pos="0 0.07 0.59" euler="0.35 0 0" rgba="0.586 0.584 0.638 1"/>
-      <geom name="Blinds_0_g2" type="box" group="1" size="0.415 0.022 0.012" pos="0 0.07 0.49333" euler="0.35 0 0" rgba="0.586 0.584 0.638 1"/>
-      <geom name="Blinds_0_g3" type="box" group="1" size="0.415 0.022 0.012" pos="0 0.07 0.39667" euler="0.35 0 0" rgba="0.586 0.584 0.638 1"/>
-      <geom name="Blinds_0_g4" type="box" group="1" size="0.415 0.022 0.012" pos="0 0.07 0.3" euler="0.35 0 0" rgba="0.586 0.584 0.638 1"/>
-      <geom name="Blinds_0_g5" type="box" group="1" size="0.415 0.022 0.012" pos="0 0.07 0.20333" euler="0.35 0 0" rgba="0.586 0.584 0.638 1"/>
-      <geom name="Blinds_0_g6" type="box" group="1" size="0.415 0.022 0.012" pos="0 0.07 0.10667" euler="0.35 0 0" rgba="0.586 0.584 0.638 1"/>
+    <body name="Blinds_0" pos="0.975 4 1.37" quat="0 0 0 -1">
+      <geom name="Blinds_0_g0" type="box" group="1" size="0.455 0.03 0.025" pos="0 0.07 0.63" rgba="0.938 0.945 0.909 1"/>
+      <geom name="Blinds_0_g1" type="box" group="1" size="0.435 0.022 0.012" pos="0 0.07 0.59" euler="0.35 0 0" rgba="0.938 0.945 0.909 1"/>
+      <geom name="Blinds_0_g2" type="box" group="1" size="0.435 0.022 0.012" pos="0 0.07 0.49333" euler="0.35 0 0" rgba="0.938 0.945 0.909 1"/>
+      <geom name="Blinds_0_g3" type="box" group="1" size="0.435 0.022 0.012" pos="0 0.07 0.39667" euler="0.35 0 0" rgba="0.938 0.945 0.909 1"/>
+      <geom name="Blinds_0_g4" type="box" group="1" size="0.435 0.022 0.012" pos="0 0.07 0.3" euler="0.35 0 0" rgba="0.938 0.945 0.909 1"/>
+      <geom name="Blinds_0_g5" type="box" group="1" size="0.435 0.022 0.012" pos="0 0.07 0.20333" euler="0.35 0 0" rgba="0.938 0.945 0.909 1"/>
+      <geom name="Blinds_0_g6" type="box" group="1" size="0.435 0.022 0.012" pos="0 0.07 0.10667" euler="0.35 0 0" rgba="0.938 0.945 0.909 1"/>
     </body>
-    <body name="Window_1" pos="1.24 0 0.95" quat="1 0 0 0">
-      <geom name="Window_1_g0" type="box" group="1" size="0.51 0.02 0.525" pos="0 0 0.525" rgba="0.93 0.93 0.91 1"/>
-      <geom name="Window_1_g1" type="box" group="1" size="0.46 0.004 0.475" pos="0 0.021 0.525" rgba="0.62 0.78 0.92 1"/>
+    <body name="Window_1" pos="1.21 0 0.95" quat="1 0 0 0">
+      <geom name="Window_1_g0" type="box" group="1" size="0.57 0.02 0.525" pos="0 0 0.525" rgba="0.93 0.93 0.91 1"/>
+      <geom name="Window_1_g1" type="box" group="1" size="0.52 0.004 0.475" pos="0 0.021 0.525" rgba="0.62 0.78 0.92 1"/>
       <geom name="Window_1_g2" type="box" group="1" size="0.015 0.006 0.475" pos="0 0.026 0.525" rgba="0.93 0.93 0.91 1"/>
-      <geom name="Window_1_g3" type="box" group="1" size="0.55 0.06 0.02" pos="0 0.04 0" rgba="0.93 0.93 0.91 1"/>
+      <geom name="Window_1_g3" type="box" group="1" size="0.61 0.06 0.02" pos="0 0.04 0" rgba="0.93 0.93 0.91 1"/>
     </body>
-    <body name="Blinds_1" pos="1.24 0 1.37" quat="1 0 0 0">
-      <geom name="Blinds_1_g0" type="box" group="1" size="0.5 0.03 0.025" pos="0 0.07 0.63" rgba="0.583 0.59 0.626 1"/>
-      <geom name="Blinds_1_g1" type="box" group="1" size="0.48 0.022 0.012" pos="0 0.07 0.59" euler="0.35 0 0" rgba="0.583 0.59 0.626 1"/>
-      <geom name="Blinds_1_g2" type="box" group="1" size="0.48 0.022 0.012" pos="0 0.07 0.49333" euler="0.35 0 0" rgba="0.583 0.59 0.626 1"/>
-      <geom name="Blinds_1_g3" type="box" group="1" size="0.48 0.022 0.012" pos="0 0.07 0.39667" euler="0.35 0 0" rgba="0.583 0.59 0.626 1"/>
-      <geom name="Blinds_1_g4" type="box" group="1" size="0.48 0.022 0.012" pos="0 0.07 0.3" euler="0.35 0 0" rgba="0.583 0.59 0.626 1"/>
-      <geom name="Blinds_1_g5" type="box" group="1" size="0.48 0.022 0.012" pos="0 0.07 0.20333" euler="0.35 0 0" rgba="0.583 0.59 0.626 1"/>
-      <geom name="Blinds_1_g6" type="box" group="1" size="0.48 0.022 0.012" pos="0 0.07 0.10667" euler="0.35 0 0" rgba="0.583 0.59 0.626 1"/>
+    <body name="Blinds_1" pos="1.21 0 1.37" quat="1 0 0 0">
+      <geom name="Blinds_1_g0" type="box" group="1" size="0.56 0.03 0.025" pos="0 0.07 0.63" rgba="0.604 0.619 0.611 1"/>
+      <geom name="Blinds_1_g1" type="box" group="1" size="0.54 0.022 0.012" pos="0 0.07 0.59" euler="0.35 0 0" rgba="0.604 0.619 0.611 1"/>
+      <geom name="Blinds_1_g2" type="box" group="1" size="0.54 0.022 0.012" pos="0 0.07 0.49333" euler="0.35 0 0" rgba="0.604 0.619 0.611 1"/>
+      <geom name="Blinds_1_g3" type="box" group="1" size="0.54 0.022 0.012" pos="0 0.07 0.39667" euler="0.35 0 0" rgba="0.604 0.619 0.611 1"/>
+      <geom name="Blinds_1_g4" type="box" group="1" size="0.54 0.022 0.012" pos="0 0.07 0.3" euler="0.35 0 0" rgba="0.604 0.619 0.611 1"/>
+      <geom name="Blinds_1_g5" type="box" group="1" size="0.54 0.022 0.012" pos="0 0.07 0.20333" euler="0.35 0 0" rgba="0.604 0.619 0.611 1"/>
+      <geom name="Blinds_1_g6" type="box" group="1" size="0.54 0.022 0.012" pos="0 0.07 0.10667" euler="0.35 0 0" rgba="0.604 0.619 0.611 1"/>
     </body>
-    <body name="LightSwitch_0" pos="0 1.92 1.1" quat="0.70711 0 0 -0.70711">
+    <body name="LightSwitch_0" pos="3.75 1.99 1.1" quat="0.70711 0 0 0.70711">
       <geom name="LightSwitch_0_g0" type="box" group="1" size="0.04 0.006 0.06" pos="0 0.006 0.06" rgba="0.93 0.93 0.91 1"/>
       <geom name="LightSwitch_0_g1" type="box" group="1" size="0.012 0.006 0.02" pos="0 0.016 0.06" rgba="0.8 0.8 0.78 1"/>
     </body>
-    <body name="Pillow_0" pos="3.8669 1.2859 0.5197" quat="0.69291 6e-05 0.00024 0.72102">
-      <geom name="Pillow_0_g0" type="ellipsoid" group="1" size="0.3 0.2 0.07" pos="0 0 0.07" rgba="0.481 0.508 0.422 1"/>
-      <geom name="Pillow_0_g1" type="box" group="1" size="0.24 0.15 0.045" pos="0 0 0.07" rgba="0.481 0.508 0.422 1"/>
+    <body name="Pillow_0" pos="0.3536 2.9422 0.5197" quat="0.66141 0.00037 0 -0.75003">
+      <geom name="Pillow_0_g0" type="ellipsoid" group="1" size="0.3 0.2 0.07" pos="0 0 0.07" rgba="0.58 0.488 0.622 1"/>
+      <geom name="Pillow_0_g1" type="box" group="1" size="0.24 0.15 0.045" pos="0 0 0.07" rgba="0.58 0.488 0.622 1"/>
     </body>
-    <body name="Pillow_1" pos="3.8672 0.628 0.5197" quat="0.75599 0.00011 1e-05 0.65458">
-      <geom name="Pillow_1_g0" type="ellipsoid" group="1" size="0.3 0.2 0.07" pos="0 0 0.07" rgba="0.653 0.302 0.297 1"/>
-      <geom name="Pillow_1_g1" type="box" group="1" size="0.24 0.15 0.045" pos="0 0 0.07" rgba="0.653 0.302 0.297 1"/>
+    <body name="DeskLamp_0" pos="2.7458 0.3874 0.7497" quat="0.82155 1e-05 -1e-05 -0.57013">
+      <geom name="DeskLamp_0_g0" type="cylinder" group="1" size="0.08 0.012" pos="0 0 0.012" rgba="0.151 0.186 0.229 1"/>
+      <geom name="DeskLamp_0_g1" type="cylinder" group="1" size="0.01 0.15" pos="0 0 0.17" rgba="0.151 0.186 0.229 1"/>
+      <geom name="DeskLamp_0_g2" type="mesh" group="1" pos="0 0 0.26" mesh="small_lampshade" rgba="0.945 0.918 0.879 1"/>
     </body>
-    <body name="DeskLamp_0" pos="0.9265 3.3154 0.7497" quat="0.67589 -2e-05 1e-05 -0.73701">
-      <geom name="DeskLamp_0_g0" type="cylinder" group="1" size="0.08 0.012" pos="0 0 0.012" rgba="0.677 0.701 0.703 1"/>
-      <geom name="DeskLamp_0_g1" type="cylinder" group="1" size="0.01 0.15" pos="0 0 0.17" rgba="0.677 0.701 0.703 1"/>
-      <geom name="DeskLamp_0_g2" type="mesh" group="1" pos="0 0 0.26" mesh="small_lampshade" rgba="0.929 0.935 0.8 1"/>
-    </body>
-    <body name="AlarmClock_0" pos="0.5745 3.5941 0.7497" quat="0.93199 -6e-05 2e-05 -0.36249">
-      <geom name="AlarmClock_0_g0" type="cylinder" group="1" size="0.055 0.025" pos="0 0 0.065" euler="1.5708 0 0" rgba="0.14 0.146 0.206 1"/>
+    <body name="AlarmClock_0" pos="0.2902 2.1717 0.5707" quat="0.98709 -6e-05 1e-05 -0.16015">
+      <geom name="AlarmClock_0_g0" type="cylinder" group="1" size="0.055 0.025" pos="0 0 0.065" euler="1.5708 0 0" rgba="0.888 0.174 0.22 1"/>
       <geom name="AlarmClock_0_g1" type="cylinder" group="1" size="0.045 0.002" pos="0 0.026 0.065" euler="1.5708 0 0" rgba="0.93 0.93 0.91 1"/>
       <geom name="AlarmClock_0_g2" type="sphere" group="1" size="0.018" pos="-0.035 0 0.115" rgba="0.68 0.7 0.73 1"/>
       <geom name="AlarmClock_0_g3" type="sphere" group="1" size="0.018" pos="0.035 0 0.115" rgba="0.68 0.7 0.73 1"/>
       <geom name="AlarmClock_0_g4" type="box" group="1" size="0.045 0.015 0.006" pos="0 0 0.006" rgba="0.18 0.18 0.2 1"/>
     </body>
-    <body name="CD_0" pos="0.1655 1.4726 0.887" quat="0.923 0 0 0.3848">
-      <geom name="CD_0_g0" type="box" group="1" size="0.071 0.063 0.005" pos="0 0 0.005" rgba="0.282 0.713 0.347 1"/>
+    <body name="CD_0" pos="3.2131 0.2603 0.7497" quat="0.90869 0 0 -0.41746">
+      <geom name="CD_0_g0" type="box" group="1" size="0.071 0.063 0.005" pos="0 0 0.005" rgba="0.623 0.291 0.692 1"/>
       <geom name="CD_0_g1" type="cylinder" group="1" size="0.058 0.0008" pos="0 0 0.0108" rgba="0.82 0.84 0.88 1"/>
       <geom name="CD_0_g2" type="cylinder" group="1" size="0.012 0.001" pos="0 0 0.0112" rgba="0.3 0.3 0.32 1"/>
     </body>
-    <body name="Candle_0" pos="0.3575 1.127 0.887" quat="0.94589 1e-05 -4e-05 0.3245">
-      <geom name="Candle_0_g0" type="cylinder" group="1" size="0.03 0.05" pos="0 0 0.05" rgba="0.947 0.968 0.812 1"/>
-      <geom name="Candle_0_g1" type="cylinder" group="1" size="0.003 0.008" pos="0 0 0.108" rgba="0.07 0.07 0.08 1"/>
+    <body name="Cloth_0" pos="3.2969 2.3033 0.8457" quat="0.07332 0 0 0.99731">
+      <geom name="Cloth_0_g0" type="box" group="1" size="0.1354 0.1082 0.0045" pos="0 0 0.0045" rgba="0.32 0.346 0.334 1"/>
     </body>
-    <body name="Bowl_0" pos="0.1676 1.0274 0.887" quat="0.86733 -1e-05 -8e-05 -0.49773">
-      <geom name="Bowl_0_g0" type="mesh" group="1" pos="0 0 0" mesh="bowl" rgba="0.3 0.726 0.378 1"/>
+    <body name="TissueBox_0" pos="2.8619 2.3232 0.8457" quat="0.87829 0 0 -0.47813">
+      <geom name="TissueBox_0_g0" type="box" group="1" size="0.12 0.065 0.0575" pos="0 0 0.0575" rgba="0.934 0.762 0.822 1"/>
+      <geom name="TissueBox_0_g1" type="ellipsoid" group="1" size="0.04 0.025 0.025" pos="0 0 0.115" rgba="0.93 0.93 0.91 1"/>
     </body>
-    <body name="Vase_0" pos="1.1478 3.5131 0.7497" quat="0.82439 1e-05 1e-05 -0.56602">
-      <geom name="Vase_0_g0" type="mesh" group="1" pos="0 0 0" mesh="vase" rgba="0.967 0.727 0.208 1"/>
-      <geom name="Vase_0_g1" type="sphere" group="1" size="0.035" pos="0 0 0.36" rgba="0.915 0.463 0.154 1"/>
-      <geom name="Vase_0_g2" type="sphere" group="1" size="0.03" pos="0.04 0 0.34" rgba="0.946 0.74 0.163 1"/>
+    <body name="BaseballBat_0" pos="3.1835 0.1041 0.7497" quat="0.00829 -3e-05 0 -0.99997">
+      <geom name="BaseballBat_0_g0" type="capsule" group="1" size="0.03 0.2" pos="0.1 0 0.03" euler="0 1.5708 0" rgba="0.581 0.362 0.187 1"/>
+      <geom name="BaseballBat_0_g1" type="capsule" group="1" size="0.015 0.15" pos="-0.22 0 0.03" euler="0 1.5708 0" rgba="0.581 0.362 0.187 1"/>
     </body>
-    <body name="TeddyBear_0" pos="0.5596 3.3534 0.7497" quat="0.87227 0 0 -0.48903">
-      <geom name="TeddyBear_0_g0" type="ellipsoid" group="1" size="0.08 0.07 0.09" pos="0 0 0.09" rgba="0.867 0.761 0.587 1"/>
-      <geom name="TeddyBear_0_g1" type="sphere" group="1" size="0.06" pos="0 0 0.22" rgba="0.867 0.761 0.587 1"/>
-      <geom name="TeddyBear_0_g2" type="sphere" group="1" size="0.022" pos="-0.045 0 0.27" rgba="0.867 0.761 0.587 1"/>
-      <geom name="TeddyBear_0_g3" type="sphere" group="1" size="0.022" pos="0.045 0 0.27" rgba="0.867 0.761 0.587 1"/>
+    <body name="TennisRacket_0" pos="0.3656 3.6528 0.5197" quat="0.94466 -7e-05 0.00019 0.32806">
+      <geom name="TennisRacket_0_g0" type="ellipsoid" group="1" size="0.13 0.1 0.01" pos="0.12 0 0.01" rgba="0.85 0.85 0.2 1"/>
+      <geom name="TennisRacket_0_g1" type="box" group="1" size="0.12 0.012 0.01" pos="-0.1 0 0.01" rgba="0.07 0.07 0.08 1"/>
     </body>
-    <body name="CellPhone_0" pos="0.3403 1.3741 0.887" quat="0.1982 0 0 0.98016">
-      <geom name="CellPhone_0_g0" type="box" group="1" size="0.036 0.075 0.004" pos="0 0 0.004" rgba="0.171 0.213 0.229 1"/>
-      <geom name="CellPhone_0_g1" type="box" group="1" size="0.032 0.067 0.0005" pos="0 0 0.0085" rgba="0.1 0.15 0.25 1"/>
+    <body name="KeyChain_0" pos="0.1627 2.0096 0.5707" quat="0.04802 -1e-05 -1e-05 -0.99885">
+      <geom name="KeyChain_0_g0" type="cylinder" group="1" size="0.015 0.002" pos="0 0 0.002" rgba="0.68 0.7 0.73 1"/>
+      <geom name="KeyChain_0_g1" type="box" group="1" size="0.025 0.006 0.002" pos="0.035 0 0.002" rgba="0.8 0.7 0.3 1"/>
     </body>
-    <body name="Pen_0" pos="0.3764 3.3435 0.7497" quat="0.84659 0 0 -0.53225">
-      <geom name="Pen_0_g0" type="box" group="1" size="0.07 0.005 0.005" pos="0 0 0.005" rgba="0.063 0.054 0.078 1"/>
+    <body name="Mug_0" pos="3.5335 2.2375 0.8457" quat="0.76375 2e-05 4e-05 -0.64552">
+      <geom name="Mug_0_g0" type="cylinder" group="1" size="0.04 0.05" pos="0 0 0.05" rgba="0.869 0.475 0.123 1"/>
+      <geom name="Mug_0_g1" type="cylinder" group="1" size="0.034 0.001" pos="0 0 0.1005" rgba="0.25 0.14 0.08 1"/>
+      <geom name="Mug_0_g2" type="mesh" group="1" pos="0.045 0 0.05" mesh="mug_handle" rgba="0.869 0.475 0.123 1"/>
     </body>
-    <body name="Dumbbell_0" pos="0.2802 1.7139 0.887" quat="0.7599 0 0 -0.65004">
-      <geom name="Dumbbell_0_g0" type="cylinder" group="1" size="0.04 0.025" pos="-0.08 0 0.04" euler="0 1.5708 0" rgba="0.18 0.18 0.2 1"/>
-      <geom name="Dumbbell_0_g1" type="cylinder" group="1" size="0.04 0.025" pos="0.08 0 0.04" euler="0 1.5708 0" rgba="0.18 0.18 0.2 1"/>
-      <geom name="Dumbbell_0_g2" type="cylinder" group="1" size="0.012 0.06" pos="0 0 0.04" euler="0 1.5708 0" rgba="0.68 0.7 0.73 1"/>
+    <body name="Bowl_0" pos="2.986 0.3877 0.7497" quat="0.71226 7e-05 -3e-05 0.70192">
+      <geom name="Bowl_0_g0" type="mesh" group="1" pos="0 0 0" mesh="bowl" rgba="0.587 0.26 0.726 1"/>
     </body>
-    <body name="CD_1" pos="0.9607 3.5232 0.7497" quat="0.76756 0 0 0.64098">
-      <geom name="CD_1_g0" type="box" group="1" size="0.071 0.063 0.005" pos="0 0 0.005" rgba="0.142 0.192 0.163 1"/>
-      <geom name="CD_1_g1" type="cylinder" group="1" size="0.058 0.0008" pos="0 0 0.0108" rgba="0.82 0.84 0.88 1"/>
-      <geom name="CD_1_g2" type="cylinder" group="1" size="0.012 0.001" pos="0 0 0.0112" rgba="0.3 0.3 0.32 1"/>
+    <body name="AlarmClock_1" pos="3.5298 0.5141 0.7497" quat="0.76163 -5e-05 4e-05 -0.64801">
+      <geom name="AlarmClock_1_g0" type="cylinder" group="1" size="0.055 0.025" pos="0 0 0.065" euler="1.5708 0 0" rgba="0.938 0.78 0.164 1"/>
+      <geom name="AlarmClock_1_g1" type="cylinder" group="1" size="0.045 0.002" pos="0 0.026 0.065" euler="1.5708 0 0" rgba="0.93 0.93 0.91 1"/>
+      <geom name="AlarmClock_1_g2" type="sphere" group="1" size="0.018" pos="-0.035 0 0.115" rgba="0.68 0.7 0.73 1"/>
+      <geom name="AlarmClock_1_g3" type="sphere" group="1" size="0.018" pos="0.035 0 0.115" rgba="0.68 0.7 0.73 1"/>
+      <geom name="AlarmClock_1_g4" type="box" group="1" size="0.045 0.015 0.006" pos="0 0 0.006" rgba="0.18 0.18 0.2 1"/>
     </body>
   </worldbody>
 </mujoco>

@@ -16,27 +16,27 @@
     <mesh name="wine_bottle" file="wine_bottle.obj"/>
   </asset>
   <worldbody>
-    <light name="shell_light0" directional="false" castshadow="false" pos="1.05 1.35 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
-    <light name="shell_light1" directional="false" castshadow="false" pos="2.45 3.15 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
-    <geom name="shell_floor" type="box" size="1.9 2.4 0.05" material="floor" pos="1.75 2.25 -0.05"/>
-    <geom name="shell_ceiling" type="box" size="1.9 2.4 0.05" material="wall" pos="1.75 2.25 2.55"/>
-    <geom name="shell_wall0_0" type="box" size="1.85 0.05 1.25" material="wall" pos="1.75 -0.05 1.25" euler="0 0 0"/>
-    <geom name="shell_wall1_0" type="box" size="1.85 0.05 1.25" material="wall" pos="3.55 1.75 1.25" euler="0 0 1.5708"/>
-    <geom name="shell_wall2_0" type="box" size="0.675 0.05 1.25" material="wall" pos="2.925 3.55 1.25" euler="0 0 -3.14159"/>
-    <geom name="shell_wall3_0" type="box" size="0.55 0.05 1.25" material="wall" pos="2.3 4.05 1.25" euler="0 0 1.5708"/>
-    <geom name="shell_wall4_0" type="box" size="0.36 0.05 1.25" material="wall" pos="1.99 4.55 1.25" euler="0 0 -3.14159"/>
-    <geom name="shell_lintel4_0" type="box" size="0.45 0.05 0.225" material="wall" pos="1.18 4.55 2.275" euler="0 0 -3.14159"/>
-    <geom name="shell_door4_0" type="box" size="0.45 0.02 1.025" material="door" pos="1.18 4.53 1.025" euler="0 0 -3.14159"/>
-    <geom name="shell_handle4_0" type="box" size="0.06 0.02 0.012" pos="0.85 4.485 1" euler="0 0 -3.14159" rgba="0.75 0.75 0.7 1"/>
-    <geom name="shell_wall4_1" type="box" size="0.415 0.05 1.25" material="wall" pos="0.315 4.55 1.25" euler="0 0 -3.14159"/>
-    <geom name="shell_wall5_0" type="box" size="2.35 0.05 1.25" material="wall" pos="-0.05 2.25 1.25" euler="0 0 -1.5708"/>
-    <body name="Fridge_0" pos="0.35 3.14 0" quat="0.70711 0 0 -0.70711">
+    <light name="shell_light0" directional="false" castshadow="false" pos="0.975 1.2 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
+    <light name="shell_light1" directional="false" castshadow="false" pos="2.275 2.8 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
+    <geom name="shell_floor" type="box" size="1.775 2.15 0.05" material="floor" pos="1.625 2 -0.05"/>
+    <geom name="shell_ceiling" type="box" size="1.775 2.15 0.05" material="wall" pos="1.625 2 2.55"/>
+    <geom name="shell_wall0_0" type="box" size="1.725 0.05 1.25" material="wall" pos="1.625 -0.05 1.25" euler="0 0 0"/>
+    <geom name="shell_wall1_0" type="box" size="1.6 0.05 1.25" material="wall" pos="3.3 1.5 1.25" euler="0 0 1.5708"/>
+    <geom name="shell_wall2_0" type="box" size="0.675 0.05 1.25" material="wall" pos="2.675 3.05 1.25" euler="0 0 -3.14159"/>
+    <geom name="shell_wall3_0" type="box" size="0.55 0.05 1.25" material="wall" pos="2.05 3.55 1.25" euler="0 0 1.5708"/>
+    <geom name="shell_wall4_0" type="box" size="0.305 0.05 1.25" material="wall" pos="1.795 4.05 1.25" euler="0 0 -3.14159"/>
+    <geom name="shell_lintel4_0" type="box" size="0.45 0.05 0.225" material="wall" pos="1.04 4.05 2.275" euler="0 0 -3.14159"/>
+    <geom name="shell_door4_0" type="box" size="0.45 0.02 1.025" material="door" pos="1.04 4.03 1.025" euler="0 0 -3.14159"/>
+    <geom name="shell_handle4_0" type="box" size="0.06 0.02 0.012" pos="0.71 3.985 1" euler="0 0 -3.14159" rgba="0.75 0.75 0.7 1"/>
+    <geom name="shell_wall4_1" type="box" size="0.345 0.05 1.25" material="wall" pos="0.245 4.05 1.25" euler="0 0 -3.14159"/>
+    <geom name="shell_wall5_0" type="box" size="2.1 0.05 1.25" material="wall" pos="-0.05 2 1.25" euler="0 0 -1.5708"/>
+    <body name="Fridge_0" pos="0.35 2.64 0" quat="0.70711 0 0 -0.70711">
       <geom name="Fridge_0_g0" type="box" group="1" size="0.36 0.34 0.92209" pos="0 0 0.92209" rgba="0.92 0.936 0.924 1"/>
       <geom name="Fridge_0_g1" type="box" group="1" size="0.35 0.004 0.006" pos="0 0.342 1.14339" rgba="0.18 0.18 0.2 1"/>
       <geom name="Fridge_0_g2" type="box" group="1" size="0.012 0.02 0.22" pos="0.29 0.36 1.47534" rgba="0.68 0.7 0.73 1"/>
       <geom name="Fridge_0_g3" type="box" group="1" size="0.012 0.02 0.16" pos="0.29 0.36 0.82988" rgba="0.68 0.7 0.73 1"/>
     </body>
-    <body name="CounterTop_0" pos="0.32 2.18 0" quat="0.70711 0 0 -0.70711">
+    <body name="CounterTop_0" pos="0.32 1.68 0" quat="0.70711 0 0 -0.70711">
       <geom name="CounterTop_0_g0" type="box" group="1" size="0.59 0.27 0.42" pos="0 -0.03 0.46" rgba="0.646 0.519 0.351 1"/>
       <geom name="CounterTop_0_g1" type="box" group="1" size="0.59 0.26 0.04" pos="0 -0.05 0.04" rgba="0.18 0.18 0.2 1"/>
       <geom name="CounterTop_0_g2" type="box" group="1" size="0.6 0.3 0.02" pos="0 0 0.88" rgba="0.6 0.575 0.512 1"/>
@@ -63,21 +63,21 @@
       <geom name="CounterTop_1_g2" type="box" group="1" size="0.5 0.3 0.02" pos="0 0 0.88" rgba="0.822 0.848 0.8 1"/>
       <geom name="CounterTop_1_g3" type="box" group="1" size="0.44 0.01 0.008" pos="0 0.28 0.8" rgba="0.68 0.7 0.73 1"/>
     </body>
-    <body name="GarbageCan_0" pos="0.17 3.8522 0" quat="0.70711 0 0 -0.70711">
+    <body name="GarbageCan_0" pos="0.17 3.4105 0" quat="0.70711 0 0 -0.70711">
       <geom name="GarbageCan_0_g0" type="cylinder" group="1" size="0.15 0.17" pos="0 0 0.17" rgba="0.261 0.479 0.624 1"/>
       <geom name="GarbageCan_0_g1" type="cylinder" group="1" size="0.16 0.012" pos="0 0 0.34" rgba="0.18 0.18 0.2 1"/>
     </body>
-    <body name="Window_0" pos="0 1.105 0.95" quat="0.70711 0 0 -0.70711">
+    <body name="Window_0" pos="0 1.085 0.95" quat="0.70711 0 0 -0.70711">
       <geom name="Window_0_g0" type="box" group="1" size="0.605 0.02 0.525" pos="0 0 0.525" rgba="0.93 0.93 0.91 1"/>
       <geom name="Window_0_g1" type="box" group="1" size="0.555 0.004 0.475" pos="0 0.021 0.525" rgba="0.62 0.78 0.92 1"/>
       <geom name="Window_0_g2" type="box" group="1" size="0.015 0.006 0.475" pos="0 0.026 0.525" rgba="0.93 0.93 0.91 1"/>
       <geom name="Window_0_g3" type="box" group="1" size="0.645 0.06 0.02" pos="0 0.04 0" rgba="0.93 0.93 0.91 1"/>
     </body>
-    <body name="LightSwitch_0" pos="0.53 4.5 1.1" quat="0 0 0 -1">
+    <body name="LightSwitch_0" pos="0.39 4 1.1" quat="0 0 0 -1">
       <geom name="LightSwitch_0_g0" type="box" group="1" size="0.04 0.006 0.06" pos="0 0.006 0.06" rgba="0.93 0.93 0.91 1"/>
       <geom name="LightSwitch_0_g1" type="box" group="1" size="0.012 0.006 0.02" pos="0 0.016 0.06" rgba="0.8 0.8 0.78 1"/>
     </body>
-    <body name="Toaster_0" pos="0.2316 2.3839 0.9" quat="0.99674 0 0 0.08069">
+    <body name="Toaster_0" pos="0.2316 1.8839 0.9" quat="0.99674 0 0 0.08069">
       <geom name="Toaster_0_g0" type="box" group="1" size="0.14 0.085 0.095" pos="0 0 0.1" rgba="0.662 0.687 0.722 1"/>
       <geom name="Toaster_0_g1" type="box" group="1" size="0.1 0.016 0.004" pos="0 -0.032 0.197" rgba="0.07 0.07 0.08 1"/>
       <geom name="Toaster_0_g2" type="box" group="1" size="0.1 0.016 0.004" pos="0 0.032 0.197" rgba="0.07 0.07 0.08 1"/>
@@ -91,7 +91,7 @@
       <geom name="CoffeeMachine_0_g3" type="cylinder" group="1" size="0.06 0.07" pos="0 0.04 0.1" rgba="0.25 0.15 0.1 1"/>
       <geom name="CoffeeMachine_0_g4" type="cylinder" group="1" size="0.062 0.01" pos="0 0.04 0.17" rgba="0.07 0.07 0.08 1"/>
     </body>
-    <body name="Microwave_0" pos="0.3217 1.9784 0.9" quat="0.70146 0 0 -0.71271">
+    <body name="Microwave_0" pos="0.3217 1.4784 0.9" quat="0.70146 0 0 -0.71271">
       <geom name="Microwave_0_g0" type="box" group="1" size="0.25 0.18 0.15" pos="0 0 0.15" rgba="0.912 0.946 0.905 1"/>
       <geom name="Microwave_0_g1" type="box" group="1" size="0.15 0.004 0.1" pos="-0.05 0.182 0.15" rgba="0.07 0.07 0.08 1"/>
       <geom name="Microwave_0_g2" type="box" group="1" size="0.04 0.004 0.1" pos="0.19 0.182 0.15" rgba="0.4 0.42 0.45 1"/>
@@ -111,7 +111,7 @@
       <geom name="Apple_0_g1" type="cylinder" group="1" size="0.004 0.01" pos="0 0 0.085" rgba="0.35 0.22 0.1 1"/>
       <geom name="Apple_0_g2" type="ellipsoid" group="1" size="0.012 0.006 0.003" pos="0.01 0 0.088" rgba="0.2 0.5 0.15 1"/>
     </body>
-    <body name="Spatula_0" pos="0.3152 2.6952 0.899" quat="0.03357 0.0001 0 -0.99944">
+    <body name="Spatula_0" pos="0.3152 2.1952 0.899" quat="0.03357 0.0001 0 -0.99944">
       <geom name="Spatula_0_g0" type="box" group="1" size="0.11 0.012 0.007" pos="0 0 0.008" rgba="0.819 0.2 0.211 1"/>
       <geom name="Spatula_0_g1" type="box" group="1" size="0.04 0.035 0.004" pos="0.15 0 0.006" rgba="0.15 0.15 0.15 1"/>
     </body>
@@ -139,7 +139,7 @@
     <body name="Egg_0" pos="1.4922 0.1055 0.8974" quat="0.3731 -0.30623 0.55256 -0.67948">
       <geom name="Egg_0_g0" type="ellipsoid" group="1" size="0.03 0.022 0.022" pos="0 0 0.022" rgba="0.95 0.9 0.8 1"/>
     </body>
-    <body name="WineBottle_0" pos="0.1544 1.667 0.9" quat="0.01739 0 0 -0.99985">
+    <body name="WineBottle_0" pos="0.1544 1.167 0.9" quat="0.01739 0 0 -0.99985">
       <geom name="WineBottle_0_g0" type="mesh" group="1" pos="0 0 0" mesh="wine_bottle" rgba="0.262 0.047 0.122 1"/>
       <geom name="WineBottle_0_g1" type="cylinder" group="1" size="0.038 0.04" pos="0 0 0.12" rgba="0.92 0.88 0.75 1"/>
     </body>
@@ -150,6 +150,11 @@
     <body name="CellPhone_0" pos="0.1233 0.244 0.9" quat="0.6406 0 0 -0.76788">
       <geom name="CellPhone_0_g0" type="box" group="1" size="0.036 0.075 0.004" pos="0 0 0.004" rgba="0.909 0.91 0.921 1"/>
       <geom name="CellPhone_0_g1" type="box" group="1" size="0.032 0.067 0.0005" pos="0 0 0.0085" rgba="0.1 0.15 0.25 1"/>
+    </body>
+    <body name="Bread_1" pos="1.4596 0.3858 0.892" quat="0.70998 -4e-05 -2e-05 -0.70422">
+      <geom name="Bread_1_g0" type="box" group="1" size="0.13 0.06 0.04" pos="0 0 0.04" rgba="0.576 0.386 0.176 1"/>
+      <geom name="Bread_1_g1" type="ellipsoid" group="1" size="0.13 0.06 0.035" pos="0 0 0.075" rgba="0.576 0.386 0.176 1"/>
+      <geom name="Bread_1_g2" type="box" group="1" size="0.002 0.055 0.05" pos="0.131 0 0.055" rgba="0.95 0.88 0.7 1"/>
     </body>
   </worldbody>
 </mujoco>

@@ -17,148 +17,155 @@
     <mesh name="vase" file="vase.obj"/>
   </asset>
   <worldbody>
-    <light name="shell_light0" directional="false" castshadow="false" pos="1.35 1.275 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
-    <light name="shell_light1" directional="false" castshadow="false" pos="3.15 2.975 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
-    <geom name="shell_floor" type="box" size="2.4 2.275 0.05" material="floor" pos="2.25 2.125 -0.05"/>
-    <geom name="shell_ceiling" type="box" size="2.4 2.275 0.05" material="wall" pos="2.25 2.125 2.55"/>
-    <geom name="shell_wall0_0" type="box" size="2.35 0.05 1.25" material="wall" pos="2.25 -0.05 1.25" euler="0 0 0"/>
-    <geom name="shell_wall1_0" type="box" size="2.225 0.05 1.25" material="wall" pos="4.55 2.125 1.25" euler="0 0 1.5708"/>
-    <geom name="shell_wall2_0" type="box" size="2.35 0.05 1.25" material="wall" pos="2.25 4.3 1.25" euler="0 0 -3.14159"/>
-    <geom name="shell_wall3_0" type="box" size="0.6 0.05 1.25" material="wall" pos="-0.05 3.75 1.25" euler="0 0 -1.5708"/>
-    <geom name="shell_lintel3_0" type="box" size="0.45 0.05 0.225" material="wall" pos="-0.05 2.7 2.275" euler="0 0 -1.5708"/>
-    <geom name="shell_door3_0" type="box" size="0.45 0.02 1.025" material="door" pos="-0.03 2.7 1.025" euler="0 0 -1.5708"/>
-    <geom name="shell_handle3_0" type="box" size="0.06 0.02 0.012" pos="0.015 2.37 1" euler="0 0 -1.5708" rgba="0.75 0.75 0.7 1"/>
-    <geom name="shell_wall3_1" type="box" size="1.175 0.05 1.25" material="wall" pos="-0.05 1.075 1.25" euler="0 0 -1.5708"/>
-    <body name="Sofa_0" pos="1.7315 3.81 0" quat="0 0 0 -1">
+    <light name="shell_light0" directional="false" castshadow="false" pos="1.275 1.2 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
+    <light name="shell_light1" directional="false" castshadow="false" pos="2.975 2.8 2.4" dir="0 0 -1" attenuation="1 0 0" diffuse="0.45 0.45 0.42" specular="0.05 0.05 0.05"/>
+    <geom name="shell_floor" type="box" size="2.275 2.15 0.05" material="floor" pos="2.125 2 -0.05"/>
+    <geom name="shell_ceiling" type="box" size="2.275 2.15 0.05" material="wall" pos="2.125 2 2.55"/>
+    <geom name="shell_wall0_0" type="box" size="2.225 0.05 1.25" material="wall" pos="2.125 -0.05 1.25" euler="0 0 0"/>
+    <geom name="shell_wall1_0" type="box" size="2.1 0.05 1.25" material="wall" pos="4.3 2 1.25" euler="0 0 1.5708"/>
+    <geom name="shell_wall2_0" type="box" size="2.225 0.05 1.25" material="wall" pos="2.125 4.05 1.25" euler="0 0 -3.14159"/>
+    <geom name="shell_wall3_0" type="box" size="0.565 0.05 1.25" material="wall" pos="-0.05 3.535 1.25" euler="0 0 -1.5708"/>
+    <geom name="shell_lintel3_0" type="box" size="0.45 0.05 0.225" material="wall" pos="-0.05 2.52 2.275" euler="0 0 -1.5708"/>
+    <geom name="shell_door3_0" type="box" size="0.45 0.02 1.025" material="door" pos="-0.03 2.52 1.025" euler="0 0 -1.5708"/>
+    <geom name="shell_handle3_0" type="box" size="0.06 0.02 0.012" pos="0.015 2.19 1" euler="0 0 -1.5708" rgba="0.75 0.75 0.7 1"/>
+    <geom name="shell_wall3_1" type="box" size="1.085 0.05 1.25" material="wall" pos="-0.05 0.985 1.25" euler="0 0 -1.5708"/>
+    <body name="Sofa_0" pos="1.6606 3.56 0" quat="0 0 0 -1">
       <geom name="Sofa_0_g0" type="box" group="1" size="1.05346 0.43 0.2" pos="0 0 0.2" rgba="0.526 0.239 0.217 1"/>
       <geom name="Sofa_0_g1" type="box" group="1" size="0.95346 0.33 0.06" pos="0 0.08 0.46" rgba="0.642 0.292 0.265 1"/>
       <geom name="Sofa_0_g2" type="box" group="1" size="1.05346 0.09 0.2" pos="0 -0.34 0.6" rgba="0.526 0.239 0.217 1"/>
       <geom name="Sofa_0_g3" type="box" group="1" size="0.05 0.43 0.12" pos="-1.00346 0 0.52" rgba="0.526 0.239 0.217 1"/>
       <geom name="Sofa_0_g4" type="box" group="1" size="0.05 0.43 0.12" pos="1.00346 0 0.52" rgba="0.526 0.239 0.217 1"/>
     </body>
-    <body name="CoffeeTable_0" pos="1.7315 2.636 0" quat="0 0 0 -1">
+    <body name="CoffeeTable_0" pos="1.6606 2.386 0" quat="0 0 0 -1">
       <geom name="CoffeeTable_0_g0" type="box" group="1" size="0.474 0.294 0.025" pos="0 0 0.395" rgba="0.791 0.667 0.53 1"/>
       <geom name="CoffeeTable_0_g1" type="box" group="1" size="0.025 0.025 0.185" pos="-0.414 -0.234 0.185" rgba="0.791 0.667 0.53 1"/>
       <geom name="CoffeeTable_0_g2" type="box" group="1" size="0.025 0.025 0.185" pos="-0.414 0.234 0.185" rgba="0.791 0.667 0.53 1"/>
       <geom name="CoffeeTable_0_g3" type="box" group="1" size="0.025 0.025 0.185" pos="0.414 -0.234 0.185" rgba="0.791 0.667 0.53 1"/>
       <geom name="CoffeeTable_0_g4" type="box" group="1" size="0.025 0.025 0.185" pos="0.414 0.234 0.185" rgba="0.791 0.667 0.53 1"/>
     </body>
-    <body name="TVStand_0" pos="2.9847 0.23 0" quat="1 0 0 0">
+    <body name="TVStand_0" pos="2.7979 0.23 0" quat="1 0 0 0">
       <geom name="TVStand_0_g0" type="box" group="1" size="0.76435 0.22 0.25" pos="0 0 0.25" rgba="0.447 0.27 0.142 1"/>
       <geom name="TVStand_0_g1" type="box" group="1" size="0.73435 0.006 0.105" pos="0 0.223 0.125" rgba="0.416 0.314 0.188 1"/>
       <geom name="TVStand_0_g2" type="box" group="1" size="0.73435 0.006 0.105" pos="0 0.223 0.375" rgba="0.416 0.314 0.188 1"/>
     </body>
-    <body name="ArmChair_0" pos="0.44 1.02 0" quat="0.70711 0 0 -0.70711">
+    <body name="ArmChair_0" pos="0.44 0.9757 0" quat="0.70711 0 0 -0.70711">
       <geom name="ArmChair_0_g0" type="box" group="1" size="0.41413 0.43 0.2" pos="0 0 0.2" rgba="0.331 0.4 0.317 1"/>
       <geom name="ArmChair_0_g1" type="box" group="1" size="0.31413 0.33 0.06" pos="0 0.08 0.46" rgba="0.403 0.487 0.387 1"/>
       <geom name="ArmChair_0_g2" type="box" group="1" size="0.41413 0.09 0.2" pos="0 -0.34 0.6" rgba="0.331 0.4 0.317 1"/>
       <geom name="ArmChair_0_g3" type="box" group="1" size="0.05 0.43 0.12" pos="-0.36413 0 0.52" rgba="0.331 0.4 0.317 1"/>
       <geom name="ArmChair_0_g4" type="box" group="1" size="0.05 0.43 0.12" pos="0.36413 0 0.52" rgba="0.331 0.4 0.317 1"/>
     </body>
-    <body name="FloorLamp_0" pos="1.8153 0.15 0" quat="1 0 0 0">
+    <body name="FloorLamp_0" pos="1.716 0.15 0" quat="1 0 0 0">
       <geom name="FloorLamp_0_g0" type="cylinder" group="1" size="0.14 0.015" pos="0 0 0.015" rgba="0.18 0.18 0.2 1"/>
       <geom name="FloorLamp_0_g1" type="cylinder" group="1" size="0.012 0.7" pos="0 0 0.72" rgba="0.68 0.7 0.73 1"/>
       <geom name="FloorLamp_0_g2" type="mesh" group="1" pos="0 0 1.38" mesh="lampshade" rgba="0.882 0.861 0.787 1"/>
     </body>
-    <body name="HousePlant_0" pos="4.27 3.6471 0" quat="0.70711 0 0 0.70711">
+    <body name="HousePlant_0" pos="4.02 3.4222 0" quat="0.70711 0 0 0.70711">
       <geom name="HousePlant_0_g0" type="mesh" group="1" pos="0 0 0" mesh="plant_pot" rgba="0.719 0.394 0.252 1"/>
       <geom name="HousePlant_0_g1" type="ellipsoid" group="1" size="0.22 0.22 0.3" pos="0 0 0.55" rgba="0.184 0.397 0.227 1"/>
       <geom name="HousePlant_0_g2" type="ellipsoid" group="1" size="0.16 0.16 0.22" pos="0.06 0.04 0.85" rgba="0.184 0.397 0.227 1"/>
     </body>
-    <body name="Ottoman_0" pos="2.7352 1.5348 0" quat="0 0 0 1">
+    <body name="Ottoman_0" pos="3.3998 2.2247 0" quat="-0.70711 0 0 0.70711">
       <geom name="Ottoman_0_g0" type="box" group="1" size="0.3 0.3 0.18" pos="0 0 0.18" rgba="0.584 0.571 0.496 1"/>
       <geom name="Ottoman_0_g1" type="box" group="1" size="0.29 0.29 0.04" pos="0 0 0.4" rgba="0.687 0.672 0.584 1"/>
     </body>
-    <body name="Painting_0" pos="2.938 0 1.2102" quat="1 0 0 0">
-      <geom name="Painting_0_g0" type="box" group="1" size="0.35766 0.015 0.32596" pos="0 0.015 0.32596" rgba="0.652 0.532 0.342 1"/>
-      <geom name="Painting_0_g1" type="box" group="1" size="0.30766 0.003 0.27596" pos="0 0.032 0.32596" rgba="0.288 0.285 0.357 1"/>
-      <geom name="Painting_0_g2" type="box" group="1" size="0.13845 0.003 0.11038" pos="-0.0923 0.036 0.39115" rgba="0.816 0.233 0.206 1"/>
-      <geom name="Painting_0_g3" type="ellipsoid" group="1" size="0.0923 0.003 0.09659" pos="0.10768 0.036 0.26077" rgba="0.297 0.665 0.324 1"/>
+    <body name="Painting_0" pos="0.4672 0 1.3195" quat="1 0 0 0">
+      <geom name="Painting_0_g0" type="box" group="1" size="0.39357 0.015 0.22865" pos="0 0.015 0.22865" rgba="0.524 0.345 0.23 1"/>
+      <geom name="Painting_0_g1" type="box" group="1" size="0.34357 0.003 0.17865" pos="0 0.032 0.22865" rgba="0.477 0.426 0.423 1"/>
+      <geom name="Painting_0_g2" type="box" group="1" size="0.15461 0.003 0.07146" pos="-0.10307 0.036 0.27438" rgba="0.876 0.479 0.158 1"/>
+      <geom name="Painting_0_g3" type="ellipsoid" group="1" size="0.10307 0.003 0.06253" pos="0.12025 0.036 0.18292" rgba="0.237 0.52 0.84 1"/>
     </body>
-    <body name="Painting_1" pos="3.2997 4.25 1.4507" quat="0 0 0 -1">
-      <geom name="Painting_1_g0" type="box" group="1" size="0.34065 0.015 0.25117" pos="0 0.015 0.25117" rgba="0.788 0.632 0.537 1"/>
-      <geom name="Painting_1_g1" type="box" group="1" size="0.29065 0.003 0.20117" pos="0 0.032 0.25117" rgba="0.595 0.201 0.228 1"/>
-      <geom name="Painting_1_g2" type="box" group="1" size="0.13079 0.003 0.08047" pos="-0.08719 0.036 0.3014" rgba="0.836 0.234 0.179 1"/>
-      <geom name="Painting_1_g3" type="ellipsoid" group="1" size="0.08719 0.003 0.07041" pos="0.10173 0.036 0.20093" rgba="0.581 0.31 0.721 1"/>
+    <body name="Painting_1" pos="2.9672 0 1.4117" quat="1 0 0 0">
+      <geom name="Painting_1_g0" type="box" group="1" size="0.48594 0.015 0.25104" pos="0 0.015 0.25104" rgba="0.68 0.481 0.34 1"/>
+      <geom name="Painting_1_g1" type="box" group="1" size="0.43594 0.003 0.20104" pos="0 0.032 0.25104" rgba="0.274 0.443 0.527 1"/>
+      <geom name="Painting_1_g2" type="box" group="1" size="0.19617 0.003 0.08041" pos="-0.13078 0.036 0.30124" rgba="0.889 0.509 0.165 1"/>
+      <geom name="Painting_1_g3" type="ellipsoid" group="1" size="0.13078 0.003 0.07036" pos="0.15258 0.036 0.20083" rgba="0.811 0.192 0.219 1"/>
     </body>
-    <body name="Shelf_0" pos="0 1.0017 1.5417" quat="0.70711 0 0 -0.70711">
-      <geom name="Shelf_0_g0" type="box" group="1" size="0.3 0.12 0.015" pos="0 0 0.015" rgba="0.669 0.515 0.312 1"/>
-      <geom name="Shelf_0_g1" type="box" group="1" size="0.01 0.1 0.05" pos="-0.22 0 -0.05" rgba="0.18 0.18 0.2 1"/>
-      <geom name="Shelf_0_g2" type="box" group="1" size="0.01 0.1 0.05" pos="0.22 0 -0.05" rgba="0.18 0.18 0.2 1"/>
+    <body name="Painting_2" pos="4.25 0.9307 1.2757" quat="0.70711 0 0 0.70711">
+      <geom name="Painting_2_g0" type="box" group="1" size="0.43417 0.015 0.32614" pos="0 0.015 0.32614" rgba="0.764 0.685 0.42 1"/>
+      <geom name="Painting_2_g1" type="box" group="1" size="0.38417 0.003 0.27614" pos="0 0.032 0.32614" rgba="0.511 0.539 0.686 1"/>
+      <geom name="Painting_2_g2" type="box" group="1" size="0.17287 0.003 0.11045" pos="-0.11525 0.036 0.39136" rgba="0.322 0.69 0.345 1"/>
+      <geom name="Painting_2_g3" type="ellipsoid" group="1" size="0.11525 0.003 0.09665" pos="0.13446 0.036 0.26091" rgba="0.958 0.719 0.219 1"/>
     </body>
-    <body name="Window_0" pos="4.5 2.29 0.95" quat="0.70711 0 0 0.70711">
+    <body name="Window_0" pos="4.25 2.15 0.95" quat="0.70711 0 0 0.70711">
       <geom name="Window_0_g0" type="box" group="1" size="0.51 0.02 0.525" pos="0 0 0.525" rgba="0.93 0.93 0.91 1"/>
       <geom name="Window_0_g1" type="box" group="1" size="0.46 0.004 0.475" pos="0 0.021 0.525" rgba="0.62 0.78 0.92 1"/>
       <geom name="Window_0_g2" type="box" group="1" size="0.015 0.006 0.475" pos="0 0.026 0.525" rgba="0.93 0.93 0.91 1"/>
       <geom name="Window_0_g3" type="box" group="1" size="0.55 0.06 0.02" pos="0 0.04 0" rgba="0.93 0.93 0.91 1"/>
     </body>
-    <body name="LightSwitch_0" pos="0 2.05 1.1" quat="0.70711 0 0 -0.70711">
+    <body name="LightSwitch_0" pos="0 1.87 1.1" quat="0.70711 0 0 -0.70711">
       <geom name="LightSwitch_0_g0" type="box" group="1" size="0.04 0.006 0.06" pos="0 0.006 0.06" rgba="0.93 0.93 0.91 1"/>
       <geom name="LightSwitch_0_g1" type="box" group="1" size="0.012 0.006 0.02" pos="0 0.016 0.06" rgba="0.8 0.8 0.78 1"/>
     </body>
-    <body name="Television_0" pos="3.0305 0.2256 0.4997" quat="0.99572 2e-05 0 -0.09245">
+    <body name="Television_0" pos="2.8972 0.2053 0.4997" quat="0.00559 0 -2e-05 -0.99998">
       <geom name="Television_0_g0" type="box" group="1" size="0.15 0.1 0.01" pos="0 0 0.01" rgba="0.18 0.18 0.2 1"/>
       <geom name="Television_0_g1" type="box" group="1" size="0.03 0.02 0.06" pos="0 -0.02 0.08" rgba="0.18 0.18 0.2 1"/>
-      <geom name="Television_0_g2" type="box" group="1" size="0.40721 0.025 0.23618" pos="0 -0.02 0.37618" rgba="0.18 0.18 0.2 1"/>
-      <geom name="Television_0_g3" type="box" group="1" size="0.38721 0.004 0.21618" pos="0 0.007 0.37618" rgba="0.05 0.08 0.14 1"/>
+      <geom name="Television_0_g2" type="box" group="1" size="0.48372 0.025 0.28056" pos="0 -0.02 0.42056" rgba="0.18 0.18 0.2 1"/>
+      <geom name="Television_0_g3" type="box" group="1" size="0.46372 0.004 0.26056" pos="0 0.007 0.42056" rgba="0.05 0.08 0.14 1"/>
     </body>
-    <body name="Laptop_0" pos="2.7107 1.4292 0.4397" quat="0.00854 0 6e-05 0.99996">
-      <geom name="Laptop_0_g0" type="box" group="1" size="0.16 0.11 0.009" pos="0 0 0.009" rgba="0.867 0.886 0.9 1"/>
+    <body name="Laptop_0" pos="1.9824 3.4495 0.5197" quat="0.76088 4e-05 -4e-05 -0.64889">
+      <geom name="Laptop_0_g0" type="box" group="1" size="0.16 0.11 0.009" pos="0 0 0.009" rgba="0.672 0.679 0.741 1"/>
       <geom name="Laptop_0_g1" type="box" group="1" size="0.14 0.0495 0.001" pos="0 0.02 0.019" rgba="0.07 0.07 0.08 1"/>
       <geom name="Laptop_0_g2" type="box" group="1" size="0.04 0.025 0.001" pos="0 0.09 0.0185" rgba="0.18 0.18 0.2 1"/>
-      <geom name="Laptop_0_g3" type="box" group="1" size="0.16 0.005 0.11" pos="0 -0.14251 0.11709" euler="-0.3 0 0" rgba="0.867 0.886 0.9 1"/>
+      <geom name="Laptop_0_g3" type="box" group="1" size="0.16 0.005 0.11" pos="0 -0.14251 0.11709" euler="-0.3 0 0" rgba="0.672 0.679 0.741 1"/>
       <geom name="Laptop_0_g4" type="box" group="1" size="0.148 0.001 0.098" pos="0 -0.13725 0.11871" euler="-0.3 0 0" rgba="0.2 0.35 0.6 1"/>
     </body>
-    <body name="RemoteControl_0" pos="1.3552 2.7509 0.4197" quat="1 0 0 0.00214">
+    <body name="RemoteControl_0" pos="0.4141 1.1742 0.5197" quat="0.87723 0 0 0.48007">
       <geom name="RemoteControl_0_g0" type="box" group="1" size="0.02 0.085 0.01" pos="0 0 0.01" rgba="0.07 0.07 0.08 1"/>
       <geom name="RemoteControl_0_g1" type="box" group="1" size="0.008 0.008 0.002" pos="0 0.06 0.021" rgba="0.8 0.15 0.15 1"/>
       <geom name="RemoteControl_0_g2" type="box" group="1" size="0.013 0.035 0.002" pos="0 -0.01 0.021" rgba="0.45 0.45 0.48 1"/>
     </body>
-    <body name="Vase_0" pos="3.5965 0.2852 0.4997" quat="0.89568 0 1e-05 0.44471">
-      <geom name="Vase_0_g0" type="mesh" group="1" pos="0 0 0" mesh="vase" rgba="0.28 0.477 0.635 1"/>
-      <geom name="Vase_0_g1" type="sphere" group="1" size="0.035" pos="0 0 0.36" rgba="0.811 0.218 0.22 1"/>
-      <geom name="Vase_0_g2" type="sphere" group="1" size="0.03" pos="0.04 0 0.34" rgba="0.9 0.528 0.147 1"/>
+    <body name="Vase_0" pos="3.4986 2.224 0.4397" quat="0.93011 1e-05 1e-05 -0.36729">
+      <geom name="Vase_0_g0" type="mesh" group="1" pos="0 0 0" mesh="vase" rgba="0.954 0.897 0.917 1"/>
+      <geom name="Vase_0_g1" type="sphere" group="1" size="0.035" pos="0 0 0.36" rgba="0.212 0.538 0.888 1"/>
+      <geom name="Vase_0_g2" type="sphere" group="1" size="0.03" pos="0.04 0 0.34" rgba="0.956 0.739 0.217 1"/>
     </body>
-    <body name="KeyChain_0" pos="2.0185 2.6303 0.4197" quat="0.61512 -3e-05 2e-05 -0.78843">
-      <geom name="KeyChain_0_g0" type="cylinder" group="1" size="0.015 0.002" pos="0 0 0.002" rgba="0.68 0.7 0.73 1"/>
-      <geom name="KeyChain_0_g1" type="box" group="1" size="0.025 0.006 0.002" pos="0.035 0 0.002" rgba="0.8 0.7 0.3 1"/>
+    <body name="Bowl_0" pos="1.6331 2.4308 0.4197" quat="0.88903 0 -8e-05 -0.45786">
+      <geom name="Bowl_0_g0" type="mesh" group="1" pos="0 0 0" mesh="bowl" rgba="0.91 0.907 0.945 1"/>
     </body>
-    <body name="Candle_0" pos="2.296 3.6152 0.5197" quat="0.97549 -6e-05 -3e-05 0.22005">
-      <geom name="Candle_0_g0" type="cylinder" group="1" size="0.03 0.05" pos="0 0 0.05" rgba="0.824 0.209 0.191 1"/>
-      <geom name="Candle_0_g1" type="cylinder" group="1" size="0.003 0.008" pos="0 0 0.108" rgba="0.07 0.07 0.08 1"/>
+    <body name="Newspaper_0" pos="1.0445 3.4476 0.5197" quat="0.76608 0 0 0.64275">
+      <geom name="Newspaper_0_g0" type="box" group="1" size="0.1434 0.2073 0.0046" pos="0 0 0.0046" rgba="0.887 0.842 0.859 1"/>
     </body>
-    <body name="Watch_0" pos="1.8706 3.6359 0.5197" quat="0.65933 0 0 -0.75185">
-      <geom name="Watch_0_g0" type="box" group="1" size="0.012 0.09 0.003" pos="0 0 0.003" rgba="0.709 0.691 0.72 1"/>
+    <body name="CellPhone_0" pos="0.6547 0.9173 0.5197" quat="0.61208 0 0 0.79079">
+      <geom name="CellPhone_0_g0" type="box" group="1" size="0.036 0.075 0.004" pos="0 0 0.004" rgba="0.091 0.046 0.088 1"/>
+      <geom name="CellPhone_0_g1" type="box" group="1" size="0.032 0.067 0.0005" pos="0 0 0.0085" rgba="0.1 0.15 0.25 1"/>
+    </body>
+    <body name="Watch_0" pos="1.3852 3.4695 0.5197" quat="0.62128 0 0 0.78359">
+      <geom name="Watch_0_g0" type="box" group="1" size="0.012 0.09 0.003" pos="0 0 0.003" rgba="0.673 0.687 0.694 1"/>
       <geom name="Watch_0_g1" type="cylinder" group="1" size="0.02 0.005" pos="0 0 0.008" rgba="0.68 0.7 0.73 1"/>
       <geom name="Watch_0_g2" type="cylinder" group="1" size="0.016 0.0005" pos="0 0 0.0135" rgba="0.93 0.93 0.91 1"/>
     </body>
-    <body name="Newspaper_0" pos="1.7526 2.6584 0.4197" quat="0.99863 0 0 -0.05238">
-      <geom name="Newspaper_0_g0" type="box" group="1" size="0.155 0.2065 0.0045" pos="0 0 0.0045" rgba="0.858 0.833 0.801 1"/>
+    <body name="TissueBox_0" pos="1.3066 2.2603 0.4197" quat="0.75273 0 0 -0.65833">
+      <geom name="TissueBox_0_g0" type="box" group="1" size="0.12 0.065 0.06" pos="0 0 0.06" rgba="0.578 0.716 0.843 1"/>
+      <geom name="TissueBox_0_g1" type="ellipsoid" group="1" size="0.04 0.025 0.025" pos="0 0 0.12" rgba="0.93 0.93 0.91 1"/>
     </body>
-    <body name="Statue_0" pos="2.0175 3.8594 0.5197" quat="0.45238 0 0 -0.89182">
-      <geom name="Statue_0_g0" type="box" group="1" size="0.05 0.05 0.015" pos="0 0 0.015" rgba="0.276 0.308 0.336 1"/>
-      <geom name="Statue_0_g1" type="capsule" group="1" size="0.03 0.06" pos="0 0 0.1" rgba="0.276 0.308 0.336 1"/>
-      <geom name="Statue_0_g2" type="sphere" group="1" size="0.035" pos="0 0 0.2" rgba="0.276 0.308 0.336 1"/>
+    <body name="Cup_0" pos="1.7056 3.4095 0.5197" quat="0.77314 -3e-05 -2e-05 -0.63423">
+      <geom name="Cup_0_g0" type="cylinder" group="1" size="0.035 0.055" pos="0 0 0.055" rgba="0.918 0.935 0.934 1"/>
+      <geom name="Cup_0_g1" type="cylinder" group="1" size="0.03 0.001" pos="0 0 0.1105" rgba="0.8 0.85 0.9 1"/>
     </body>
-    <body name="WateringCan_0" pos="0.3733 1.1743 0.5197" quat="0.99285 -1e-05 -1e-05 -0.11938">
-      <geom name="WateringCan_0_g0" type="cylinder" group="1" size="0.08 0.09" pos="0 0 0.09" rgba="0.832 0.289 0.191 1"/>
-      <geom name="WateringCan_0_g1" type="cylinder" group="1" size="0.012 0.1" pos="0.13 0 0.13" euler="0 0.9 0" rgba="0.832 0.289 0.191 1"/>
-      <geom name="WateringCan_0_g2" type="box" group="1" size="0.05 0.01 0.01" pos="0 0 0.22" rgba="0.832 0.289 0.191 1"/>
+    <body name="KeyChain_0" pos="2.1746 0.1667 0.4997" quat="0.90287 2e-05 -3e-05 -0.42991">
+      <geom name="KeyChain_0_g0" type="cylinder" group="1" size="0.015 0.002" pos="0 0 0.002" rgba="0.68 0.7 0.73 1"/>
+      <geom name="KeyChain_0_g1" type="box" group="1" size="0.025 0.006 0.002" pos="0.035 0 0.002" rgba="0.8 0.7 0.3 1"/>
     </body>
-    <body name="Book_0" pos="1.02 3.7964 0.5197" quat="0.87339 0 0 0.48703">
-      <geom name="Book_0_g0" type="box" group="1" size="0.0986 0.1237 0.0105" pos="0 0 0.0105" rgba="0.321 0.711 0.336 1"/>
-      <geom name="Book_0_g1" type="box" group="1" size="0.003 0.1187 0.0075" pos="0.0991 0 0.0105" rgba="0.95 0.93 0.85 1"/>
+    <body name="Box_0" pos="2.387 3.547 0.5197" quat="0.99916 0 0 0.04099">
+      <geom name="Box_0_g0" type="box" group="1" size="0.1264 0.1326 0.1151" pos="0 0 0.1151" rgba="0.76 0.639 0.425 1"/>
     </body>
-    <body name="TissueBox_0" pos="1.4556 3.7261 0.5197" quat="0.62128 0 0 0.78359">
-      <geom name="TissueBox_0_g0" type="box" group="1" size="0.12 0.065 0.0584" pos="0 0 0.0584" rgba="0.892 0.799 0.835 1"/>
-      <geom name="TissueBox_0_g1" type="ellipsoid" group="1" size="0.04 0.025 0.025" pos="0 0 0.1168" rgba="0.93 0.93 0.91 1"/>
+    <body name="Book_0" pos="1.8911 2.4008 0.4197" quat="0.76446 0 0 -0.64468">
+      <geom name="Book_0_g0" type="box" group="1" size="0.0768 0.1091 0.0191" pos="0 0 0.0191" rgba="0.328 0.687 0.348 1"/>
+      <geom name="Book_0_g1" type="box" group="1" size="0.003 0.1041 0.0161" pos="0.0773 0 0.0191" rgba="0.95 0.93 0.85 1"/>
     </body>
-    <body name="Plate_0" pos="2.4374 3.8268 0.5197" quat="0.8295 -1e-05 -1e-05 -0.5585">
-      <geom name="Plate_0_g0" type="cylinder" group="1" size="0.08 0.005" pos="0 0 0.005" rgba="0.692 0.818 0.891 1"/>
-      <geom name="Plate_0_g1" type="cylinder" group="1" size="0.12 0.004" pos="0 0 0.013" rgba="0.692 0.818 0.891 1"/>
+    <body name="CreditCard_0" pos="1.3382 3.6179 0.5197" quat="0.92088 0 0 -0.38985">
+      <geom name="CreditCard_0_g0" type="box" group="1" size="0.043 0.027 0.001" pos="0 0 0.001" rgba="0.61 0.269 0.703 1"/>
     </body>
-    <body name="Bowl_0" pos="2.4057 0.3057 0.4997" quat="0.99573 3e-05 -7e-05 -0.09233">
-      <geom name="Bowl_0_g0" type="mesh" group="1" pos="0 0 0" mesh="bowl" rgba="0.909 0.891 0.905 1"/>
+    <body name="RemoteControl_1" pos="3.2504 2.2349 0.4397" quat="0.27713 0 0 0.96083">
+      <geom name="RemoteControl_1_g0" type="box" group="1" size="0.02 0.085 0.01" pos="0 0 0.01" rgba="0.07 0.07 0.08 1"/>
+      <geom name="RemoteControl_1_g1" type="box" group="1" size="0.008 0.008 0.002" pos="0 0.06 0.021" rgba="0.8 0.15 0.15 1"/>
+      <geom name="RemoteControl_1_g2" type="box" group="1" size="0.013 0.035 0.002" pos="0 -0.01 0.021" rgba="0.45 0.45 0.48 1"/>
+    </body>
+    <body name="Vase_1" pos="0.4286 0.9663 0.5197" quat="0.36539 1e-05 0 -0.93085">
+      <geom name="Vase_1_g0" type="mesh" group="1" pos="0 0 0" mesh="vase" rgba="0.892 0.904 0.948 1"/>
+      <geom name="Vase_1_g1" type="sphere" group="1" size="0.035" pos="0 0 0.36" rgba="0.839 0.224 0.171 1"/>
+      <geom name="Vase_1_g2" type="sphere" group="1" size="0.03" pos="0.04 0 0.34" rgba="0.849 0.189 0.195 1"/>
     </body>
   </worldbody>
 </mujoco>

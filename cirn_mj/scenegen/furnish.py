@@ -89,7 +89,7 @@ def _small_objects(planner: RoomPlanner, rng: np.random.Generator, required: dic
         planner.on_surface(build_model(cls, rng, **hints), rng)
     # A second target instance now and then, so agents cannot count on a single one.
     for cls in required:
-        if _chance(rng, 0.15):
+        if _chance(rng, 0.5):
             planner.on_surface(build_model(cls, rng), rng)
 
 

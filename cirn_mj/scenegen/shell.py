@@ -20,9 +20,9 @@ WINDOW_Z = (0.95, 2.0)
 
 # (width range, depth range) in metres, and the chance of an L-shaped room.
 ROOM_SIZES: dict[str, tuple[tuple[float, float], tuple[float, float], float]] = {
-    "kitchen": ((3.5, 5.0), (3.0, 4.5), 0.3),
-    "living_room": ((4.5, 6.5), (4.0, 5.5), 0.35),
-    "bedroom": ((3.5, 4.75), (3.25, 4.5), 0.25),
+    "kitchen": ((3.25, 4.5), (3.0, 4.0), 0.3),
+    "living_room": ((4.25, 5.75), (3.75, 5.0), 0.35),
+    "bedroom": ((3.25, 4.5), (3.0, 4.0), 0.25),
     "bathroom": ((2.25, 3.0), (2.0, 2.75), 0.0),
 }
 

@@ -1,0 +1,116 @@
+"""The vectorised env against the single env, and the episode sampler."""
+
+from __future__ import annotations
+
+import gzip
+import json
+
+import numpy as np
+import pytest
+
+from cirn_mj.env import ObjectNavEnv
+from cirn_mj.episodes import (SCHEMA_VERSION, load_episodes, random_policy_success, sample_episodes,
+                              save_episodes)
+from cirn_mj.errors import CirnError
+from cirn_mj.navcache import build_caches
+from cirn_mj.vector_env import VectorObjectNavEnv
+from cirn_mj.taxonomy import VOCABULARY
+
+SCENES = ["bathroom_test_00", "bathroom_test_01", "bedroom_test_02"]
+
+
+@pytest.fixture(scope="module")
+def cache_dir(tmp_path_factory):
+    directory = tmp_path_factory.mktemp("navcache")
+    build_caches(SCENES, directory, progress=False)
+    return directory
+
+
+@pytest.mark.parametrize("max_steps", [30, None])
+def test_vector_env_replays_exactly_as_the_single_env(cache_dir, max_steps):
+    n, steps = 48, 60
+    vec = VectorObjectNavEnv(SCENES, n, max_steps=max_steps, seed=3, cache_directory=cache_dir)
+    obs0, _ = vec.reset()
+    starts = [(int(vec.scene[i]), vec.target_classes[vec.target[i]], int(vec.state[i])) for i in range(n)]
+    rng = np.random.default_rng(0)
+    actions = np.where(rng.random((steps, n)) < 0.06, 5, rng.integers(0, 5, size=(steps, n)))
+    record = [vec.step(a) for a in actions]
+    single = ObjectNavEnv(scenes=SCENES, mode="cached", max_steps=max_steps, cache_directory=cache_dir)
+    k = vec.max_detections
+    compared = ended = 0
+    for i, (scene, target, state) in enumerate(starts):
+        _, local = vec.local_state(state)
+        pose = single.scene_cache(SCENES[scene]).graph.pose_of(local)
+        obs, _ = single.reset(options={"scene": SCENES[scene], "target": VOCABULARY[target], "start": pose})
+        assert obs["count"] == obs0["count"][i]
+        assert np.array_equal(obs["boxes"][:k], obs0["boxes"][i])
+        for t in range(steps):
+            obs, reward, term, trunc, info = single.step(int(actions[t, i]))
+            v_obs, v_reward, v_term, v_trunc, v_info = record[t]
+            assert (reward, term, trunc, info["success"]) == \
+                pytest.approx((v_reward[i], v_term[i], v_trunc[i], v_info["success"][i]))
+            compared += 1
+            if term or trunc:
+                ended += 1
+                break
+            for key in ("count", "class_id", "instance", "pixels", "distance", "target"):
+                expected = obs[key][:k] if np.ndim(obs[key]) else obs[key]
+                assert np.array_equal(expected, v_obs[key][i]), key
+            assert np.array_equal(obs["boxes"][:k], v_obs["boxes"][i])
+            assert not obs["count"] > k and np.all(obs["class_id"][k:] == -1)
+    assert compared > 500 and ended > 20
+
+
+def test_vector_env_autoresets_and_rejects_bad_actions(cache_dir):
+    vec = VectorObjectNavEnv(SCENES, 16, max_steps=5, seed=0, cache_directory=cache_dir)
+    vec.reset()
+    for _ in range(5):
+        _, _, term, trunc, _ = vec.step(np.zeros(16, dtype=np.int64))
+    assert trunc.all() and not term.any()
+    assert (vec.steps == 0).all(), "every episode restarted in the same step"
+    with pytest.raises(CirnError, match="out of range"):
+        vec.step(np.full(16, 6))
+    with pytest.raises(CirnError, match="16 integers"):
+        vec.step(np.zeros(3, dtype=np.int64))
+    _, _, term, _, _ = vec.step(np.full(16, 5))  # still usable
+    assert term.all()
+
+
+def test_sampler_is_deterministic_and_valid(cache_dir, tmp_path):
+    a = sample_episodes(SCENES, 60, seed=5, cache_directory=cache_dir)
+    b = sample_episodes(SCENES, 60, seed=5, cache_directory=cache_dir)
+    c = sample_episodes(SCENES, 60, seed=6, cache_directory=cache_dir)
+    assert a == b and a != c
+    assert len({(e.scene, e.target, e.start) for e in a}) == 60
+    env = ObjectNavEnv(scenes=SCENES, mode="cached", cache_directory=cache_dir)
+    for e in a[:25]:
+        obs, info = env.reset(options={"scene": e.scene, "target": e.target, "start": e.start})
+        assert info["optimal_length"] == e.optimal_length == len(e.shortest_path) >= 2
+        assert e.start[3] == 0.0
+        for action in e.shortest_path:
+            obs, reward, term, trunc, info = env.step(action)
+        assert term and info["success"], e
+    p1, p2 = save_episodes(tmp_path / "a.json.gz", a), save_episodes(tmp_path / "b.json.gz", b)
+    assert p1.read_bytes() == p2.read_bytes(), "same episodes, same bytes"
+    assert load_episodes(p1) == a
+
+
+def test_episode_file_errors(tmp_path):
+    with pytest.raises(CirnError, match="does not exist"):
+        load_episodes(tmp_path / "none.json.gz")
+    bad = tmp_path / "bad.json.gz"
+    bad.write_bytes(b"not gzip")
+    with pytest.raises(CirnError, match="not gzipped JSON"):
+        load_episodes(bad)
+    old = tmp_path / "old.json.gz"
+    old.write_bytes(gzip.compress(json.dumps({"schema_version": 99, "episodes": []}).encode()))
+    with pytest.raises(CirnError, match=f"schema version 99; this cirn-mj reads version {SCHEMA_VERSION}"):
+        load_episodes(old)
+
+
+def test_random_policy_is_rarely_successful_and_oracle_always(cache_dir):
+    episodes = sample_episodes(SCENES, 300, seed=1, cache_directory=cache_dir)
+    success = random_policy_success(episodes, seed=0, cache_directory=cache_dir)
+    assert 0.0 < success.mean() < 0.3
+    short = np.array([e.optimal_length <= 3 for e in episodes])
+    assert success[short].mean() > success[~short].mean()
