@@ -66,9 +66,13 @@ class _Paths:
     # contexts (which only the benchmark does, three paths in one process) costs
     # milliseconds on Mesa and would be charged to whichever path runs next.
 
+    # ... and the first view after a switch is slow too (Mesa revalidates its state), so
+    # each block starts with one untimed view of its first pose, for every path alike.
+
     def fast(self, poses: Sequence[Pose]) -> None:
         detect = self.renderer.detect
         self.renderer._gl.make_current()
+        detect(poses[0])
         start = time.perf_counter()
         for pose in poses:
             detect(pose)
@@ -80,6 +84,8 @@ class _Paths:
         scn, con, rect, pixels, eyes = r._seg_scene, r._con, r._rect, r._pixels, r._eyes
         frames = [(p.camera_pos, p.forward, p.up) for p in poses]
         r._gl.make_current()
+        mujoco.mjr_render(rect, scn, con)
+        mujoco.mjr_readPixels(pixels, None, rect, con)
         start = time.perf_counter()
         for pos, forward, up in frames:
             for eye in eyes:
@@ -95,6 +101,9 @@ class _Paths:
         model, data, raw = self.renderer.model, self.renderer.data, self.raw
         if raw._gl_context:
             raw._gl_context.make_current()
+        set_pose(model, data, poses[0])
+        raw.update_scene(data, camera=AGENT_CAMERA)
+        raw.render()
         start = time.perf_counter()
         for pose in poses:
             set_pose(model, data, pose)

@@ -135,6 +135,11 @@ class ObjectNavEnv(gym.Env):
             self._distances[key] = graph.distances_to(graph.goal_states(class_id))
         return self._distances[key]
 
+    def _starts(self, name: str, class_id: int) -> np.ndarray:
+        """Horizon-0 states from which the class is reachable and not yet visible."""
+        dist = self.goal_distances(name, class_id)
+        return np.flatnonzero((dist > 0) & (np.arange(len(dist)) % len(HORIZONS) == 0))
+
     def _similarities(self, target: str) -> np.ndarray:
         """Cosine of every vocabulary class to `target`, indexed by class id."""
         if target not in self._similarity:
@@ -160,8 +165,11 @@ class ObjectNavEnv(gym.Env):
         graph = cache.graph
         present = sorted({c for c in graph.instance_class.tolist()})
         target = options.get("target")
-        if target is None:
-            choices = [c for c in TARGETS[cache.scene.room_type] if CLASS_ID[c] in present]
+        if target is None:  # as the vector env and the sampler draw: reachable targets only
+            choices = [c for c in TARGETS[cache.scene.room_type] if CLASS_ID[c] in present
+                       and len(self._starts(name, CLASS_ID[c]))]
+            if not choices:
+                raise CirnError(f"scene {name!r} has no target reachable from any start")
             target = choices[int(rng.integers(len(choices)))]
         if target not in CLASS_ID:
             raise unknown("target class", target, VOCABULARY)
@@ -173,7 +181,7 @@ class ObjectNavEnv(gym.Env):
         if options.get("start") is not None:
             state = self._start_state(graph, cache, options["start"])
         else:
-            starts = np.flatnonzero((dist > 0) & (np.arange(graph.n_states) % len(HORIZONS) == 0))
+            starts = self._starts(name, target_id)
             if len(starts) == 0:
                 raise CirnError(f"no start in {name!r} from which {target!r} is reachable and "
                                 f"not already visible")
@@ -260,8 +268,9 @@ class ObjectNavEnv(gym.Env):
             instance, boxes, pixels, distance = cache.detections(state)
         else:
             det = self._renderer(self.scene_name).detect(Pose(*self.graph.pose_of(state)))
-            instance, boxes, pixels, distance = (det.instance.astype(np.int16), det.boxes.astype(np.int16),
-                                                 det.pixels, det.distance.astype(np.float32))
+            # Distances as the cache stores them (float32), so both modes decide alike.
+            instance, boxes, pixels, distance = (det.instance, det.boxes, det.pixels,
+                                                 det.distance.astype(np.float32))
         obs = pack_detections(instance, boxes, pixels, distance, self.graph.instance_class)
         obs["target"] = self.target_id
         obs["target_name"] = self.target
