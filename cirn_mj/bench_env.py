@@ -18,6 +18,7 @@ import time
 import mujoco
 import numpy as np
 
+from cirn_mj.bench_render import time_limit
 from cirn_mj.env import ObjectNavEnv
 from cirn_mj.navcache import build_caches, load_scene_cache
 from cirn_mj.navgraph import DONE
@@ -40,22 +41,8 @@ def _run(env: ObjectNavEnv, scene: str, actions: np.ndarray) -> tuple[float, lis
 
 
 def _limit(env: ObjectNavEnv, scene: str, states: list[int]) -> float:
-    renderer = env._renderer(scene)
     graph = env.scene_cache(scene).graph
-    frames = [Pose(*graph.pose_of(s)) for s in states]
-    frames = [(p.camera_pos, p.forward, p.up) for p in frames]
-    scn, con, rect, pixels, eyes = (renderer._seg_scene, renderer._con, renderer._rect,
-                                    renderer._pixels, renderer._eyes)
-    renderer._gl.make_current()
-    start = time.perf_counter()
-    for pos, forward, up in frames:
-        for eye in eyes:
-            eye.pos[:] = pos
-            eye.forward[:] = forward
-            eye.up[:] = up
-        mujoco.mjr_render(rect, scn, con)
-        mujoco.mjr_readPixels(pixels, None, rect, con)
-    return time.perf_counter() - start
+    return time_limit(env._renderer(scene), [Pose(*graph.pose_of(s)) for s in states])
 
 
 def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int = 100,

@@ -53,6 +53,26 @@ def _rate(n: int, seconds: float) -> float:
     return n / seconds if seconds > 0 else float("inf")
 
 
+def time_limit(renderer: SceneRenderer, poses: Sequence[Pose]) -> float:
+    """Seconds for `mjr_render` + `mjr_readPixels` alone of `poses` (camera vectors are
+    prepared before the clock; one untimed view first, as for every path)."""
+    r = renderer
+    scn, con, rect, pixels, eyes = r._seg_scene, r._con, r._rect, r._pixels, r._eyes
+    frames = [(p.camera_pos, p.forward, p.up) for p in poses]
+    r._gl.make_current()
+    mujoco.mjr_render(rect, scn, con)
+    mujoco.mjr_readPixels(pixels, None, rect, con)
+    start = time.perf_counter()
+    for pos, forward, up in frames:
+        for eye in eyes:
+            eye.pos[:] = pos
+            eye.forward[:] = forward
+            eye.up[:] = up
+        mujoco.mjr_render(rect, scn, con)
+        mujoco.mjr_readPixels(pixels, None, rect, con)
+    return time.perf_counter() - start
+
+
 class _Paths:
     """The three ways to turn a pose into a view, each timed on its own clock."""
 
@@ -79,22 +99,7 @@ class _Paths:
         self.seconds["fast"] += time.perf_counter() - start
 
     def limit(self, poses: Sequence[Pose]) -> None:
-        """Render + read-back alone; the GL camera vectors are prepared before the clock."""
-        r = self.renderer
-        scn, con, rect, pixels, eyes = r._seg_scene, r._con, r._rect, r._pixels, r._eyes
-        frames = [(p.camera_pos, p.forward, p.up) for p in poses]
-        r._gl.make_current()
-        mujoco.mjr_render(rect, scn, con)
-        mujoco.mjr_readPixels(pixels, None, rect, con)
-        start = time.perf_counter()
-        for pos, forward, up in frames:
-            for eye in eyes:
-                eye.pos[:] = pos
-                eye.forward[:] = forward
-                eye.up[:] = up
-            mujoco.mjr_render(rect, scn, con)
-            mujoco.mjr_readPixels(pixels, None, rect, con)
-        self.seconds["limit"] += time.perf_counter() - start
+        self.seconds["limit"] += time_limit(self.renderer, poses)
 
     def raw_views(self, poses: Sequence[Pose]) -> None:
         """What a user of `mujoco.Renderer` would write: pose the agent, update, render."""

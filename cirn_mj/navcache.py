@@ -12,21 +12,19 @@ import glob
 import hashlib
 import io
 import json
-import multiprocessing
 import os
 import re
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
 from cirn_mj.detections import MIN_PIXELS, SUCCESS_DISTANCE
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
 from cirn_mj.navgraph import NavGraph, build_transitions
+from cirn_mj.parallel import map_with_progress
 from cirn_mj.scene import Scene, load_scene
 from cirn_mj.sim import IMAGE_SIZE, Pose, SceneRenderer
 
@@ -158,19 +156,6 @@ def build_caches(scenes: list[str], directory: Path | None = None, workers: int 
     directory.mkdir(parents=True, exist_ok=True)
     for name in scenes:  # bad names fail here, before any worker starts
         load_scene(name)
-    workers = workers or min(len(scenes), os.cpu_count() or 1)
     jobs = [(name, str(directory), size) for name in scenes]
-    results = []
-    with tqdm(total=len(jobs), desc="building caches", unit="scene", disable=not progress) as bar:
-        if workers <= 1:
-            for job in jobs:
-                results.append(_build_one(job))
-                bar.update()
-        else:
-            # Spawn, not fork: a process that has rendered holds GL/llvmpipe threads, and a
-            # forked child can block forever on a lock one of them held.
-            with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-                for result in pool.map(_build_one, jobs):
-                    results.append(result)
-                    bar.update()
+    results = map_with_progress(_build_one, jobs, "building caches", workers=workers, progress=progress)
     return results

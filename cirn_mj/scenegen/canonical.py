@@ -8,12 +8,10 @@ and a test checks that the files do not change.
 from __future__ import annotations
 
 import json
-import os
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
-from tqdm import tqdm
+from cirn_mj.parallel import map_with_progress
 
 from cirn_mj.taxonomy import ROOM_TYPES
 
@@ -52,19 +50,8 @@ def generate_canonical(out_dir: str | Path, specs: list[CanonicalScene] | None =
                        workers: int | None = None, progress: bool = True) -> list[str]:
     """Generate `specs` (all canonical scenes by default) into `out_dir`, in parallel."""
     specs = canonical_scenes() if specs is None else specs
-    workers = workers or min(len(specs), os.cpu_count() or 1)
     jobs = [(s, str(out_dir)) for s in specs]
-    done = []
-    with tqdm(total=len(jobs), desc="generating scenes", unit="scene", disable=not progress) as bar:
-        if workers <= 1:
-            for job in jobs:
-                done.append(_generate_one(job))
-                bar.update()
-        else:
-            with ProcessPoolExecutor(workers) as pool:
-                for name in pool.map(_generate_one, jobs):
-                    done.append(name)
-                    bar.update()
+    done = map_with_progress(_generate_one, jobs, "generating scenes", workers=workers, progress=progress)
     if specs == canonical_scenes():
         write_index(out_dir)
     return done
