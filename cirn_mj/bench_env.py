@@ -1,9 +1,9 @@
 """How fast the environment steps: online (MuJoCo renders each step), cached, vectorised.
 
 For each scene, a fixed random action sequence (no Done, so episodes run on) is stepped in
-online mode, and the views it visited are rendered again with `mjr_render` +
-`mjr_readPixels` alone (`limit_render_per_s`, as in `bench render`); `online_ratio` is
-the online rate over that limit. The same sequence is stepped in cached mode, and a
+online mode, and, block by block in turn, the views it visited are rendered again with
+`mjr_render` + `mjr_readPixels` alone (`limit_render_per_s`, as in `bench render`);
+`online_ratio` is the online rate over that limit. The same sequence is stepped in cached mode, and a
 vectorised env of 4096 episodes over all the scenes steps random actions. Cache build
 time and size are read from the caches (built first where missing). Medians over scenes.
 """
@@ -26,6 +26,7 @@ from cirn_mj.sim import Pose
 from cirn_mj.vector_env import VectorObjectNavEnv
 
 VECTOR_ENVS = 4096
+BLOCK = 25
 
 
 def _run(env: ObjectNavEnv, scene: str, actions: np.ndarray) -> tuple[float, list[int]]:
@@ -37,6 +38,15 @@ def _run(env: ObjectNavEnv, scene: str, actions: np.ndarray) -> tuple[float, lis
         states.append(info["state"])
         if terminated or truncated:
             env.reset(seed=len(states), options={"scene": scene})
+    return time.perf_counter() - start, states
+
+
+def _steps(env: ObjectNavEnv, actions: np.ndarray) -> tuple[float, list[int]]:
+    """Seconds for `actions` in a running episode (no Done, no truncation), and the states."""
+    states = []
+    start = time.perf_counter()
+    for a in actions:
+        states.append(env.step(int(a))[4]["state"])
     return time.perf_counter() - start, states
 
 
@@ -56,8 +66,16 @@ def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int =
         for scene in scenes:
             actions = rng.integers(0, DONE, size=steps_per_scene)
             _run(online, scene, actions[:10])  # warm up: renderer, tables
-            t_online, states = _run(online, scene, actions)
-            t_limit = _limit(online, scene, states)
+            # Online steps and the limit take turns in blocks over the same views, so that a
+            # machine whose speed drifts slows both alike.
+            t_online = t_limit = 0.0
+            states: list[int] = []
+            online.reset(seed=0, options={"scene": scene})
+            for k in range(0, steps_per_scene, BLOCK):
+                seconds, block_states = _steps(online, actions[k:k + BLOCK])
+                t_online += seconds
+                t_limit += _limit(online, scene, block_states)
+                states += block_states
             _run(cached, scene, actions[:10])
             t_cached, _ = _run(cached, scene, actions)
             cache = load_scene_cache(scene)

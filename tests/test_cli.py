@@ -78,3 +78,30 @@ def test_contact_sheet_has_a_row_per_room_type(tmp_path):
     assert main(["contact-sheet", "--out", str(out), "--per-room", "2", "--size", "96"]) == 0
     image = cv2.imread(str(out))
     assert image.shape == (4 * 96, 2 * 96, 3)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["build-cache", "no_such_scene"], "no_such_scene"),
+    (["episodes", "stats", "--room-type", "garage"], "unknown room type 'garage'"),
+    (["episodes", "juggle"], "unknown episodes action 'juggle'; allowed: sample, stats, show"),
+    (["episodes", "show", "--file", "missing.json.gz"], "does not exist"),
+    (["bench", "physics"], "allowed: render, env"),
+])
+def test_navigation_commands_bad_input(args, message, tmp_path, monkeypatch):
+    monkeypatch.setenv("CIRN_MJ_CACHE", str(tmp_path / "cache"))
+    result = run_cli(*args)
+    assert result.returncode == 2 and message in result.stderr, result.stderr
+    assert "Traceback" not in result.stderr
+
+
+def test_episodes_sample_and_show(tmp_path, monkeypatch):
+    monkeypatch.setenv("CIRN_MJ_CACHE", str(tmp_path / "cache"))
+    out = tmp_path / "eps.json.gz"
+    result = run_cli("episodes", "sample", "--scenes", "bathroom_test_02", "--count", "7",
+                     "--seed", "3", "--out", str(out))
+    assert result.returncode == 0, result.stderr
+    from cirn_mj.episodes import load_episodes
+    episodes = load_episodes(out)
+    assert len(episodes) == 7 and {e.scene for e in episodes} == {"bathroom_test_02"}
+    shown = run_cli("episodes", "show", "--file", str(out), "--count", "3")
+    assert shown.returncode == 0 and len(shown.stdout.strip().splitlines()) == 3
