@@ -24,6 +24,7 @@ import numpy as np
 
 MIN_PIXELS = 16  # fewest visible pixels for an instance to count as detected (and for success)
 SUCCESS_DISTANCE = 1.5  # metres from the camera to the closest point of the instance's AABB
+SEGMENT_ID_MASK = 0xFFFFFF  # the id bits of a read-back pixel: r | g << 8 | b << 16, alpha above
 
 
 @dataclass(frozen=True)
@@ -117,7 +118,8 @@ class DetectionExtractor:
         neighbours in a strided array is much slower.
         """
         starts = self._run_starts(ids)
-        return self._from_runs(starts, np.take(lookup, ids[starts], mode="clip"), camera_pos)
+        segment = ids[starts] & SEGMENT_ID_MASK
+        return self._from_runs(starts, np.take(lookup, segment, mode="clip"), camera_pos)
 
     def _run_starts(self, values: np.ndarray) -> np.ndarray:
         """Flat indices where a run begins: the value changes, or a new row begins."""

@@ -21,6 +21,7 @@ instance indices through a lookup table, without `MjData` or kinematics.
 
 from __future__ import annotations
 
+import ctypes
 import math
 import os
 from dataclasses import dataclass
@@ -28,7 +29,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from cirn_mj.detections import MIN_PIXELS, DetectionExtractor, Detections
+from cirn_mj.detections import MIN_PIXELS, SEGMENT_ID_MASK, DetectionExtractor, Detections
 from cirn_mj.errors import CirnError
 from cirn_mj.gl import make_context
 from cirn_mj.scene import Scene, load_scene
@@ -46,6 +47,19 @@ AGENT_HEAD = "agent_head"
 AGENT_GEOM = "agent_collision"
 AGENT_CAMERA = "agent_eye"
 AGENT_JOINTS = ("agent_x", "agent_y", "agent_heading", "agent_horizon")
+
+
+_GL_RGBA, _GL_UNSIGNED_BYTE = 0x1908, 0x1401
+
+
+def _raw_read_pixels():
+    """`glReadPixels` without PyOpenGL's argument conversion (pointer output), or None
+    when PyOpenGL cannot provide it (then mjr_readPixels is used)."""
+    try:
+        from OpenGL.raw.GL.VERSION.GL_1_0 import glReadPixels
+    except Exception:  # no PyOpenGL or no GL platform: the slower path still works
+        return None
+    return glReadPixels
 
 
 @dataclass(frozen=True)
@@ -169,6 +183,14 @@ class SceneRenderer:
         self._pixels = np.empty((self.size, self.size, 3), dtype=np.uint8)  # bottom row first
         self._ids16 = np.ndarray((n_pixels,), dtype="<u2", buffer=self._pixels, strides=(3,))
         self._ids = np.empty(n_pixels, dtype=np.uint16)  # bottom row first
+        # Read-back as RGBA straight into a uint32 per pixel: Mesa copies RGBA framebuffers
+        # without repacking (about 0.09 ms a view faster than mjr_readPixels' RGB here),
+        # and the pixels need no copy before the extractor compares neighbours. A
+        # multisampled offscreen buffer must be resolved first, which mjr_readPixels does.
+        self._rgba = np.empty((self.size, self.size, 4), dtype=np.uint8)
+        self._ids32 = self._rgba.reshape(-1).view("<u4")
+        self._read_rgba = _raw_read_pixels() if self.model.vis.quality.offsamples == 0 else None
+        self._rgba_pointer = ctypes.c_void_p(self._rgba.ctypes.data)
         self._extract = DetectionExtractor(self.scene.class_ids, self.scene.aabbs, self.size,
                                            self.size, min_pixels, flip_rows=True)
 
@@ -206,9 +228,14 @@ class SceneRenderer:
             eye.forward[:] = forward
             eye.up[:] = up
         mujoco.mjr_render(self._rect, self._seg_scene, self._con)
+        # IDCOLOR writes id = r | g << 8 | b << 16 (alpha above it: consumers mask with
+        # SEGMENT_ID_MASK). Ids are < 2**16 (checked in __init__).
+        if self._read_rgba is not None:
+            self._read_rgba(0, 0, self.size, self.size, _GL_RGBA, _GL_UNSIGNED_BYTE,
+                            self._rgba_pointer)
+            return self._ids32
         mujoco.mjr_readPixels(self._pixels, None, self._rect, self._con)
-        # IDCOLOR writes id = r | g << 8 | b << 16; ids are < 2**16 (checked in __init__),
-        # so b is 0 and the little-endian uint16 at each pixel's first byte is the id. A
+        # b is 0, so the little-endian uint16 at each pixel's first byte is the id; a
         # contiguous copy makes the extractor's neighbour comparison several times faster.
         np.copyto(self._ids, self._ids16)
         return self._ids
@@ -220,7 +247,7 @@ class SceneRenderer:
 
     def render_segmentation(self, pose: Pose) -> np.ndarray:
         """(H, W) int32 instance index per pixel, top row first; -1 for nothing or the shell."""
-        shifted = np.take(self._segid_to_shifted, self._render_ids(pose), mode="clip")
+        shifted = np.take(self._segid_to_shifted, self._render_ids(pose) & SEGMENT_ID_MASK, mode="clip")
         shifted = shifted.reshape(self.size, self.size)
         return (shifted[::-1] - 1).astype(np.int32)
 
