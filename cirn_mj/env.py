@@ -136,9 +136,7 @@ class ObjectNavEnv(gym.Env):
         return self._distances[key]
 
     def _starts(self, name: str, class_id: int) -> np.ndarray:
-        """Horizon-0 states from which the class is reachable and not yet visible."""
-        dist = self.goal_distances(name, class_id)
-        return np.flatnonzero((dist > 0) & (np.arange(len(dist)) % len(HORIZONS) == 0))
+        return self.scene_cache(name).graph.start_states(self.goal_distances(name, class_id))
 
     def _similarities(self, target: str) -> np.ndarray:
         """Cosine of every vocabulary class to `target`, indexed by class id."""
@@ -264,20 +262,23 @@ class ObjectNavEnv(gym.Env):
 
     def _observe(self) -> dict:
         cache, state = self.cache, self._state
+        images = {}
         if self.mode == "cached":
             instance, boxes, pixels, distance = cache.detections(state)
         else:
-            det = self._renderer(self.scene_name).detect(Pose(*self.graph.pose_of(state)))
+            renderer, pose = self._renderer(self.scene_name), Pose(*self.graph.pose_of(state))
+            if self.image_obs:  # one segmentation render serves both
+                det, images["segmentation"] = renderer.detect_and_segment(pose)
+                images["rgb"] = renderer.render_rgb(pose)
+            else:
+                det = renderer.detect(pose)
             # Distances as the cache stores them (float32), so both modes decide alike.
             instance, boxes, pixels, distance = (det.instance, det.boxes, det.pixels,
                                                  det.distance.astype(np.float32))
         obs = pack_detections(instance, boxes, pixels, distance, self.graph.instance_class)
         obs["target"] = self.target_id
         obs["target_name"] = self.target
-        if self.image_obs:
-            renderer, pose = self._renderer(self.scene_name), Pose(*self.graph.pose_of(state))
-            obs["rgb"] = renderer.render_rgb(pose)
-            obs["segmentation"] = renderer.render_segmentation(pose)
+        obs.update(images)
         return obs
 
     def _view_similarity(self, obs) -> float:

@@ -18,7 +18,7 @@ import numpy as np
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
 from cirn_mj.navcache import load_scene_cache
-from cirn_mj.navgraph import HORIZONS
+from cirn_mj.scene import load_scene
 from cirn_mj.taxonomy import CLASS_ID, TARGETS
 
 SCHEMA_VERSION = 1
@@ -50,7 +50,7 @@ def sample_episodes(scenes, count: int, seed: int, targets: dict | None = None,
             if CLASS_ID[cls] not in g.instance_class:
                 continue
             dist = g.distances_to(g.goal_states(CLASS_ID[cls]))
-            starts = np.flatnonzero((dist > 0) & (np.arange(g.n_states) % len(HORIZONS) == 0))
+            starts = g.start_states(dist)
             if len(starts):
                 options.append((cls, dist, starts))
         if options:
@@ -116,16 +116,16 @@ def random_policy_success(episodes: list[Episode], seed: int = 0, cache_director
     if not episodes:
         return np.zeros(0, dtype=bool)
     scenes = sorted({e.scene for e in episodes})
-    graphs = {name: load_scene_cache(name, cache_directory) for name in scenes}
+    room_of = {name: load_scene(name).room_type for name in scenes}  # manifests only
     targets: dict[str, set[str]] = {}  # the vector env plays just the targets asked for
     for e in episodes:
-        targets.setdefault(graphs[e.scene].scene.room_type, set()).add(e.target)
+        targets.setdefault(room_of[e.scene], set()).add(e.target)
     env = VectorObjectNavEnv(scenes, len(episodes), max_steps=max_steps, seed=seed,
                              targets=targets, cache_directory=cache_directory)
     index = {name: k for k, name in enumerate(scenes)}
     states = []
     for e in episodes:
-        state = graphs[e.scene].graph.state_at(*e.start)
+        state = env.graphs[index[e.scene]].state_at(*e.start)
         if state is None:
             raise CirnError(f"episode start {e.start} is not a state of {e.scene!r}")
         states.append(env.state_offsets[index[e.scene]] + state)

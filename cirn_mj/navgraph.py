@@ -144,6 +144,12 @@ class NavGraph:
             frontier = reaches
         return dist
 
+    def start_states(self, dist: np.ndarray) -> np.ndarray:
+        """Where episodes may start, given goal distances: horizon 0, the goal reachable and
+        not already visible (DESIGN.md's starts; the env, sampler and vector env share it)."""
+        horizon0 = np.arange(self.n_states) % len(HORIZONS) == 0
+        return np.flatnonzero((dist > 0) & horizon0)
+
     def shortest_path(self, start: int, dist: np.ndarray) -> list[int]:
         """Actions from `start` to the nearest goal, ending with Done; [] if unreachable.
         Ties go to the first action in ACTIONS order, so the path is deterministic."""

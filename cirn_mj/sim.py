@@ -247,7 +247,16 @@ class SceneRenderer:
 
     def render_segmentation(self, pose: Pose) -> np.ndarray:
         """(H, W) int32 instance index per pixel, top row first; -1 for nothing or the shell."""
-        shifted = np.take(self._segid_to_shifted, self._render_ids(pose) & SEGMENT_ID_MASK, mode="clip")
+        return self._labels(self._render_ids(pose))
+
+    def detect_and_segment(self, pose: Pose) -> tuple[Detections, np.ndarray]:
+        """`detect` and `render_segmentation` of one view from a single render."""
+        ids = self._render_ids(pose)
+        det = self._extract.from_segment_ids(ids, self._segid_to_shifted, pose.camera_pos)
+        return det, self._labels(ids)
+
+    def _labels(self, ids: np.ndarray) -> np.ndarray:
+        shifted = np.take(self._segid_to_shifted, ids & SEGMENT_ID_MASK, mode="clip")
         shifted = shifted.reshape(self.size, self.size)
         return (shifted[::-1] - 1).astype(np.int32)
 

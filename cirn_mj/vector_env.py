@@ -28,7 +28,7 @@ from cirn_mj.env import (MAX_DETECTIONS, SHAPING_SCALE, STEP_PENALTY, SUCCESS_RE
                          eval_steps)
 from cirn_mj.errors import CirnError
 from cirn_mj.navcache import load_scene_cache
-from cirn_mj.navgraph import DONE, HORIZONS, N_ACTIONS, UNREACHABLE
+from cirn_mj.navgraph import DONE, N_ACTIONS, UNREACHABLE
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 
 
@@ -78,17 +78,17 @@ class VectorObjectNavEnv:
             gl = np.zeros((g.n_states, n_t), dtype=bool)
             dd = np.full((g.n_states, n_t), UNREACHABLE, dtype=np.int32)
             allowed = [t for t in targets.get(cache.scene.room_type, ()) if CLASS_ID[t] in g.instance_class]
+            rows = np.repeat(np.arange(g.n_states), counts)  # the state of each detection
             for c in allowed:
                 ti = t_index[CLASS_ID[c]]
                 # Success as ObjectNavEnv decides it: from the observation's float32 distances.
                 near = (cls == CLASS_ID[c]) & (distance <= np.float32(SUCCESS_DISTANCE))
-                rows = np.repeat(np.arange(g.n_states), counts)
                 gl[np.unique(rows[near]), ti] = True
                 dd[:, ti] = g.distances_to(gl[:, ti])
             goal.append(gl)
             dist.append(dd)
-            valid = [(t_index[CLASS_ID[c]], np.flatnonzero((dd[:, t_index[CLASS_ID[c]]] > 0)
-                      & (np.arange(g.n_states) % len(HORIZONS) == 0)) + base) for c in allowed]
+            valid = [(t_index[CLASS_ID[c]], g.start_states(dd[:, t_index[CLASS_ID[c]]]) + base)
+                     for c in allowed]
             valid = [(ti, s) for ti, s in valid if len(s)]
             if not valid:
                 raise CirnError(f"scene {cache.scene.name!r} has no reachable target among {targets}")
@@ -101,7 +101,7 @@ class VectorObjectNavEnv:
         self.view_sim = np.concatenate(view_sim)
         self.goal = np.concatenate(goal)
         self.dist = np.concatenate(dist)
-        self.instance_class = [c.graph.instance_class for c in caches]
+        self.graphs = [c.graph for c in caches]  # per scene, in `scenes` order
         self._flatten_detections(det_parts, caches)
         # Episode draws: per scene its targets; per (scene, target) its starts, flat.
         self._n_targets = np.array([len(t) for t in scene_targets], dtype=np.int64)
