@@ -26,11 +26,10 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from cirn_mj.navgraph import HORIZONS
 from cirn_mj.scene import Scene, load_scene
 from cirn_mj.sim import AGENT_CAMERA, AGENT_RADIUS, IMAGE_SIZE, Pose, SceneRenderer, set_pose
 from cirn_mj.taxonomy import CLASS_ID, room_classes
-
-HORIZONS = (0.0, 30.0)
 
 
 def bench_poses(scene: Scene, n: int, seed: int = 0) -> list[Pose]:

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+GRID = 0.25  # metres: the navigation grid, room dimensions and start positions are on it
+
 
 def point_in_polygon(x: float, y: float, polygon: Sequence[Sequence[float]]) -> bool:
     """Whether (x, y) lies inside `polygon` (even-odd rule). Half-open: a point on an

@@ -21,10 +21,10 @@ import mujoco
 import numpy as np
 
 from cirn_mj.detections import MIN_PIXELS, SUCCESS_DISTANCE
+from cirn_mj.geometry import GRID
 from cirn_mj.scene import Scene
 from cirn_mj.sim import AGENT_GEOM, AGENT_JOINTS, compile_with_agent
 
-GRID = 0.25
 HEADINGS = 8
 HORIZONS = (0.0, 30.0)
 STATES_PER_CELL = HEADINGS * len(HORIZONS)

@@ -16,11 +16,10 @@ from tqdm import tqdm
 
 from cirn_mj.detections import Detections
 from cirn_mj.files import atomic_write
+from cirn_mj.geometry import GRID
 from cirn_mj.scene import Scene
 from cirn_mj.sim import AGENT_RADIUS, Pose, SceneRenderer
 from cirn_mj.taxonomy import ROOM_TYPES
-
-GRID = 0.25
 
 
 def instance_colours(n: int) -> np.ndarray:

@@ -20,6 +20,7 @@ import numpy as np
 
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
+from cirn_mj.geometry import GRID
 from cirn_mj.scenegen.compose import compose, mesh_files, to_xml
 from cirn_mj.scenegen.furnish import furnish_stage
 from cirn_mj.scenegen.meshes import write_meshes
@@ -27,6 +28,7 @@ from cirn_mj.scenegen.planner import PlacementError, RoomPlanner
 from cirn_mj.scenegen.settle import settle_stage
 from cirn_mj.scenegen.shell import footprint_stage, style_stage, walls_stage
 from cirn_mj.scenegen.spec import SceneLayout
+from cirn_mj.sim import AGENT_RADIUS
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, check_room_type
 
 GENERATOR_VERSION = "0.1.0"
@@ -34,9 +36,7 @@ MANIFEST_FORMAT = 1
 MAX_ATTEMPTS = 50
 MIN_CLASSES = 15
 MIN_REACHABLE = 0.35
-AGENT_RADIUS = 0.2
 AGENT_HEIGHT = 1.7  # what the agent's body and camera sweep; higher wall items do not block
-GRID = 0.25
 STAGES = ("footprint", "walls", "style", "furnish")
 
 

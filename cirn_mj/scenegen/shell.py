@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from cirn_mj.geometry import GRID
 from cirn_mj.scenegen.spec import Footprint, Opening, Style, WallEdge
 
-GRID = 0.25
 WALL_THICKNESS = 0.1
 WALL_HEIGHT = 2.5
 DOOR_WIDTH = 0.9
