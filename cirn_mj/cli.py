@@ -10,8 +10,6 @@ import json
 import sys
 from pathlib import Path
 
-import numpy as np
-
 from cirn_mj.errors import CirnError
 
 DEFAULT_SHEET = "contact_sheet.png"
@@ -115,6 +113,8 @@ def _cmd_build_cache(args) -> None:
 
 
 def _cmd_episodes(args) -> None:
+    import numpy as np
+
     from cirn_mj.episodes import (length_histogram, load_episodes, random_policy_success,
                                   sample_episodes, save_episodes)
     from cirn_mj.scenegen import canonical_scenes

@@ -24,6 +24,9 @@ import numpy as np
 
 MIN_PIXELS = 16  # fewest visible pixels for an instance to count as detected (and for success)
 SUCCESS_DISTANCE = 1.5  # metres from the camera to the closest point of the instance's AABB
+# Observations and caches keep distances as float32; the success rule is decided on those
+# (online and cached modes, the single and the vectorised env all decide alike).
+SUCCESS_DISTANCE_F32 = np.float32(SUCCESS_DISTANCE)
 SEGMENT_ID_MASK = 0xFFFFFF  # the id bits of a read-back pixel: r | g << 8 | b << 16, alpha above
 
 

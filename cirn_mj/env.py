@@ -24,7 +24,7 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.error import InvalidAction, ResetNeeded
 
-from cirn_mj.detections import SUCCESS_DISTANCE
+from cirn_mj.detections import SUCCESS_DISTANCE_F32
 from cirn_mj.embeddings import load_embeddings
 from cirn_mj.errors import CirnError, unknown
 from cirn_mj.navcache import SceneCache, load_scene_cache
@@ -290,7 +290,7 @@ class ObjectNavEnv(gym.Env):
     def _sees_target(self, obs) -> bool:
         n = obs["count"]
         return bool(np.any((obs["class_id"][:n] == self.target_id)
-                           & (obs["distance"][:n] <= np.float32(SUCCESS_DISTANCE))))
+                           & (obs["distance"][:n] <= SUCCESS_DISTANCE_F32)))
 
     def _info(self, success: bool) -> dict:
         d = self._dist[self._state]

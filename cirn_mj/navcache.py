@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cirn_mj.detections import MIN_PIXELS, SUCCESS_DISTANCE
+from cirn_mj.detections import MIN_PIXELS, SUCCESS_DISTANCE, SUCCESS_DISTANCE_F32
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
 from cirn_mj.navgraph import NavGraph, build_transitions
@@ -86,7 +86,7 @@ def build_scene_cache(scene: Scene | str, size: int = IMAGE_SIZE) -> SceneCache:
     det_distance = np.concatenate([d.distance for d in parts]).astype(np.float32)
     visible = np.zeros((graph_stub.n_states, len(scene.instances)), dtype=bool)
     rows = np.repeat(np.arange(graph_stub.n_states), np.diff(offsets))
-    near = det_distance <= np.float32(SUCCESS_DISTANCE)
+    near = det_distance <= SUCCESS_DISTANCE_F32
     visible[rows[near], det_instance[near]] = True
     graph = NavGraph(cells, next_state, visible, scene.class_ids)
     return SceneCache(scene, scene_key(scene, size), graph, offsets, det_instance, det_boxes,

@@ -20,7 +20,6 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from cirn_mj.detections import MIN_PIXELS, SUCCESS_DISTANCE
 from cirn_mj.geometry import GRID
 from cirn_mj.scene import Scene
 from cirn_mj.sim import AGENT_GEOM, AGENT_JOINTS, compile_with_agent
@@ -217,7 +216,3 @@ def build_transitions(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
                 nxt[s, LOOK_DOWN] = NavGraph.state_of(k, h, min(v + 1, len(HORIZONS) - 1))
     return np.array(cells, dtype=np.int32).reshape(-1, 2), nxt
 
-
-def visibility_from(detections_distance: np.ndarray, detections_pixels: np.ndarray) -> np.ndarray:
-    """The success rule on detections: enough pixels and within SUCCESS_DISTANCE."""
-    return (detections_pixels >= MIN_PIXELS) & (detections_distance <= SUCCESS_DISTANCE)

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cirn_mj.detections import SUCCESS_DISTANCE
+from cirn_mj.detections import SUCCESS_DISTANCE_F32
 from cirn_mj.embeddings import load_embeddings
 from cirn_mj.env import (MAX_DETECTIONS, SHAPING_SCALE, STEP_PENALTY, SUCCESS_REWARD, BadAction,
                          eval_steps)
@@ -82,7 +82,7 @@ class VectorObjectNavEnv:
             for c in allowed:
                 ti = t_index[CLASS_ID[c]]
                 # Success as ObjectNavEnv decides it: from the observation's float32 distances.
-                near = (cls == CLASS_ID[c]) & (distance <= np.float32(SUCCESS_DISTANCE))
+                near = (cls == CLASS_ID[c]) & (distance <= SUCCESS_DISTANCE_F32)
                 gl[np.unique(rows[near]), ti] = True
                 dd[:, ti] = g.distances_to(gl[:, ti])
             goal.append(gl)
