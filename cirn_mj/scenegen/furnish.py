@@ -240,7 +240,7 @@ def bathroom(planner: RoomPlanner, rng: np.random.Generator) -> None:
         model = build_model(cls, rng)
         if any(planner.scan_wall(model, e, 0.0) for e in rng.permutation(len(walls))):
             break
-    _need(planner.anywhere_on_walls(build_model("Toilet", rng), rng), "a toilet")
+    toilet = _need(planner.anywhere_on_walls(build_model("Toilet", rng), rng), "a toilet")
     sink = _need(planner.anywhere_on_walls(build_model("Sink", rng, room_type="bathroom"), rng), "a sink")
     edge, u = planner.wall_of[sink.name]
     mirror = build_model("Mirror", rng, width=min(0.8, sink.model.bounds[3] - sink.model.bounds[0]))
@@ -249,7 +249,6 @@ def bathroom(planner: RoomPlanner, rng: np.random.Generator) -> None:
     holder = _need(planner.on_wall_anywhere(build_model("TowelHolder", rng), rng, (1.0, 1.3)),
                    "a towel holder")
     planner.hang_on(build_model("Towel", rng), holder, 0.03)
-    toilet = next(p for p in planner.placements if p.cls == "Toilet")
     t_edge, t_u = planner.wall_of[toilet.name]
     hanger_model = build_model("ToiletPaperHanger", rng)
     hanger = None

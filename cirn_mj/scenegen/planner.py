@@ -91,9 +91,6 @@ class RoomPlanner:
         return WorldSurface(owner, (min(xs), min(ys), max(xs), max(ys)), pos[2] + s.z,
                             s.clearance, [])
 
-    def by_name(self, name: str) -> Placement:
-        return next(p for p in self.placements if p.name == name)
-
     def classes(self) -> set[str]:
         return {p.cls for p in self.placements}
 
