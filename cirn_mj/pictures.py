@@ -31,7 +31,7 @@ def instance_colours(n: int) -> np.ndarray:
 
 def colour_segmentation(labels: np.ndarray, n_instances: int) -> np.ndarray:
     """RGB image of an instance-label image; -1 (walls, floor, nothing) is dark grey."""
-    palette = np.vstack([instance_colours(n_instances), [[40, 40, 40]]])
+    palette = np.vstack([instance_colours(n_instances), np.full((1, 3), 40, np.uint8)])
     return palette[np.where(labels < 0, n_instances, labels)]
 
 
