@@ -11,3 +11,10 @@ _os.environ.setdefault("MUJOCO_GL", _select_backend())
 _limit_rasteriser_threads()
 
 __version__ = "0.1.0"
+
+# `gymnasium.make("cirn_mj/ObjectNav-v0")` works after `import cirn_mj` alone; the entry
+# point is a string, so neither the env module nor any GL or torch code is imported here.
+import gymnasium as _gym
+
+if "cirn_mj/ObjectNav-v0" not in _gym.registry:
+    _gym.register(id="cirn_mj/ObjectNav-v0", entry_point="cirn_mj.env:ObjectNavEnv")

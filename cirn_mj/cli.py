@@ -1,4 +1,4 @@
-"""`cirn-mj`: generate scenes, take pictures of them, and benchmark rendering.
+"""`cirn-mj`: generate scenes, list suites, train and evaluate agents, and benchmark.
 
 Every user error (`CirnError`) becomes one sentence on stderr and exit status 2.
 """
@@ -88,13 +88,24 @@ def _cmd_bench(args) -> None:
         from cirn_mj.bench_render import bench_render
         result = bench_render(args.scenes or _test_scenes(), views_per_scene=args.views, size=args.size)
         keys = ("views_per_s", "raw_views_per_s", "limit_views_per_s", "ratio")
+    elif args.what == "train":
+        from cirn_mj.bench_train import bench_train
+        result = bench_train(agents=tuple(args.agents), suite=args.suite)
+        if not args.json:
+            for agent in args.agents:
+                r = result[agent]
+                print(f"{agent:>6}: train {r['train_env_steps_per_s']:,.0f} env-steps/s, network alone "
+                      f"{r['fwd_bwd_steps_per_s']:,.0f}, ratio {r['ratio']:.2f}")
+            print(f"torch threads: {result['torch_threads']}")
+            return
+        keys = ()
     elif args.what == "env":
         from cirn_mj.bench_env import bench_env
         result = bench_env(args.scenes or _test_scenes(), steps_per_scene=args.views)
         keys = ("online_steps_per_s", "limit_render_per_s", "online_ratio", "cached_steps_per_s",
                 "vector_steps_per_s", "cache_build_s_per_scene", "states_per_scene")
     else:
-        raise CirnError(f"unknown benchmark {args.what!r}; allowed: render, env")
+        raise CirnError(f"unknown benchmark {args.what!r}; allowed: render, env, train")
     if args.json:
         print(json.dumps(result))
     else:
@@ -156,6 +167,77 @@ def _cmd_episodes(args) -> None:
         print("   L histogram: " + ", ".join(f"{k}: {v}" for k, v in r["L_histogram"].items()))
 
 
+def _cmd_suites(args) -> None:
+    from cirn_mj.tasks import GROUPS, all_suites, load_suite
+    from cirn_mj.tasks.suite import make_episodes
+
+    if args.action == "make-episodes":
+        suites = [load_suite(n) for n in args.names] if args.names else all_suites()
+        for suite in suites:
+            datasets = make_episodes(suite)
+            print(f"{suite.name}: " + ", ".join(f"{g} {d.path.name} ({d.sha256[:12]})"
+                                                 for g, d in datasets.items()))
+        return
+    if args.action != "list":
+        raise CirnError(f"unknown suites action {args.action!r}; allowed: list, make-episodes")
+    suites = [load_suite(n) for n in args.names] if args.names else all_suites()
+    header = (f"{'suite':28} {'table':>5} {'train rooms':>11} {'seen':>4} {'unseen':>6} "
+              f"{'train/val/test scenes':>21}  episodes (test class / train class / val)")
+    print(header)
+    for s in suites:
+        n_eps = []
+        for g in GROUPS:
+            n_eps.append(str(len(s.episodes(g))) if g in s.datasets else "-")
+        scenes = f"{len(s.scenes('train'))}/{len(s.scenes('val'))}/{len(s.group_scenes('test_class'))}"
+        print(f"{s.name:28} {s.table or '':>5} {len(s.train_room_types):>11} "
+              f"{sum(len(c) for c in s.seen.values()):>4} "
+              f"{sum(len(c) for c in s.targets('test_class').values()):>6} {scenes:>21}  "
+              + " / ".join(n_eps))
+
+
+def _cmd_train(args) -> None:
+    from cirn_mj.tasks import load_suite
+    from cirn_mj.train import TrainConfig, default_run_dir, train
+
+    suite = load_suite(args.suite)  # an unknown suite fails before anything is built
+    cfg = TrainConfig(agent=args.agent, suite=suite.name, episodes=args.episodes, seed=args.seed,
+                      num_envs=args.num_envs, rollout=args.rollout, lr=args.lr,
+                      eval_every=args.eval_every, threads=args.threads)
+    out = Path(args.out) if args.out else default_run_dir(cfg.agent, cfg.suite, cfg.seed)
+    result = train(cfg, out=out, resume=args.resume)
+    print(f"best val SR {result['best_val_SR']:.1f}% after {result['episodes']:,} episodes "
+          f"({result['env_steps']:,} env steps, {result['wall_s'] / 60:.1f} min); "
+          f"kept checkpoint: {out / 'best.pt'}")
+
+
+def _cmd_eval(args) -> None:
+    from cirn_mj.eval.evaluate import GROUP_CHOICES, EvalRequest, evaluate
+
+    if args.group not in GROUP_CHOICES:
+        raise CirnError(f"unknown group {args.group!r}; allowed: {', '.join(GROUP_CHOICES)}")
+    request = EvalRequest(suite=args.suite, agent=args.agent, checkpoint=args.checkpoint,
+                          groups=GROUP_CHOICES[args.group], episodes=args.episodes, mode=args.mode,
+                          workers=args.workers, backend=args.backend, address=args.address,
+                          fresh=args.fresh)
+    metrics = evaluate(request, out=args.out)
+    print(metrics["table"])
+    print(f"results in {metrics['folder']}")
+
+
+def _cmd_report(args) -> None:
+    from cirn_mj.eval.report import write_report
+
+    md, png = write_report(args.results, args.out)
+    print(f"wrote {md} and {png}")
+
+
+def _cmd_benchmark(args) -> None:
+    from cirn_mj.eval.benchmark import run_benchmark
+
+    run_benchmark(out=args.out, agents=args.agents, suites=args.suites, episodes=args.episodes,
+                  report=args.report)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cirn-mj", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -187,7 +269,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.set_defaults(run=_cmd_contact_sheet)
 
     b = sub.add_parser("bench", help="speed benchmarks")
-    b.add_argument("what", help="render or env")
+    b.add_argument("what", help="render, env or train")
+    b.add_argument("--agents", nargs="+", default=["cirn", "ssnet"], help="train: agents to time")
+    b.add_argument("--suite", default="zs-18-4", help="train: the suite whose train scenes are used")
     b.add_argument("--scenes", nargs="+", help="scene names or paths (default: the canonical test scenes)")
     b.add_argument("--views", type=int, default=200, help="views (render) or steps (env) per scene")
     b.add_argument("--size", type=int, default=300)
@@ -211,6 +295,53 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--file", help="episode file (show)")
     e.add_argument("--json", action="store_true")
     e.set_defaults(run=_cmd_episodes)
+
+    s = sub.add_parser("suites", help="list the benchmark suites, or (re)make their episode datasets")
+    s.add_argument("action", nargs="?", default="list", help="list (default) or make-episodes")
+    s.add_argument("names", nargs="*", help="suites (default: all)")
+    s.set_defaults(run=_cmd_suites)
+
+    t = sub.add_parser("train", help="train CIRN or SSNet on a suite (batched actor-critic)")
+    t.add_argument("--agent", required=True, help="cirn or ssnet")
+    t.add_argument("--suite", required=True, help="a suite name (see `cirn-mj suites`)")
+    t.add_argument("--episodes", type=int, default=900_000, help="training episodes (the paper's 900k)")
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--out", help="run folder (default $CIRN_MJ_CACHE/runs/<agent>-<suite>-seed<k>)")
+    t.add_argument("--resume", action="store_true", help="continue the run in --out from its last checkpoint")
+    t.add_argument("--lr", type=float, default=3e-4, help="Adam learning rate (chosen on val)")
+    t.add_argument("--num-envs", type=int, default=256, help="episodes stepped at once")
+    t.add_argument("--rollout", type=int, default=20, help="steps per update")
+    t.add_argument("--eval-every", type=int, default=100, help="updates between val evaluations/checkpoints")
+    t.add_argument("--threads", type=int, default=0, help="torch threads (default: every core)")
+    t.set_defaults(run=_cmd_train)
+
+    v = sub.add_parser("eval", help="evaluate an agent on a suite's committed episodes")
+    v.add_argument("--suite", required=True, help="a suite name (see `cirn-mj suites`)")
+    v.add_argument("--agent", required=True,
+                   help="random, oracle, ssnet, cirn, module:Class or path/to/file.py:Class")
+    v.add_argument("--checkpoint", help="weights for cirn/ssnet (default: the suite's shipped checkpoint)")
+    v.add_argument("--group", default="both", help="test (unseen classes), train (seen) or both")
+    v.add_argument("--episodes", type=int, help="episodes per room type and group (default: all 250)")
+    v.add_argument("--mode", default="cached", help="cached (default) or online (MuJoCo renders each step)")
+    v.add_argument("--workers", type=int, default=1, help="processes (local) or CPUs (a local Ray)")
+    v.add_argument("--backend", default="local", help="local (default) or ray")
+    v.add_argument("--address", help="Ray cluster address (with --backend ray), e.g. ray://head:10001")
+    v.add_argument("--out", default="results", help="results folder (default: results)")
+    v.add_argument("--fresh", action="store_true", help="discard an earlier run in the folder instead of continuing it")
+    v.set_defaults(run=_cmd_eval)
+
+    p = sub.add_parser("report", help="tables beside the paper's, and a plot, from a results folder")
+    p.add_argument("results", nargs="?", default="results", help="results folder (default: results)")
+    p.add_argument("--out", default="eval/REPORT.md", help="markdown file; results.png goes beside it")
+    p.set_defaults(run=_cmd_report)
+
+    m = sub.add_parser("benchmark", help="the main job: random, SSNet and CIRN on every suite, tables printed")
+    m.add_argument("--agents", nargs="+", default=["random", "ssnet", "cirn"])
+    m.add_argument("--suites", nargs="+", help="suites (default: all)")
+    m.add_argument("--episodes", type=int, help="episodes per room type and group (default: all 250)")
+    m.add_argument("--out", default="results", help="results folder (default: results)")
+    m.add_argument("--report", default="results/REPORT.md", help="report written at the end")
+    m.set_defaults(run=_cmd_benchmark)
     return parser
 
 

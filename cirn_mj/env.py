@@ -9,8 +9,12 @@ Rules (DESIGN.md, after the paper and its released code):
 - Reward: +5 on success; -0.01 on every other step (a failed Done too), except that a step
   on which the highest cosine similarity to the target among the classes seen so far in
   the episode rises earns +0.1 x that new maximum instead. The reset view sets the start.
+- Starts: horizon 0, any heading, a grid point from which the target is reachable; by
+  the paper's rule (`start_rule="paper"`, the default) the target may already be in view
+  there, with `start_rule="not-visible"` it may not (see `navgraph.START_RULES`).
 - Episodes end by truncation after `max_steps` actions: by default 100 (200 in living
-  rooms), the evaluation lengths; training uses 30 (`max_steps=30`).
+  rooms), the evaluation lengths; training uses 30 (`max_steps=30`). `max_steps` may also
+  map room types to lengths, and `reset(options={"max_steps": n})` sets one episode's.
 
 `mode="online"` renders every observation with MuJoCo; `mode="cached"` reads the
 detections that the same renderer stored in the scene's cache. Both read moves and the
@@ -28,7 +32,8 @@ from cirn_mj.detections import SUCCESS_DISTANCE_F32
 from cirn_mj.embeddings import load_embeddings
 from cirn_mj.errors import CirnError, unknown
 from cirn_mj.navcache import SceneCache, load_scene_cache
-from cirn_mj.navgraph import (ACTIONS, DONE, HEADINGS, HORIZONS, N_ACTIONS, UNREACHABLE, NavGraph)
+from cirn_mj.navgraph import (ACTIONS, DEFAULT_START_RULE, DONE, HEADINGS, HORIZONS, N_ACTIONS,
+                              UNREACHABLE, NavGraph, check_start_rule)
 from cirn_mj.scene import available_scenes
 from cirn_mj.sim import IMAGE_SIZE, Pose
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
@@ -40,9 +45,24 @@ SHAPING_SCALE = 0.1
 TRAIN_STEPS = 30
 
 
+RESET_OPTIONS = ("scene", "target", "start", "max_steps")
+
+
 def eval_steps(room_type: str) -> int:
     """Evaluation episode length: 100 actions, 200 in living rooms."""
     return 200 if room_type == "living_room" else 100
+
+
+def episode_length(max_steps, room_type: str) -> int:
+    """An episode's length from a `max_steps` setting: None (the evaluation lengths), an
+    int, or a dict from room type to int."""
+    if max_steps is None:
+        return eval_steps(room_type)
+    if isinstance(max_steps, dict):
+        return int(max_steps.get(room_type) or eval_steps(room_type))
+    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
+        raise CirnError(f"max_steps must be a positive integer, got {max_steps!r}")
+    return int(max_steps)
 
 
 class BadAction(CirnError, InvalidAction):
@@ -83,7 +103,8 @@ class ObjectNavEnv(gym.Env):
 
     def __init__(self, scenes=None, mode: str = "cached", max_steps: int | None = None,
                  image_obs: bool = False, render_mode: str | None = None, embeddings=None,
-                 cache_directory=None, size: int = IMAGE_SIZE):
+                 cache_directory=None, size: int = IMAGE_SIZE,
+                 start_rule: str = DEFAULT_START_RULE, max_renderers: int = 8):
         if mode not in ("online", "cached"):
             raise unknown("mode", mode, ("online", "cached"))
         if image_obs and mode != "online":
@@ -95,11 +116,13 @@ class ObjectNavEnv(gym.Env):
         if not self.scenes:
             raise CirnError("no scenes to draw episodes from")
         self.mode, self.image_obs, self.render_mode, self.size = mode, image_obs, render_mode, size
+        self.start_rule = check_start_rule(start_rule)
         self.max_steps_override = max_steps
         self.embeddings = embeddings or load_embeddings()
         self.cache_directory = cache_directory
         self._caches: dict[str, SceneCache] = {}
-        self._renderers: dict[str, object] = {}
+        self._renderers: dict[str, object] = {}  # least recently used first
+        self.max_renderers = max(1, int(max_renderers))
         self._similarity: dict[str, np.ndarray] = {}
         self._distances: dict[tuple[str, int], np.ndarray] = {}
         self.action_space = spaces.Discrete(N_ACTIONS)
@@ -136,7 +159,8 @@ class ObjectNavEnv(gym.Env):
         return self._distances[key]
 
     def _starts(self, name: str, class_id: int) -> np.ndarray:
-        return self.scene_cache(name).graph.start_states(self.goal_distances(name, class_id))
+        return self.scene_cache(name).graph.start_states(self.goal_distances(name, class_id),
+                                                         self.start_rule)
 
     def _similarities(self, target: str) -> np.ndarray:
         """Cosine of every vocabulary class to `target`, indexed by class id."""
@@ -146,17 +170,23 @@ class ObjectNavEnv(gym.Env):
 
     def _renderer(self, name: str):
         from cirn_mj.sim import SceneRenderer  # online mode only: needs a GL context
-        if name not in self._renderers:
-            self._renderers[name] = SceneRenderer(self.scene_cache(name).scene, self.size)
-        return self._renderers[name]
+        renderer = self._renderers.pop(name, None)
+        if renderer is None:
+            # Online runs over many scenes keep at most `max_renderers` GL contexts alive
+            # (about 20 MiB each): the least recently used one is closed first.
+            while len(self._renderers) >= self.max_renderers:
+                self._renderers.pop(next(iter(self._renderers))).close()
+            renderer = SceneRenderer(self.scene_cache(name).scene, self.size)
+        self._renderers[name] = renderer
+        return renderer
 
     # --- gymnasium API --------------------------------------------------------------------
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
         options = dict(options or {})
-        unknown_keys = set(options) - {"scene", "target", "start"}
+        unknown_keys = set(options) - set(RESET_OPTIONS)
         if unknown_keys:
-            raise unknown("reset option", sorted(unknown_keys)[0], ("scene", "target", "start"))
+            raise unknown("reset option", sorted(unknown_keys)[0], RESET_OPTIONS)
         rng = self.np_random
         name = options.get("scene") or self.scenes[int(rng.integers(len(self.scenes)))]
         cache = self.scene_cache(name)  # an unknown scene fails here, clearly
@@ -181,8 +211,8 @@ class ObjectNavEnv(gym.Env):
         else:
             starts = self._starts(name, target_id)
             if len(starts) == 0:
-                raise CirnError(f"no start in {name!r} from which {target!r} is reachable and "
-                                f"not already visible")
+                raise CirnError(f"no start in {name!r} from which {target!r} is reachable "
+                                f"(start rule {self.start_rule!r})")
             state = int(starts[int(rng.integers(len(starts)))])
         self.cache, self.graph, self._dist = cache, graph, dist
         self.scene_name, self.target, self.target_id = name, target, target_id
@@ -191,7 +221,8 @@ class ObjectNavEnv(gym.Env):
         self._start = state
         self._optimal = int(dist[state]) + 1 if dist[state] != UNREACHABLE else UNREACHABLE
         self._path = [state]
-        self.max_steps = self.max_steps_override or eval_steps(cache.scene.room_type)
+        self.max_steps = episode_length(options.get("max_steps") or self.max_steps_override,
+                                        cache.scene.room_type)
         obs = self._observe()
         self._best_sim = self._view_similarity(obs)
         return obs, self._info(False)
@@ -299,7 +330,5 @@ class ObjectNavEnv(gym.Env):
                 "distance_to_goal": int(d), "optimal_length": self._optimal,
                 "steps": self._steps, "path": list(self._path)}
 
-
-gym.register(id="cirn_mj/ObjectNav-v0", entry_point="cirn_mj.env:ObjectNavEnv")
 
 __all__ = ["ACTIONS", "HEADINGS", "ObjectNavEnv", "TRAIN_STEPS", "eval_steps"]

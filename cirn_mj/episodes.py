@@ -1,8 +1,8 @@
 """Episodes: where each starts, what it looks for, and how short it could be.
 
 `sample_episodes` draws them as `ObjectNavEnv.reset` does (a scene uniformly, a target
-uniformly among the allowed classes present in it, a start uniformly among the horizon-0
-states from which the target is reachable and not yet visible), from an explicit seed;
+uniformly among the allowed classes present in it, a start uniformly among the states
+`NavGraph.start_states` allows under the start rule), from an explicit seed;
 `save_episodes` / `load_episodes` keep them as gzipped JSON with a schema version.
 """
 
@@ -18,6 +18,7 @@ import numpy as np
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
 from cirn_mj.navcache import load_scene_cache
+from cirn_mj.navgraph import DEFAULT_START_RULE, check_start_rule
 from cirn_mj.scene import load_scene
 from cirn_mj.taxonomy import CLASS_ID, TARGETS
 
@@ -34,11 +35,13 @@ class Episode:
 
 
 def sample_episodes(scenes, count: int, seed: int, targets: dict | None = None,
-                    cache_directory=None, distinct: bool = True) -> list[Episode]:
+                    cache_directory=None, distinct: bool = True,
+                    start_rule: str = DEFAULT_START_RULE) -> list[Episode]:
     """`count` episodes over `scenes`; `targets` maps room type to allowed target classes
     (default: every target of the room type)."""
     if count < 0:
         raise CirnError(f"episode count must be non-negative, got {count}")
+    check_start_rule(start_rule)
     targets = TARGETS if targets is None else targets
     rng = np.random.default_rng(seed)
     pools = []  # per scene: [(target, dist, starts)]
@@ -50,7 +53,7 @@ def sample_episodes(scenes, count: int, seed: int, targets: dict | None = None,
             if CLASS_ID[cls] not in g.instance_class:
                 continue
             dist = g.distances_to(g.goal_states(CLASS_ID[cls]))
-            starts = g.start_states(dist)
+            starts = g.start_states(dist, start_rule)
             if len(starts):
                 options.append((cls, dist, starts))
         if options:
@@ -121,7 +124,7 @@ def random_policy_success(episodes: list[Episode], seed: int = 0, cache_director
     for e in episodes:
         targets.setdefault(room_of[e.scene], set()).add(e.target)
     env = VectorObjectNavEnv(scenes, len(episodes), max_steps=max_steps, seed=seed,
-                             targets=targets, cache_directory=cache_directory)
+                             targets=targets, cache_directory=cache_directory, autoreset=False)
     index = {name: k for k, name in enumerate(scenes)}
     states = []
     for e in episodes:

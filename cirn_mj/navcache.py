@@ -23,10 +23,12 @@ import numpy as np
 from cirn_mj.detections import MIN_PIXELS, SUCCESS_DISTANCE, SUCCESS_DISTANCE_F32
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
-from cirn_mj.navgraph import NavGraph, build_transitions
+from cirn_mj.geometry import GRID
+from cirn_mj.navgraph import HEADINGS, HORIZONS, NavGraph, build_transitions
 from cirn_mj.parallel import map_with_progress
 from cirn_mj.scene import Scene, load_scene
 from cirn_mj.sim import IMAGE_SIZE, Pose, SceneRenderer
+from cirn_mj.taxonomy import CLASS_ID
 
 CACHE_VERSION = 1
 
@@ -135,6 +137,43 @@ def load_scene_cache(scene: Scene | str, directory: Path | None = None, build: b
         graph = NavGraph(z["cells"], z["next_state"], visible, scene.class_ids)
         return SceneCache(scene, key, graph, z["det_offsets"], z["det_instance"], z["det_boxes"],
                           z["det_pixels"], z["det_distance"], float(meta["build_seconds"]))
+
+
+def unfindable_targets(scene: Scene, classes, size: int = IMAGE_SIZE) -> list[str]:
+    """The classes of `classes` that no episode could find in `scene`: absent, or visible
+    by the success rule (detected, within `SUCCESS_DISTANCE`) from no state of its
+    navigation graph. Scene generation rejects layouts for which this is not empty.
+
+    Only views from cells whose horizontal distance to an instance's AABB is at most the
+    success distance can succeed, so those are rendered, nearest first, until one does:
+    typically a few views per class instead of the whole cache's.
+    """
+    cells, _ = build_transitions(scene)
+    points = cells.astype(np.float64) * GRID
+    missing = []
+    with SceneRenderer(scene, size) as renderer:
+        for cls in classes:
+            instances = [k for k, inst in enumerate(scene.instances) if inst.cls == cls]
+            if not instances:
+                missing.append(cls)
+                continue
+            boxes = scene.aabbs[instances]
+            # Horizontal distance of each cell to the nearest instance's footprint.
+            dx = np.maximum(np.maximum(boxes[:, 0] - points[:, :1], points[:, :1] - boxes[:, 3]), 0)
+            dy = np.maximum(np.maximum(boxes[:, 1] - points[:, 1:], points[:, 1:] - boxes[:, 4]), 0)
+            near = np.hypot(dx, dy).min(axis=1)
+            order = [c for c in np.argsort(near, kind="stable") if near[c] <= SUCCESS_DISTANCE]
+            target = CLASS_ID[cls]
+            if not any(_sees(renderer.detect(Pose(*points[c], 45.0 * h, v)), target)
+                       for c in order for h in range(HEADINGS) for v in HORIZONS):
+                missing.append(cls)
+    return missing
+
+
+def _sees(det, class_id: int) -> bool:
+    # Decided on float32 distances, as the cache and the env decide success.
+    return bool(np.any((det.class_id == class_id)
+                       & (det.distance.astype(np.float32) <= SUCCESS_DISTANCE_F32)))
 
 
 def _build_one(args) -> tuple[str, float, int]:

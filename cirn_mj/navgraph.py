@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from cirn_mj.errors import unknown
 from cirn_mj.geometry import GRID
 from cirn_mj.scene import Scene
 from cirn_mj.sim import AGENT_GEOM, AGENT_JOINTS, compile_with_agent
@@ -34,6 +35,19 @@ ACTIONS = ("MoveAhead", "RotateLeft", "RotateRight", "LookUp", "LookDown", "Done
 MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT, LOOK_UP, LOOK_DOWN, DONE = range(6)
 N_ACTIONS = len(ACTIONS)
 UNREACHABLE = -1
+
+# Where episodes may start (always at horizon 0, with the target reachable). "paper": any
+# such state, as the released code drew starts (no visibility check), so an episode may
+# begin with the target in view (L = 1, a Done succeeds at once). "not-visible": only
+# states from which the target is not yet visible (L >= 2).
+START_RULES = ("paper", "not-visible")
+DEFAULT_START_RULE = "paper"
+
+
+def check_start_rule(rule: str) -> str:
+    if rule not in START_RULES:
+        raise unknown("start rule", rule, START_RULES)
+    return rule
 
 
 def heading_step(heading: int) -> tuple[int, int]:
@@ -143,11 +157,13 @@ class NavGraph:
             frontier = reaches
         return dist
 
-    def start_states(self, dist: np.ndarray) -> np.ndarray:
-        """Where episodes may start, given goal distances: horizon 0, the goal reachable and
-        not already visible (DESIGN.md's starts; the env, sampler and vector env share it)."""
+    def start_states(self, dist: np.ndarray, rule: str = DEFAULT_START_RULE) -> np.ndarray:
+        """Where episodes may start, given goal distances: horizon 0 and the goal reachable;
+        with rule "not-visible" also not already in view (see `START_RULES`). The env, the
+        sampler and the vector env all draw from this."""
         horizon0 = np.arange(self.n_states) % len(HORIZONS) == 0
-        return np.flatnonzero((dist > 0) & horizon0)
+        nearest = 0 if check_start_rule(rule) == "paper" else 1
+        return np.flatnonzero((dist >= nearest) & horizon0)
 
     def shortest_path(self, start: int, dist: np.ndarray) -> list[int]:
         """Actions from `start` to the nearest goal, ending with Done; [] if unreachable.

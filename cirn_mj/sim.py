@@ -148,6 +148,9 @@ class SceneRenderer:
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
         self.size = int(size)
         self.model = compile_with_agent(self.scene, self.size)
+        # No scene casts shadows, and MuJoCo's default 4096^2 shadow map costs about 64 MiB of
+        # memory per context: one renderer per scene of an online run would add up.
+        self.model.vis.quality.shadowsize = 0
         self.data = mujoco.MjData(self.model)
         self.instances = self.scene.instances
 

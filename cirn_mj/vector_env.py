@@ -13,9 +13,11 @@ flat tables over all states of all its scenes when it is built:
 Finished episodes are reset in the same `step` call (gymnasium's "same-step" autoreset):
 `terminated` / `truncated` / `info["success"]` describe the step that ended the old
 episode, while the observation returned is the new episode's first. New episodes are drawn
-as `ObjectNavEnv.reset` draws them: a scene uniformly, a target class uniformly among the
-allowed ones present in it, a start uniformly among the horizon-0 states from which the
-target is reachable and not yet visible.
+as `ObjectNavEnv.reset` draws them: a scene uniformly (among those holding an allowed,
+findable target), a target class uniformly among the allowed ones present in it, a start
+uniformly among the states `NavGraph.start_states` allows under the start rule. With
+`autoreset=False` (evaluation) ended episodes are left as they are until `set_episodes`
+starts new ones in their slots.
 """
 
 from __future__ import annotations
@@ -25,23 +27,28 @@ import numpy as np
 from cirn_mj.detections import SUCCESS_DISTANCE_F32
 from cirn_mj.embeddings import load_embeddings
 from cirn_mj.env import (MAX_DETECTIONS, SHAPING_SCALE, STEP_PENALTY, SUCCESS_REWARD, BadAction,
-                         eval_steps)
+                         episode_length)
 from cirn_mj.errors import CirnError
 from cirn_mj.navcache import load_scene_cache
-from cirn_mj.navgraph import DONE, N_ACTIONS, UNREACHABLE
+from cirn_mj.navgraph import DEFAULT_START_RULE, DONE, N_ACTIONS, UNREACHABLE, check_start_rule
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 
 
 class VectorObjectNavEnv:
     def __init__(self, scenes, num_envs: int, max_steps: int | None = None, targets=None,
-                 seed: int | None = None, embeddings=None, cache_directory=None):
+                 seed: int | None = None, embeddings=None, cache_directory=None,
+                 start_rule: str = DEFAULT_START_RULE, autoreset: bool = True):
         """`targets`: allowed target classes per room type (a dict, e.g. a class split's
-        `train`), or None for every target of DESIGN.md. `max_steps`: episode length
-        (None: the evaluation lengths, 100 or 200 by room type)."""
+        `train`), or None for every target of DESIGN.md; a scene lacking some of them plays
+        the others (one lacking all is never drawn, but `set_episodes` may still use it).
+        `max_steps`: episode length (None: the evaluation lengths, 100 or 200 by room type;
+        or a dict from room type to length)."""
         if num_envs < 1:
             raise CirnError(f"num_envs must be at least 1, got {num_envs}")
         self.num_envs = int(num_envs)
         self.scenes = list(scenes)
+        self.start_rule = check_start_rule(start_rule)
+        self.autoreset = bool(autoreset)
         targets = dict(TARGETS if targets is None else targets)
         embeddings = embeddings or load_embeddings()
         self.rng = np.random.default_rng(seed)
@@ -87,14 +94,13 @@ class VectorObjectNavEnv:
                 dd[:, ti] = g.distances_to(gl[:, ti])
             goal.append(gl)
             dist.append(dd)
-            valid = [(t_index[CLASS_ID[c]], g.start_states(dd[:, t_index[CLASS_ID[c]]]) + base)
+            valid = [(t_index[CLASS_ID[c]],
+                      g.start_states(dd[:, t_index[CLASS_ID[c]]], self.start_rule) + base)
                      for c in allowed]
             valid = [(ti, s) for ti, s in valid if len(s)]
-            if not valid:
-                raise CirnError(f"scene {cache.scene.name!r} has no reachable target among {targets}")
             scene_targets.append([ti for ti, _ in valid])
             start_lists.append([s for _, s in valid])
-            self.scene_max_steps[k] = max_steps or eval_steps(cache.scene.room_type)
+            self.scene_max_steps[k] = episode_length(max_steps, cache.scene.room_type)
 
         self.state_offsets = np.array(offsets, dtype=np.int64)
         self.next_state = np.concatenate(nxt).astype(np.int64)
@@ -105,6 +111,10 @@ class VectorObjectNavEnv:
         self._flatten_detections(det_parts, caches)
         # Episode draws: per scene its targets; per (scene, target) its starts, flat.
         self._n_targets = np.array([len(t) for t in scene_targets], dtype=np.int64)
+        self._drawable = np.flatnonzero(self._n_targets > 0)
+        if not len(self._drawable):
+            raise CirnError(f"none of the {len(caches)} scenes holds a findable target among "
+                            f"{targets}")
         width = int(self._n_targets.max())
         self._targets_of = np.zeros((len(caches), width), dtype=np.int64)
         self._start_off = np.zeros((len(caches), width), dtype=np.int64)
@@ -118,6 +128,7 @@ class VectorObjectNavEnv:
                 pos += len(s)
         self._starts = np.concatenate(flat)
         self._target_ids = np.array(self.target_classes, dtype=np.int32)
+        self._target_names = np.array([VOCABULARY[c] for c in self.target_classes])
 
         n = self.num_envs
         self.scene = np.zeros(n, dtype=np.int64)
@@ -205,7 +216,7 @@ class VectorObjectNavEnv:
         truncated = ~done & (self.steps >= self.scene_max_steps[self.scene])
         info = self._info(success)
         ended = terminated | truncated
-        if ended.any():
+        if self.autoreset and ended.any():
             self._new_episodes(ended)
         return self._observe(), reward, terminated, truncated, info
 
@@ -213,7 +224,7 @@ class VectorObjectNavEnv:
     def _new_episodes(self, which: np.ndarray) -> None:
         idx = np.flatnonzero(which)
         n = len(idx)
-        scene = self.rng.integers(len(self._n_targets), size=n)
+        scene = self._drawable[self.rng.integers(len(self._drawable), size=n)]
         j = (self.rng.random(n) * self._n_targets[scene]).astype(np.int64)
         pick = (self.rng.random(n) * self._start_cnt[scene, j]).astype(np.int64)
         self.scene[idx] = scene
@@ -223,16 +234,26 @@ class VectorObjectNavEnv:
         self.best_sim[idx] = self.view_sim[self.state[idx], self.target[idx]]
         self.optimal[idx] = self.dist[self.state[idx], self.target[idx]] + 1
 
-    def set_episodes(self, scene, target_class, state) -> None:
-        """Start episodes at given (scene index, target class id, global state) — for
-        replaying the single env's episodes in tests and evaluation."""
+    def set_episodes(self, scene, target_class, state, slots=None) -> None:
+        """Start episodes at given (scene index, target class id, global state) in `slots`
+        (default: all, in order) — for replaying given episodes in tests and evaluation."""
+        slots = np.arange(self.num_envs) if slots is None else np.asarray(slots, dtype=np.int64)
         t_index = {c: i for i, c in enumerate(self.target_classes)}
-        self.scene[:] = scene
-        self.target[:] = [t_index[int(c)] for c in np.atleast_1d(target_class)]
-        self.state[:] = state
-        self.steps[:] = 0
-        self.best_sim[:] = self.view_sim[self.state, self.target]
-        self.optimal[:] = self.dist[self.state, self.target] + 1
+        try:
+            target = [t_index[int(c)] for c in np.atleast_1d(target_class)]
+        except KeyError as error:
+            raise CirnError(f"target class id {error.args[0]} is not one this env was built "
+                            f"for ({', '.join(self._target_names)})") from None
+        self.scene[slots] = scene
+        self.target[slots] = target
+        self.state[slots] = state
+        self.steps[slots] = 0
+        self.best_sim[slots] = self.view_sim[self.state[slots], self.target[slots]]
+        self.optimal[slots] = self.dist[self.state[slots], self.target[slots]] + 1
+
+    def observe(self) -> dict:
+        """The current observations of every slot (what `reset` and `step` return)."""
+        return self._observe()
 
     def _observe(self) -> dict:
         count = np.minimum(self.det_count[self.state], self.max_detections)
@@ -241,7 +262,8 @@ class VectorObjectNavEnv:
         rec = np.take(self._records, slot, axis=0)  # (N, K, 8)
         return {"count": count, "class_id": rec[..., 0], "instance": rec[..., 1],
                 "boxes": rec[..., 2:6], "pixels": rec[..., 6], "distance": rec[..., 7].view(np.float32),
-                "target": self._target_ids[self.target]}
+                "target": self._target_ids[self.target],
+                "target_name": self._target_names[self.target]}
 
     def _info(self, success: np.ndarray) -> dict:
         return {"success": success, "scene": self.scene.copy(), "state": self.state.copy(),

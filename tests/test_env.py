@@ -80,12 +80,28 @@ def test_reset_seed_and_random_starts(env):
         _, info = env.reset(seed=seed)
         x, y, heading, horizon = info["pose"]
         assert horizon == 0.0 and heading % 45 == 0
-        # A random start is reachable, not already at a goal, and optimal_length counts Done.
-        assert info["distance_to_goal"] > 0
+        # A random start is reachable, and optimal_length counts Done.
+        assert info["distance_to_goal"] >= 0
         assert info["optimal_length"] == info["distance_to_goal"] + 1
         assert info["steps"] == 0 and info["path"] == [info["state"]]
         starts.add(info["state"])
     assert len(starts) > 10
+
+
+@pytest.mark.parametrize("rule, nearest", [("paper", 0), ("not-visible", 1)])
+def test_start_rules(rule, nearest, scene_cache):
+    """The paper's rule starts anywhere the target is reachable, in view included (L = 1);
+    "not-visible" never starts where a Done would already succeed."""
+    name = SCENES["bathroom"]
+    env = ObjectNavEnv(scenes=[name], mode="cached", start_rule=rule)
+    distances = [env.reset(seed=seed)[1]["distance_to_goal"] for seed in range(300)]
+    assert min(distances) == nearest
+    graph = scene_cache(name).graph
+    dist = graph.distances_to(graph.goal_states(env.target_id))
+    starts = graph.start_states(dist, rule)
+    assert set(starts) == {s for s in range(graph.n_states) if s % 2 == 0 and dist[s] >= nearest}
+    with pytest.raises(CirnError, match="unknown start rule 'anywhere'; allowed: paper, not-visible"):
+        ObjectNavEnv(scenes=[name], start_rule="anywhere")
 
 
 # --- online and cached observations are the same ---------------------------------------------

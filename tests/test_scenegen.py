@@ -155,3 +155,38 @@ def test_seed_changes_the_scene_and_same_seed_does_not():
 def test_bad_generation_input(room_type, seed, match, tmp_path):
     with pytest.raises(CirnError, match=match):
         generate_scene(room_type, seed)
+
+
+@pytest.mark.parametrize("room", ROOM_TYPES)
+def test_every_canonical_target_is_findable(room):
+    """Every target class of every canonical scene is visible by the success rule from some
+    state of the scene's navigation graph, so episodes can use every (scene, target) pair
+    (before generator 0.2.0, 10 pairs in 8 scenes, e.g. bedroom_test_04/CD, were not)."""
+    from cirn_mj.navcache import unfindable_targets
+    from cirn_mj.scene import load_scene
+
+    for spec in canonical_scenes(room_type=room):
+        assert unfindable_targets(load_scene(spec.name), TARGETS[room]) == [], spec.name
+
+
+def test_a_target_no_state_sees_is_reported(tmp_path):
+    """The check is not vacuous: hoist a target out of the agent's reach and it is reported."""
+    import shutil
+
+    from cirn_mj.navcache import unfindable_targets
+    from cirn_mj.scene import load_scene
+
+    name = "bathroom_test_00"
+    for suffix in (".xml", ".json"):
+        shutil.copy(SCENES / f"{name}{suffix}", tmp_path / f"{name}{suffix}")
+    shutil.copytree(SCENES / "meshes", tmp_path / "meshes")
+    manifest = json.loads((tmp_path / f"{name}.json").read_text())
+    towels = [i for i in manifest["instances"] if i["class"] == "Towel"]
+    spec = mujoco.MjSpec.from_file(str(tmp_path / f"{name}.xml"))
+    for inst in towels:  # 3 m up: above the camera, beyond 1.5 m of it from anywhere
+        spec.body(inst["body"]).pos[2] += 3.0
+        inst["aabb"][2] += 3.0
+        inst["aabb"][5] += 3.0
+    (tmp_path / f"{name}.xml").write_text(spec.to_xml())
+    (tmp_path / f"{name}.json").write_text(json.dumps(manifest))
+    assert unfindable_targets(load_scene(tmp_path / f"{name}.xml"), TARGETS["bathroom"]) == ["Towel"]

@@ -85,7 +85,7 @@ def test_sampler_is_deterministic_and_valid(cache_dir, tmp_path):
     env = ObjectNavEnv(scenes=SCENES, mode="cached", cache_directory=cache_dir)
     for e in a[:25]:
         obs, info = env.reset(options={"scene": e.scene, "target": e.target, "start": e.start})
-        assert info["optimal_length"] == e.optimal_length == len(e.shortest_path) >= 2
+        assert info["optimal_length"] == e.optimal_length == len(e.shortest_path) >= 1
         assert e.start[3] == 0.0
         for action in e.shortest_path:
             obs, reward, term, trunc, info = env.step(action)

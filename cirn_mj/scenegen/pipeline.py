@@ -2,6 +2,11 @@
 
     footprint -> walls -> style -> furnish -> settle -> validate -> MJCF + manifest
 
+Validation asks for every target class of the room type, at least `MIN_CLASSES` classes,
+enough free floor (a 2-D estimate), and then, on the composed MJCF, that every target is
+*findable*: visible by the success rule from some state of the navigation graph that
+MuJoCo's collision checks give the agent (`navcache.unfindable_targets`).
+
 Every stage draws from a child of `SeedSequence([seed, attempt])`, so a change to how many
 numbers one stage draws does not shift what the others draw. A scene that fails validation
 (a target did not fit or fell over, too little free floor) is drawn again with the next
@@ -11,6 +16,7 @@ attempt number; the result depends only on (room type, seed).
 from __future__ import annotations
 
 import json
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -31,7 +37,8 @@ from cirn_mj.scenegen.spec import SceneLayout
 from cirn_mj.sim import AGENT_RADIUS
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, check_room_type
 
-GENERATOR_VERSION = "0.1.0"
+# 0.2.0: scenes whose targets cannot all be found from the navigation graph are rejected.
+GENERATOR_VERSION = "0.2.0"
 MANIFEST_FORMAT = 1
 MAX_ATTEMPTS = 50
 MIN_CLASSES = 15
@@ -167,9 +174,23 @@ def generate_scene(room_type: str, seed: int, split: str = "custom", name: str |
                            "kind": p.kind, "support": p.support, "aabb": aabbs[p.name]}
                           for p in layout.placements],
         }
-        return GeneratedScene(name, layout, xml, manifest)
+        scene = GeneratedScene(name, layout, xml, manifest)
+        missing = _unfindable(scene)
+        if missing:
+            reasons.append(f"targets not findable from the navigation graph: {missing}")
+            continue
+        return scene
     raise RuntimeError(f"no valid {room_type} scene for seed {seed} in {MAX_ATTEMPTS} attempts; "
                        f"last reasons: {reasons[-3:]}")
+
+
+def _unfindable(scene: GeneratedScene) -> list[str]:
+    """Targets of the scene that no state of its navigation graph sees (see module doc)."""
+    from cirn_mj.navcache import unfindable_targets  # needs GL: only once a layout passed
+    from cirn_mj.scene import load_scene
+
+    with tempfile.TemporaryDirectory(prefix="cirn-mj-validate-") as tmp:
+        return unfindable_targets(load_scene(write_scene(scene, tmp)), TARGETS[scene.layout.room_type])
 
 
 def manifest_bytes(manifest: dict) -> bytes:

@@ -1,0 +1,20 @@
+"""`oracle` (privileged): follows a shortest path to the nearest state from which the target
+is visible, then calls Done. Its SR is 100% and its SPL 100% on every suite; anything less
+means the benchmark, not the agent, is broken."""
+
+from __future__ import annotations
+
+from cirn_mj.errors import CirnError
+from cirn_mj.navgraph import DONE
+
+
+class OracleAgent:
+    privileged = True  # the runner gives it `task.shortest_path`
+
+    def reset(self, task) -> None:
+        if task.shortest_path is None:
+            raise CirnError("the oracle needs task.shortest_path (it is a privileged agent)")
+        self._actions = list(task.shortest_path)
+
+    def act(self, observation) -> int:
+        return self._actions.pop(0) if self._actions else DONE

@@ -1,0 +1,375 @@
+"""Training CIRN and SSNet: synchronous batched advantage actor-critic on the vectorised env.
+
+The paper trained with A3C (8-16 asynchronous workers on 4 GPUs); we keep its loss and
+hyper-parameters and run `num_envs` episodes at once in `VectorObjectNavEnv` (seen classes,
+train scenes, 30-step episodes, the suite's start rule), one rollout of `rollout` steps per
+update. The loss is the released code's (SAVN's `a3c_loss`), per env, averaged over envs:
+
+    sum over steps of  -log pi(a|s) * GAE  -  0.01 * entropy  +  0.5 * (0.5 * (R - V)^2)
+
+with GAE(gamma 0.99, tau 1.0), gradient-norm clip 100 and Adam (amsgrad). An episode's end,
+by Done or by the step limit, is terminal (no bootstrap), as there.
+
+A run lives in one folder: `config.json`; `log.jsonl` (one line per evaluation);
+`last.pt`, written atomically every `eval_every` updates with everything needed to continue
+exactly (weights, optimiser, env slots and generator states, recurrent states); `best.pt`,
+the weights that did best on the suite's val episodes (val scenes, seen classes, evaluation
+lengths; test scenes are never looked at); and `curve.png`. `--resume` continues from
+`last.pt`, and a resumed run ends with the same weights as one never interrupted.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import time
+from dataclasses import asdict, dataclass, field, fields
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from cirn_mj.errors import CirnError
+from cirn_mj.files import atomic_write
+
+LEARNED_AGENTS = ("cirn", "ssnet")
+
+
+@dataclass
+class TrainConfig:
+    agent: str
+    suite: str
+    episodes: int = 900_000  # the paper's budget
+    seed: int = 0
+    num_envs: int = 256
+    rollout: int = 20
+    lr: float = 3e-4  # chosen on val (README, "Training"); the paper's 1e-4 was for A3C workers
+    gamma: float = 0.99
+    tau: float = 1.0
+    entropy_coef: float = 0.01
+    value_coef: float = 0.5
+    grad_clip: float = 100.0
+    eval_every: int = 100  # updates between val evaluations and checkpoints
+    val_episodes: int = 0  # 0: all of the suite's val episodes
+    threads: int = 0  # torch threads; 0: every core
+
+    def __post_init__(self):
+        if self.agent not in LEARNED_AGENTS:
+            raise CirnError(f"unknown agent to train {self.agent!r}; allowed: {', '.join(LEARNED_AGENTS)}")
+        for key in ("episodes", "num_envs", "rollout", "eval_every"):
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise CirnError(f"{key} must be a positive integer, got {value!r}")
+        if not self.lr > 0:
+            raise CirnError(f"learning rate must be positive, got {self.lr!r}")
+
+    @classmethod
+    def from_json(cls, record: dict) -> TrainConfig:
+        known = {f.name for f in fields(cls)}
+        return cls(**{k: v for k, v in record.items() if k in known})
+
+
+def default_run_dir(agent: str, suite: str, seed: int) -> Path:
+    from cirn_mj.navcache import cache_dir
+
+    return cache_dir() / "runs" / f"{agent}-{suite}-seed{seed}"
+
+
+def _agent_class(name: str):
+    from cirn_mj.agents.cirn import CirnAgent
+    from cirn_mj.agents.ssnet import SSNetAgent
+
+    return {"cirn": CirnAgent, "ssnet": SSNetAgent}[name]
+
+
+@dataclass
+class _Stats:
+    """Counters of finished training episodes (since the start of the run)."""
+
+    episodes: int = 0
+    env_steps: int = 0
+    updates: int = 0
+    successes: int = 0
+    wall_s: float = 0.0
+    recent_success: list = field(default_factory=list)  # of the last few thousand episodes
+    recent_reward: list = field(default_factory=list)
+
+
+def a2c_loss(logps, entropies, values, rewards, dones, bootstrap, cfg: TrainConfig):
+    """The released code's actor-critic loss over one rollout (lists of (N,) tensors)."""
+    T = len(rewards)
+    R = bootstrap
+    gae = torch.zeros_like(bootstrap)
+    next_value = bootstrap
+    policy_loss = value_loss = 0.0
+    for t in reversed(range(T)):
+        alive = 1.0 - dones[t]
+        R = rewards[t] + cfg.gamma * R * alive
+        advantage = R - values[t]
+        value_loss = value_loss + 0.5 * advantage.pow(2).mean()
+        delta = rewards[t] + cfg.gamma * next_value * alive - values[t].detach()
+        gae = gae * cfg.gamma * cfg.tau * alive + delta
+        policy_loss = policy_loss - (logps[t] * gae).mean() - cfg.entropy_coef * entropies[t].mean()
+        next_value = values[t].detach()
+    return policy_loss + cfg.value_coef * value_loss
+
+
+class Trainer:
+    """One training run (see the module docstring). `train_scenes` / `val_episodes` override
+    the suite's (tests train on a few cached scenes)."""
+
+    def __init__(self, cfg: TrainConfig, out: Path, train_scenes=None, val_episodes=None,
+                 cache_directory=None, progress: bool = True):
+        from cirn_mj.eval.runner import specs_for
+        from cirn_mj.tasks import load_suite
+        from cirn_mj.vector_env import VectorObjectNavEnv
+
+        self.cfg, self.out, self.progress = cfg, Path(out), progress
+        self.suite = load_suite(cfg.suite)
+        if cfg.threads:
+            torch.set_num_threads(cfg.threads)
+        cls = _agent_class(cfg.agent)
+        self.agent = cls(suite=self.suite, untrained=True, seed=cfg.seed)
+        self.net = self.agent.network
+        self.net.train()
+        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.lr, amsgrad=True)
+        self.generator = torch.Generator().manual_seed(cfg.seed)
+        scenes = train_scenes or self.suite.scenes("train")
+        self.env = VectorObjectNavEnv(scenes, cfg.num_envs, max_steps=self.suite.train_steps,
+                                      targets=self.suite.seen, seed=cfg.seed,
+                                      start_rule=self.suite.start_rule,
+                                      cache_directory=cache_directory)
+        episodes = val_episodes if val_episodes is not None else self.suite.episodes("val")
+        if cfg.val_episodes:
+            episodes = episodes[:cfg.val_episodes]
+        self.val_specs = specs_for(episodes, "val", self.suite.seed)
+        self.val_agent = cls(suite=self.suite, untrained=True)
+        self.val_agent.network = self.net  # acts with the weights being trained, greedily
+        self.cache_directory = cache_directory
+        self.stats = _Stats()
+        self.best_val = -1.0
+        self.log: list[dict] = []
+        self._returns = np.zeros(cfg.num_envs, dtype=np.float64)
+
+    # --- state of a run --------------------------------------------------------------------------
+    def _snapshot(self) -> dict:
+        env = self.env
+        return {
+            "agent": self.cfg.agent, "suite": self.suite.name, "config": asdict(self.cfg),
+            "network": self.agent.network_config(), "weights": self.net.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "rng": {"torch": self.generator.get_state(),
+                    "env": json.dumps(env.rng.bit_generator.state)},
+            "env": {k: torch.from_numpy(getattr(env, k).copy())
+                    for k in ("scene", "target", "state", "steps", "best_sim", "optimal")},
+            "recurrent": list(self.recurrent), "first": torch.from_numpy(self.first.copy()),
+            "returns": torch.from_numpy(self._returns.copy()),
+            "stats": asdict(self.stats), "best_val": self.best_val, "log": json.dumps(self.log),
+        }
+
+    def _restore(self, record: dict) -> None:
+        env = self.env
+        self.net.load_state_dict(record["weights"])
+        self.optimizer.load_state_dict(record["optimizer"])
+        self.generator.set_state(record["rng"]["torch"])
+        env.rng.bit_generator.state = json.loads(record["rng"]["env"])
+        for k, v in record["env"].items():
+            getattr(env, k)[:] = v.numpy()
+        self.recurrent = tuple(record["recurrent"])
+        self.first = record["first"].numpy().copy()
+        self._returns = record["returns"].numpy().copy()
+        self.stats = _Stats(**record["stats"])
+        self.best_val = float(record["best_val"])
+        self.log = json.loads(record["log"])
+        self.obs = env.observe()
+
+    def start(self, resume: bool = False) -> None:
+        from cirn_mj.agents.learned import read_checkpoint
+
+        last = self.out / "last.pt"
+        if resume:
+            if not last.is_file():
+                raise CirnError(f"nothing to resume in {str(self.out)!r} (no last.pt); start the "
+                                "run without --resume")
+            record = read_checkpoint(last)
+            saved = TrainConfig.from_json(record["config"])
+            changed = [k for k, v in asdict(saved).items()
+                       if k not in ("episodes", "eval_every") and getattr(self.cfg, k) != v]
+            if record.get("agent") != self.cfg.agent or record.get("suite") != self.suite.name or changed:
+                raise CirnError(f"the run in {str(self.out)!r} is {record.get('agent')!r} on "
+                                f"{record.get('suite')!r} with other settings ({', '.join(changed) or 'agent/suite'}); "
+                                "resume it with the same ones")
+            self.recurrent = self.net.initial_state(self.cfg.num_envs)
+            self.first = np.ones(self.cfg.num_envs, dtype=bool)
+            self._restore(record)
+            return
+        if last.is_file():
+            raise CirnError(f"{str(self.out)!r} already holds a run; continue it with --resume or "
+                            "choose another --out")
+        self.obs, _ = self.env.reset(seed=self.cfg.seed)
+        self.recurrent = self.net.initial_state(self.cfg.num_envs)
+        self.first = np.ones(self.cfg.num_envs, dtype=bool)
+        atomic_write(self.out / "config.json", (json.dumps(asdict(self.cfg), indent=1) + "\n").encode())
+
+    # --- one update ----------------------------------------------------------------------------
+    def update(self) -> None:
+        from cirn_mj.agents.learned import detach_recurrent, reset_recurrent
+
+        cfg, env, net = self.cfg, self.env, self.net
+        logps, entropies, values, rewards, dones = [], [], [], [], []
+        recurrent = detach_recurrent(self.recurrent)
+        obs, first = self.obs, self.first
+        for _ in range(cfg.rollout):
+            recurrent = reset_recurrent(recurrent, first)
+            state = torch.from_numpy(self.agent.build_state(obs))
+            logits, value, recurrent = net(state, recurrent)
+            logp_all = torch.log_softmax(logits, dim=1)
+            probs = logp_all.exp()
+            action = torch.multinomial(probs.detach(), 1, generator=self.generator).squeeze(1)
+            obs, reward, terminated, truncated, info = env.step(action.numpy())
+            done = terminated | truncated
+            logps.append(logp_all.gather(1, action.unsqueeze(1)).squeeze(1))
+            entropies.append(-(probs * logp_all).sum(1))
+            values.append(value)
+            rewards.append(torch.from_numpy(reward))
+            dones.append(torch.from_numpy(done.astype(np.float32)))
+            self._count(done, info["success"], reward)
+            first = done
+        with torch.no_grad():
+            state = torch.from_numpy(self.agent.build_state(obs))
+            _, bootstrap, _ = net(state, reset_recurrent(recurrent, first))
+        loss = a2c_loss(logps, entropies, values, rewards, dones, bootstrap, cfg)
+        self.optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(net.parameters(), cfg.grad_clip)
+        self.optimizer.step()
+        self.obs, self.first, self.recurrent = obs, first, recurrent
+        self.stats.updates += 1
+        self.stats.env_steps += cfg.rollout * cfg.num_envs
+
+    def _count(self, done: np.ndarray, success: np.ndarray, reward: np.ndarray) -> None:
+        # Episode returns are summed per slot; a slot's sum is read when its episode ends.
+        self._returns += reward
+        n = int(done.sum())
+        if n:
+            s = self.stats
+            s.episodes += n
+            s.successes += int(success[done].sum())
+            s.recent_success = (s.recent_success + success[done].astype(int).tolist())[-4096:]
+            s.recent_reward = (s.recent_reward + np.round(self._returns[done], 3).tolist())[-4096:]
+            self._returns[done] = 0.0
+
+    # --- evaluation and checkpoints -------------------------------------------------------------
+    def evaluate(self) -> dict:
+        from cirn_mj.eval.metrics import compute_metrics
+        from cirn_mj.eval.runner import run_episodes
+
+        self.net.eval()
+        start = time.perf_counter()
+        results = run_episodes(self.val_agent, self.val_specs, batch=256,
+                               cache_directory=self.cache_directory)
+        self.net.train()
+        m = compute_metrics(results)
+        return {"val_SR": m["L>=1"]["SR"], "val_SPL": m["L>=1"]["SPL"],
+                "val_SR_L>=5": m["L>=5"]["SR"], "val_seconds": round(time.perf_counter() - start, 2)}
+
+    def checkpoint(self) -> dict:
+        from cirn_mj.agents.learned import save_checkpoint
+
+        s = self.stats
+        row = {"updates": s.updates, "episodes": s.episodes, "env_steps": s.env_steps,
+               "wall_s": round(s.wall_s, 1),
+               "train_SR": round(100.0 * float(np.mean(s.recent_success)), 2) if s.recent_success else 0.0,
+               "train_reward": round(float(np.mean(s.recent_reward)), 3) if s.recent_reward else 0.0}
+        row.update(self.evaluate())
+        self.log.append(row)
+        if row["val_SR"] > self.best_val:
+            self.best_val = row["val_SR"]
+            save_checkpoint(self.out / "best.pt", {
+                "agent": self.cfg.agent, "suite": self.suite.name,
+                "network": self.agent.network_config(), "weights": self.net.state_dict(),
+                "training": self.training_info(row)})
+        save_checkpoint(self.out / "last.pt", self._snapshot())
+        lines = "".join(json.dumps(r) + "\n" for r in self.log)
+        atomic_write(self.out / "log.jsonl", lines.encode())
+        plot_curve(self.log, self.out / "curve.png", f"{self.cfg.agent} on {self.suite.name}")
+        return row
+
+    def training_info(self, row: dict) -> dict:
+        return {"episodes": row["episodes"], "env_steps": row["env_steps"], "updates": row["updates"],
+                "wall_s": row["wall_s"], "val_SR": row["val_SR"], "val_SPL": row["val_SPL"],
+                "config": asdict(self.cfg), "machine": machine(),
+                "torch_threads": torch.get_num_threads()}
+
+    # --- the loop -------------------------------------------------------------------------------
+    def run(self) -> dict:
+        from tqdm import tqdm
+
+        cfg, s = self.cfg, self.stats
+        bar = tqdm(total=cfg.episodes, initial=min(s.episodes, cfg.episodes), unit="ep",
+                   desc=f"training {cfg.agent} on {self.suite.name}", disable=not self.progress,
+                   dynamic_ncols=True, smoothing=0.05)
+        try:
+            while s.episodes < cfg.episodes:
+                start = time.perf_counter()
+                before = s.episodes
+                self.update()
+                s.wall_s += time.perf_counter() - start
+                bar.update(min(s.episodes, cfg.episodes) - min(before, cfg.episodes))
+                if s.updates % cfg.eval_every == 0:
+                    row = self.checkpoint()
+                    bar.set_postfix(steps_s=f"{s.env_steps / max(s.wall_s, 1e-9):,.0f}",
+                                    train_SR=f"{row['train_SR']:.1f}", val_SR=f"{row['val_SR']:.1f}",
+                                    best=f"{self.best_val:.1f}")
+            if not self.log or self.log[-1]["updates"] != s.updates:
+                self.checkpoint()
+        finally:
+            bar.close()
+        return {"best_val_SR": self.best_val, **self.log[-1]}
+
+
+def train(cfg: TrainConfig, out: Path | None = None, resume: bool = False, **kwargs) -> dict:
+    out = Path(out) if out else default_run_dir(cfg.agent, cfg.suite, cfg.seed)
+    trainer = Trainer(cfg, out, **kwargs)
+    trainer.start(resume=resume)
+    result = trainer.run()
+    result["out"] = str(out)
+    return result
+
+
+def machine() -> dict:
+    return {"platform": platform.platform(), "cpu_count": os.cpu_count(),
+            "processor": platform.processor() or platform.machine(), "torch": torch.__version__}
+
+
+def plot_curve(log: list[dict], path: Path, title: str) -> None:
+    """Train and val success rate against training episodes."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    if not log:
+        return
+    episodes = [r["episodes"] for r in log]
+    fig, ax = plt.subplots(figsize=(6.4, 3.6), dpi=110)
+    ax.plot(episodes, [r["train_SR"] for r in log], label="train SR (30-step episodes, sampled)",
+            color="#9aa5b1")
+    ax.plot(episodes, [r["val_SR"] for r in log], label="val SR (val scenes, greedy)", color="#1f6feb")
+    best = max(range(len(log)), key=lambda i: (log[i]["val_SR"], -i))
+    ax.scatter([episodes[best]], [log[best]["val_SR"]], color="#d1242f", zorder=3,
+               label=f"kept: {log[best]['val_SR']:.1f}% at {episodes[best]:,} episodes")
+    ax.set_xlabel("training episodes")
+    ax.set_ylabel("success rate (%)")
+    ax.set_ylim(0, 100)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    import io
+
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png")
+    plt.close(fig)
+    atomic_write(path, buffer.getvalue())

@@ -1,0 +1,45 @@
+"""`cirn-mj benchmark`, the main job: agents on every suite, tables printed, results written.
+
+The caches of the test scenes are built first (in parallel, once), then each agent runs on
+each suite's committed test-class and train-class episodes (`cirn-mj eval`), and a report of
+everything is written at the end.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from cirn_mj.navcache import build_caches
+
+
+def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"), suites=None,
+                  episodes: int | None = None, report: str | Path | None = "results/REPORT.md") -> dict:
+    from cirn_mj.eval.evaluate import EvalRequest, evaluate
+    from cirn_mj.eval.report import write_report
+    from cirn_mj.tasks import all_suites, load_suite
+
+    started = time.perf_counter()
+    chosen = [load_suite(s) for s in suites] if suites else all_suites()
+    for agent in agents:  # bad agent names fail before any work
+        from cirn_mj.agents import load_agent_class
+
+        load_agent_class(agent)
+    scenes = sorted({n for s in chosen for g in ("test_class", "train_class") for n in s.group_scenes(g)})
+    print(f"cirn-mj benchmark: {len(agents)} agents x {len(chosen)} suites; navigation caches of "
+          f"{len(scenes)} test scenes first")
+    build_caches(scenes)
+    results = {}
+    for suite in chosen:
+        for agent in agents:
+            metrics = evaluate(EvalRequest(suite=suite.name, agent=agent, episodes=episodes), out=out)
+            results[(suite.name, agent)] = metrics
+        from cirn_mj.eval.report import load_results, suite_table
+
+        print(f"\n## {suite.name}: {suite.title}\n")
+        print(suite_table(suite, load_results(out)[suite.name]))
+    if report:
+        md, png = write_report(out, report)
+        print(f"\nwrote {md} and {png}")
+    print(f"done in {(time.perf_counter() - started) / 60:.1f} min; results in {out}/")
+    return results

@@ -1,0 +1,295 @@
+"""`cirn-mj eval`: an agent on a suite's committed episodes, written as results a report reads.
+
+`DIR/<suite>/<agent>/` holds
+- `run.json`: what was run (suite, agent, checkpoint and its sha256, mode, groups, episodes);
+- `episodes.jsonl`: one record per finished episode (`runner.EpisodeResult`), appended and
+  flushed as each finishes, so an interrupted run (Ctrl-C, SIGKILL) loses none of them and
+  rerunning the same command continues with the rest (a torn last line is dropped);
+- `metrics.json` and `table.md`, written (atomically) once every episode has a record.
+
+Episodes run on the local machine (in `workers` processes) or as Ray tasks (`backend="ray"`),
+shard by shard; every episode's record is the same whichever ran it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import platform
+import re
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from cirn_mj.errors import CirnError
+from cirn_mj.files import atomic_write
+
+MODES = ("cached", "online")
+BACKENDS = ("local", "ray")
+GROUP_CHOICES = {"test": ("test_class",), "train": ("train_class",), "both": ("test_class", "train_class")}
+SHARD = 500  # episodes per task: small enough to spread, large enough to batch
+
+
+@dataclass(frozen=True)
+class EvalRequest:
+    suite: str
+    agent: str
+    checkpoint: str | None = None
+    groups: tuple[str, ...] = ("test_class", "train_class")
+    episodes: int | None = None  # per room type and group (None: all, 250)
+    mode: str = "cached"
+    workers: int = 1
+    backend: str = "local"
+    address: str | None = None
+    batch: int = 256
+    fresh: bool = False
+
+
+def agent_label(name: str) -> str:
+    """A folder name for an agent: its registered name, or its class name for plug-ins."""
+    if ":" not in name:
+        return name
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name.rpartition(":")[2]) or "agent"
+
+
+def machine() -> dict:
+    return {"platform": platform.platform(), "cpu_count": os.cpu_count(),
+            "processor": platform.processor() or platform.machine(), "python": platform.python_version()}
+
+
+def _sha256(path: str | None) -> str | None:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest() if path else None
+
+
+def select_specs(suite, groups, per_room: int | None):
+    """The episodes to run: per group, the first `per_room` of each room type (all by default)."""
+    from cirn_mj.eval.runner import specs_for
+    from cirn_mj.scene import load_scene
+
+    specs = {}
+    for group in groups:
+        episodes = suite.episodes(group)
+        chosen = specs_for(episodes, group, suite.seed)
+        if per_room is not None:
+            taken: dict[str, int] = {}
+            keep = []
+            for spec in chosen:
+                room = load_scene(spec.episode.scene).room_type
+                if taken.get(room, 0) < per_room:
+                    taken[room] = taken.get(room, 0) + 1
+                    keep.append(spec)
+            chosen = keep
+        specs[group] = chosen
+    return specs
+
+
+def _run_shard(args) -> list[dict]:
+    """Run one shard of episodes in a fresh process (local workers and Ray tasks alike)."""
+    import cirn_mj  # noqa: F401  (GL backend choice before mujoco is imported)
+    from cirn_mj.agents import make_agent
+    from cirn_mj.eval.runner import run_episodes
+    from cirn_mj.tasks import load_suite
+
+    suite_name, agent_name, checkpoint, specs, mode, batch, threads = args
+    if threads:
+        import torch
+
+        torch.set_num_threads(threads)
+    suite = load_suite(suite_name)
+    agent = make_agent(agent_name, checkpoint=checkpoint, suite=suite, seed=suite.seed)
+    results = run_episodes(agent, specs, mode=mode, batch=batch, max_steps=suite.eval_steps)
+    return [r.to_json() for r in results]
+
+
+def _read_records(path: Path) -> list[dict]:
+    """Finished records; a torn last line (the run was killed mid-write) is cut off."""
+    if not path.is_file():
+        return []
+    data = path.read_bytes()
+    records, good = [], 0
+    for line in data.splitlines(keepends=True):
+        if not line.endswith(b"\n"):
+            break
+        try:
+            records.append(json.loads(line))
+        except json.JSONDecodeError:
+            break
+        good += len(line)
+    if good != len(data):
+        with open(path, "r+b") as f:
+            f.truncate(good)
+    return records
+
+
+def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool = True) -> dict:
+    """Run (or continue) an evaluation; returns the metrics record."""
+    from tqdm import tqdm
+
+    from cirn_mj.agents import is_privileged, load_agent_class, make_agent
+    from cirn_mj.eval.metrics import compute_metrics
+    from cirn_mj.eval.report import suite_table
+    from cirn_mj.navcache import build_caches
+    from cirn_mj.tasks import load_suite
+
+    if request.mode not in MODES:
+        from cirn_mj.errors import unknown
+        raise unknown("mode", request.mode, MODES)
+    if request.backend not in BACKENDS:
+        from cirn_mj.errors import unknown
+        raise unknown("backend", request.backend, BACKENDS)
+    if request.episodes is not None and request.episodes < 1:
+        raise CirnError(f"--episodes must be a positive number of episodes per room type, "
+                        f"got {request.episodes}")
+    if request.workers < 1:
+        raise CirnError(f"--workers must be at least 1, got {request.workers}")
+    suite = load_suite(request.suite)
+    agent_cls = load_agent_class(request.agent)
+    # Construct once here: a bad checkpoint or agent fails now, with one sentence.
+    probe = make_agent(request.agent, checkpoint=request.checkpoint, suite=suite, seed=suite.seed)
+    checkpoint = request.checkpoint or getattr(probe, "checkpoint_path", None)
+    privileged = is_privileged(probe)
+    del probe
+    specs = select_specs(suite, request.groups, request.episodes)
+    folder = Path(out) / suite.name / agent_label(request.agent)
+    run = {"suite": suite.name, "agent": request.agent, "agent_class": agent_cls.__name__,
+           "checkpoint": str(checkpoint) if checkpoint else None,
+           "checkpoint_sha256": _sha256(checkpoint), "mode": request.mode,
+           "groups": list(request.groups), "episodes_per_room": request.episodes}
+    records = _prepare_folder(folder, run, request.fresh)
+    done = {r["id"] for r in records}
+    todo = [s for group in request.groups for s in specs[group] if s.id not in done]
+    scenes = sorted({s.episode.scene for s in todo})
+    if scenes:
+        build_caches(scenes, progress=progress)
+    total = sum(len(v) for v in specs.values())
+    started = time.perf_counter()
+    steps = 0
+    with open(folder / "episodes.jsonl", "ab") as sink, \
+            tqdm(total=total, initial=total - len(todo), unit="ep", disable=not progress,
+                 desc=f"{agent_label(request.agent)} on {suite.name}", dynamic_ncols=True) as bar:
+        def keep(batch_records: list[dict]) -> None:
+            nonlocal steps
+            sink.write(b"".join(json.dumps(r).encode() + b"\n" for r in batch_records))
+            sink.flush()
+            os.fsync(sink.fileno())
+            records.extend(batch_records)
+            steps += sum(r["P"] for r in batch_records)
+            bar.update(len(batch_records))
+            elapsed = max(time.perf_counter() - started, 1e-9)
+            bar.set_postfix(steps_s=f"{steps / elapsed:,.0f}",
+                            SR=f"{100 * sum(r['success'] for r in records) / len(records):.1f}%")
+
+        _dispatch(request, suite, checkpoint, todo, keep)
+    elapsed = time.perf_counter() - started
+    by_id = {r["id"]: r for r in records}
+    metrics = {"suite": suite.name, "agent": request.agent, "checkpoint": run["checkpoint"],
+               "checkpoint_sha256": run["checkpoint_sha256"], "mode": request.mode,
+               "privileged": privileged, "machine": machine(),
+               "command": command_line(request, out)}
+    for group in request.groups:
+        metrics[group] = compute_metrics([by_id[s.id] for s in specs[group]])
+    metrics["seconds"] = round(elapsed, 2)
+    atomic_write(folder / "metrics.json", (json.dumps(metrics, indent=1) + "\n").encode())
+    table = suite_table(suite, {agent_label(request.agent): metrics})
+    atomic_write(folder / "table.md", (table + "\n").encode())
+    metrics["table"] = table
+    metrics["folder"] = str(folder)
+    return metrics
+
+
+def command_line(request: EvalRequest, out) -> str:
+    parts = ["cirn-mj eval", f"--suite {request.suite}", f"--agent {request.agent}"]
+    if request.checkpoint:
+        parts.append(f"--checkpoint {request.checkpoint}")
+    group = next((k for k, v in GROUP_CHOICES.items() if tuple(v) == tuple(request.groups)), "both")
+    if group != "both":
+        parts.append(f"--group {group}")
+    if request.episodes:
+        parts.append(f"--episodes {request.episodes}")
+    if request.mode != "cached":
+        parts.append(f"--mode {request.mode}")
+    if request.backend != "local":
+        parts.append(f"--backend {request.backend}")
+    parts.append(f"--out {out}")
+    return " ".join(parts)
+
+
+def _prepare_folder(folder: Path, run: dict, fresh: bool) -> list[dict]:
+    """Records of an earlier run of the same request in `folder` (none if fresh)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    run_path = folder / "run.json"
+    if run_path.is_file() and not fresh:
+        try:
+            old = json.loads(run_path.read_text())
+        except (OSError, json.JSONDecodeError):
+            old = None
+        if old is not None and old != run:
+            diff = [k for k in run if old.get(k) != run[k]]
+            raise CirnError(f"results folder {str(folder)!r} holds a run with other settings "
+                            f"({', '.join(f'{k}={old.get(k)!r}' for k in diff)}); pass --fresh to "
+                            "replace it, or another --out")
+        if old is not None:
+            return _read_records(folder / "episodes.jsonl")
+    for name in ("episodes.jsonl", "metrics.json", "table.md"):
+        (folder / name).unlink(missing_ok=True)
+    atomic_write(run_path, (json.dumps(run, indent=1) + "\n").encode())
+    return []
+
+
+def _dispatch(request: EvalRequest, suite, checkpoint, todo, keep) -> None:
+    """Run `todo` in shards on the chosen backend, handing each shard's records to `keep`."""
+    if not todo:
+        return
+    shards = [todo[i:i + SHARD] for i in range(0, len(todo), SHARD)]
+    threads = 0 if request.workers == 1 else 1
+    jobs = [(suite.name, request.agent, checkpoint, shard, request.mode, request.batch, threads)
+            for shard in shards]
+    if request.backend == "ray":
+        _dispatch_ray(request, jobs, keep)
+    elif request.workers == 1:
+        import cirn_mj.eval.runner as runner
+
+        agent = None
+        for job in jobs:  # in process: the agent is built once
+            if agent is None:
+                from cirn_mj.agents import make_agent
+
+                agent = make_agent(request.agent, checkpoint=checkpoint, suite=suite, seed=suite.seed)
+            runner.run_episodes(agent, job[3], mode=request.mode, batch=request.batch,
+                                max_steps=suite.eval_steps, on_result=lambda r: keep([r.to_json()]))
+    else:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor, as_completed
+
+        with ProcessPoolExecutor(request.workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+            for future in as_completed([pool.submit(_run_shard, job) for job in jobs]):
+                keep(future.result())
+
+
+def _dispatch_ray(request: EvalRequest, jobs, keep) -> None:
+    try:
+        import ray
+    except ImportError:
+        raise CirnError("--backend ray needs Ray; install cirn-mj[ray] (or pip install ray)") from None
+    started_here = False
+    if not ray.is_initialized():
+        try:
+            if request.address:
+                ray.init(address=request.address, log_to_driver=False)
+            else:
+                ray.init(num_cpus=request.workers if request.workers > 1 else None,
+                         include_dashboard=False, log_to_driver=False)
+        except Exception as error:
+            raise CirnError(f"cannot connect to Ray at {request.address or 'a local instance'!r}: "
+                            f"{str(error).splitlines()[0][:200]}") from None
+        started_here = True
+    try:
+        task = ray.remote(num_cpus=1)(_run_shard)
+        pending = [task.remote(job) for job in jobs]
+        while pending:
+            ready, pending = ray.wait(pending, num_returns=1)
+            keep(ray.get(ready[0]))
+    finally:
+        if started_here:
+            ray.shutdown()

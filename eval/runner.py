@@ -1,0 +1,282 @@
+"""Running an agent on given episodes: one record per episode, whatever the agent does.
+
+Two engines, one result format:
+
+- *batched* (cached mode, agents with `act_batch`): `VectorObjectNavEnv` without autoreset
+  steps B slots at once; a slot whose episode ended takes the next pending one.
+- *single* (online mode, or agents with only `act`): one `ObjectNavEnv`, episodes one after
+  another (in online mode grouped by scene, so renderers are reused).
+
+Both follow the env's rules to the letter, so an agent that acts the same on the same
+observations gets the same records from either (tested). An agent that raises, or returns
+something that is not an action, fails that episode with the reason recorded; the run goes
+on. `on_result` is called as each episode finishes (the evaluation CLI appends it to
+`episodes.jsonl` there and then, which is what makes runs resumable).
+"""
+
+from __future__ import annotations
+
+import traceback
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from cirn_mj.agents import Task, is_batched, is_privileged
+from cirn_mj.episodes import Episode
+from cirn_mj.navgraph import ACTIONS, N_ACTIONS
+from cirn_mj.scene import load_scene
+from cirn_mj.taxonomy import CLASS_ID
+
+ENDS = ("success", "done", "max_steps", "invalid_action", "agent_error")
+
+
+@dataclass
+class EpisodeResult:
+    id: str
+    scene: str
+    room_type: str
+    target: str
+    start: list[float]  # x, y, heading degrees, horizon degrees
+    L: int  # optimal length: actions of a shortest path, Done included (states on it)
+    actions: list[int] = field(default_factory=list)
+    states: list[int] = field(default_factory=list)  # the scene's state ids, start first
+    success: bool = False
+    P: int = 0  # actions taken, Done included
+    spl: float = 0.0
+    end: str = "max_steps"  # one of ENDS
+    error: str | None = None
+    distance_to_goal: int = -1  # shortest actions (without Done) to a goal state at the end
+
+    def finish(self, end: str, success: bool, distance: int, error: str | None = None) -> EpisodeResult:
+        self.end, self.success, self.distance_to_goal, self.error = end, bool(success), int(distance), error
+        self.P = len(self.actions)
+        self.spl = self.L / max(self.P, self.L) if self.success else 0.0
+        return self
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class EpisodeSpec:
+    """An episode to run: its id in the dataset, the episode, and its per-episode seed."""
+
+    id: str
+    episode: Episode
+    seed: int
+
+
+def check_action(action) -> int | None:
+    """The action as an int, or None where it is not one of the six."""
+    if isinstance(action, (bool, np.bool_)):
+        return None
+    if isinstance(action, (int, np.integer)) or (isinstance(action, np.ndarray) and action.shape == ()
+                                                 and np.issubdtype(action.dtype, np.integer)):
+        action = int(action)
+        return action if 0 <= action < N_ACTIONS else None
+    return None
+
+
+def _bad_action_message(action) -> str:
+    return f"agent returned {action!r}, not an action; allowed: 0..5 ({', '.join(ACTIONS)})"
+
+
+def _error_message(error: BaseException) -> str:
+    where = traceback.extract_tb(error.__traceback__)[-1] if error.__traceback__ else None
+    at = f" (at {where.filename.rsplit('/', 1)[-1]}:{where.lineno})" if where else ""
+    return f"{type(error).__name__}: {error}{at}"
+
+
+def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batch: int = 256,
+                 max_steps=None, on_result: Callable[[EpisodeResult], None] | None = None,
+                 cache_directory=None, progress: Callable[[int], None] | None = None,
+                 engine: str | None = None) -> list[EpisodeResult]:
+    """Run `agent` on `specs`; results in the order episodes finish (ids say which is which).
+
+    `max_steps`: None (the evaluation lengths), an int, or a dict room type -> length.
+    `engine`: "batched" or "single" (default: batched when possible)."""
+    if engine is None:
+        engine = "batched" if mode == "cached" and is_batched(agent) and not is_privileged(agent) \
+            else "single"
+    if not specs:
+        return []
+    run = _run_batched if engine == "batched" else _run_single
+    results = []
+
+    def emit(result: EpisodeResult) -> None:
+        results.append(result)
+        if on_result is not None:
+            on_result(result)
+        if progress is not None:
+            progress(1)
+
+    run(agent, list(specs), mode=mode, batch=batch, max_steps=max_steps, emit=emit,
+        cache_directory=cache_directory)
+    return results
+
+
+def _room_types(specs) -> dict[str, str]:
+    return {name: load_scene(name).room_type for name in sorted({s.episode.scene for s in specs})}
+
+
+def _task(spec: EpisodeSpec, room_type: str, max_steps: int, privileged: bool) -> Task:
+    e = spec.episode
+    return Task(scene=e.scene, room_type=room_type, target=e.target, target_id=CLASS_ID[e.target],
+                max_steps=max_steps, seed=spec.seed,
+                shortest_path=tuple(e.shortest_path) if privileged else None)
+
+
+# --- one by one --------------------------------------------------------------------------------
+
+def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory):
+    from cirn_mj.env import ObjectNavEnv, episode_length
+
+    rooms = _room_types(specs)
+    if mode == "online":  # renderers are built per scene: take each scene's episodes together
+        specs = sorted(specs, key=lambda s: s.episode.scene)
+    env = ObjectNavEnv(scenes=sorted(rooms), mode=mode, cache_directory=cache_directory,
+                       max_renderers=2)
+    privileged = is_privileged(agent)
+    try:
+        for spec in specs:
+            e = spec.episode
+            length = episode_length(max_steps, rooms[e.scene])
+            obs, info = env.reset(options={"scene": e.scene, "target": e.target, "start": e.start,
+                                           "max_steps": length})
+            result = EpisodeResult(spec.id, e.scene, rooms[e.scene], e.target, list(e.start),
+                                   info["optimal_length"], states=[info["state"]])
+            try:
+                agent.reset(_task(spec, rooms[e.scene], length, privileged))
+            except Exception as error:
+                emit(result.finish("agent_error", False, info["distance_to_goal"], _error_message(error)))
+                continue
+            while True:
+                try:
+                    raw = agent.act(obs)
+                except Exception as error:
+                    emit(result.finish("agent_error", False, info["distance_to_goal"],
+                                       _error_message(error)))
+                    break
+                action = check_action(raw)
+                if action is None:
+                    emit(result.finish("invalid_action", False, info["distance_to_goal"],
+                                       _bad_action_message(raw)))
+                    break
+                obs, _, terminated, truncated, info = env.step(action)
+                result.actions.append(action)
+                result.states.append(info["state"])
+                if terminated or truncated:
+                    end = ("success" if info["success"] else "done") if terminated else "max_steps"
+                    emit(result.finish(end, info["success"], info["distance_to_goal"]))
+                    break
+    finally:
+        env.close()
+
+
+# --- many at once ------------------------------------------------------------------------------
+
+def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory):
+    from cirn_mj.vector_env import VectorObjectNavEnv
+
+    rooms = _room_types(specs)
+    scenes = sorted(rooms)
+    targets: dict[str, set[str]] = {}
+    for s in specs:
+        targets.setdefault(rooms[s.episode.scene], set()).add(s.episode.target)
+    n = min(batch, len(specs))
+    env = VectorObjectNavEnv(scenes, n, max_steps=max_steps, targets=targets,
+                             cache_directory=cache_directory, autoreset=False)
+    scene_index = {name: k for k, name in enumerate(scenes)}
+    limit = int(env.scene_max_steps.max())
+    act_buf = np.zeros((n, limit), dtype=np.int64)
+    state_buf = np.zeros((n, limit + 1), dtype=np.int64)
+    running: list[EpisodeResult | None] = [None] * n
+    pending = iter(specs)
+    first = np.zeros(n, dtype=bool)
+
+    def start(slots: list[int]) -> list[int]:
+        """Fill `slots` with the next pending episodes; the slots that got one."""
+        filled, scene_ids, target_ids, states = [], [], [], []
+        for slot in slots:
+            spec = next(pending, None)
+            if spec is None:
+                running[slot] = None
+                continue
+            e = spec.episode
+            k = scene_index[e.scene]
+            local = env.graphs[k].state_at(*e.start)
+            if local is None:
+                raise ValueError(f"episode {spec.id}: start {e.start} is not a state of {e.scene!r}")
+            filled.append(slot)
+            scene_ids.append(k)
+            target_ids.append(CLASS_ID[e.target])
+            states.append(env.state_offsets[k] + local)
+            running[slot] = EpisodeResult(spec.id, e.scene, rooms[e.scene], e.target, list(e.start), 0)
+        if filled:
+            env.set_episodes(np.array(scene_ids), np.array(target_ids), np.array(states), slots=filled)
+            for slot in filled:
+                running[slot].L = int(env.optimal[slot])
+                state_buf[slot, 0] = env.state[slot]
+        return filled
+
+    def finish(slot: int, end: str, success: bool, error: str | None = None) -> None:
+        result, t = running[slot], int(env.steps[slot])
+        base = env.state_offsets[env.scene[slot]]
+        result.actions = act_buf[slot, :t].tolist()
+        result.states = (state_buf[slot, :t + 1] - base).tolist()
+        emit(result.finish(end, success, int(env.dist[env.state[slot], env.target[slot]]), error))
+
+    first[start(list(range(n)))] = True
+    obs = env.observe()
+    rows = np.arange(n)
+    while any(r is not None for r in running):
+        active = np.array([r is not None for r in running])
+        failed: dict[int, tuple[str, str]] = {}
+        try:
+            raw = agent.act_batch(obs, first.copy())
+            actions = np.asarray(raw)
+            if actions.shape != (n,) or not np.issubdtype(actions.dtype, np.integer):
+                raise _BadBatch(f"act_batch returned {actions.dtype} of shape {actions.shape}; "
+                                f"expected {n} integers in 0..5")
+        except _BadBatch as error:
+            failed = {i: ("invalid_action", str(error)) for i in np.flatnonzero(active)}
+            actions = np.zeros(n, dtype=np.int64)
+        except Exception as error:
+            failed = {i: ("agent_error", _error_message(error)) for i in np.flatnonzero(active)}
+            actions = np.zeros(n, dtype=np.int64)
+        actions = actions.astype(np.int64)
+        bad = active & ((actions < 0) | (actions >= N_ACTIONS))
+        for i in np.flatnonzero(bad):
+            failed.setdefault(int(i), ("invalid_action", _bad_action_message(int(actions[i]))))
+        # Failed episodes end where they stand, before the others step; their slots idle
+        # through this step and take new episodes after it.
+        for i, (end, message) in failed.items():
+            finish(i, end, False, message)
+            running[i] = None
+        stepping = active.copy()
+        stepping[list(failed)] = False
+        actions = np.where(stepping, actions, 1)  # idle slots turn on the spot, ignored
+        t = env.steps.copy()
+        obs, _, terminated, truncated, info = env.step(actions)
+        act_buf[rows[stepping], t[stepping]] = actions[stepping]
+        state_buf[rows[stepping], t[stepping] + 1] = env.state[stepping]
+        ended = list(failed)
+        for i in np.flatnonzero(stepping & (terminated | truncated)):
+            end = ("success" if info["success"][i] else "done") if terminated[i] else "max_steps"
+            finish(int(i), end, bool(info["success"][i]))
+            ended.append(int(i))
+        first[:] = False
+        if ended:
+            first[start(ended)] = True
+            obs = env.observe()
+
+
+class _BadBatch(Exception):
+    pass
+
+
+def specs_for(episodes: Sequence[Episode], prefix: str, seed: int = 0) -> list[EpisodeSpec]:
+    """Episode ids `<prefix>-<index>` and per-episode seeds derived from `seed`."""
+    return [EpisodeSpec(f"{prefix}-{i:04d}", e, int(np.random.SeedSequence([seed, i]).generate_state(1)[0]))
+            for i, e in enumerate(episodes)]
