@@ -202,7 +202,9 @@ def _cmd_train(args) -> None:
     suite = load_suite(args.suite)  # an unknown suite fails before anything is built
     cfg = TrainConfig(agent=args.agent, suite=suite.name, episodes=args.episodes, seed=args.seed,
                       num_envs=args.num_envs, rollout=args.rollout, lr=args.lr,
-                      eval_every=args.eval_every, threads=args.threads)
+                      eval_every=args.eval_every, threads=args.threads,
+                      train_scenes=args.train_scenes, val_scenes=args.val_scenes,
+                      val_episodes=args.val_episodes)
     out = Path(args.out) if args.out else default_run_dir(cfg.agent, cfg.suite, cfg.seed)
     result = train(cfg, out=out, resume=args.resume)
     print(f"best val SR {result['best_val_SR']:.1f}% after {result['episodes']:,} episodes "
@@ -313,6 +315,9 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--rollout", type=int, default=20, help="steps per update")
     t.add_argument("--eval-every", type=int, default=100, help="updates between val evaluations/checkpoints")
     t.add_argument("--threads", type=int, default=0, help="torch threads (default: every core)")
+    t.add_argument("--train-scenes", nargs="+", help="train on these scenes instead of the suite's")
+    t.add_argument("--val-scenes", nargs="+", help="draw val episodes (seen classes) on these scenes")
+    t.add_argument("--val-episodes", type=int, default=0, help="val episodes (default: the suite's all)")
     t.set_defaults(run=_cmd_train)
 
     v = sub.add_parser("eval", help="evaluate an agent on a suite's committed episodes")

@@ -15,6 +15,8 @@ import json
 import os
 import re
 import time
+import warnings
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -130,13 +132,25 @@ def load_scene_cache(scene: Scene | str, directory: Path | None = None, build: b
         cache = build_scene_cache(scene, size)
         save_scene_cache(cache, directory)
         return cache
-    with np.load(path) as z:
-        meta = json.loads(z["meta"].tobytes())
-        n_inst = int(z["n_instances"])
-        visible = np.unpackbits(z["visible"], axis=1, count=n_inst).astype(bool)
-        graph = NavGraph(z["cells"], z["next_state"], visible, scene.class_ids)
-        return SceneCache(scene, key, graph, z["det_offsets"], z["det_instance"], z["det_boxes"],
-                          z["det_pixels"], z["det_distance"], float(meta["build_seconds"]))
+    try:
+        with np.load(path) as z:
+            meta = json.loads(z["meta"].tobytes())
+            n_inst = int(z["n_instances"])
+            visible = np.unpackbits(z["visible"], axis=1, count=n_inst).astype(bool)
+            graph = NavGraph(z["cells"], z["next_state"], visible, scene.class_ids)
+            return SceneCache(scene, key, graph, z["det_offsets"], z["det_instance"], z["det_boxes"],
+                              z["det_pixels"], z["det_distance"], float(meta["build_seconds"]))
+    except (zipfile.BadZipFile, OSError, EOFError, KeyError, ValueError) as error:
+        if not build:
+            raise CirnError(f"navigation cache {str(path)!r} is corrupt ({type(error).__name__}); "
+                            f"delete it or run `cirn-mj build-cache {scene.name}`") from None
+        # A truncated or corrupt file (a killed build, a full disk): build it again.
+        warnings.warn(f"navigation cache {path} is corrupt ({type(error).__name__}: {error}); "
+                      "rebuilding it", stacklevel=2)
+        path.unlink(missing_ok=True)
+        cache = build_scene_cache(scene, size)
+        save_scene_cache(cache, directory)
+        return cache
 
 
 def unfindable_targets(scene: Scene, classes, size: int = IMAGE_SIZE) -> list[str]:

@@ -53,6 +53,10 @@ class TrainConfig:
     eval_every: int = 100  # updates between val evaluations and checkpoints
     val_episodes: int = 0  # 0: all of the suite's val episodes
     threads: int = 0  # torch threads; 0: every core
+    # Other scenes than the suite's (e.g. a quick run on a few): train scenes, and scenes
+    # on which val episodes of the seen classes are drawn with the suite's seed.
+    train_scenes: list[str] | None = None
+    val_scenes: list[str] | None = None
 
     def __post_init__(self):
         if self.agent not in LEARNED_AGENTS:
@@ -116,11 +120,9 @@ def a2c_loss(logps, entropies, values, rewards, dones, bootstrap, cfg: TrainConf
 
 
 class Trainer:
-    """One training run (see the module docstring). `train_scenes` / `val_episodes` override
-    the suite's (tests train on a few cached scenes)."""
+    """One training run (see the module docstring)."""
 
-    def __init__(self, cfg: TrainConfig, out: Path, train_scenes=None, val_episodes=None,
-                 cache_directory=None, progress: bool = True):
+    def __init__(self, cfg: TrainConfig, out: Path, cache_directory=None, progress: bool = True):
         from cirn_mj.eval.runner import specs_for
         from cirn_mj.tasks import load_suite
         from cirn_mj.vector_env import VectorObjectNavEnv
@@ -135,12 +137,19 @@ class Trainer:
         self.net.train()
         self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.lr, amsgrad=True)
         self.generator = torch.Generator().manual_seed(cfg.seed)
-        scenes = train_scenes or self.suite.scenes("train")
+        scenes = cfg.train_scenes or self.suite.scenes("train")
         self.env = VectorObjectNavEnv(scenes, cfg.num_envs, max_steps=self.suite.train_steps,
                                       targets=self.suite.seen, seed=cfg.seed,
                                       start_rule=self.suite.start_rule,
                                       cache_directory=cache_directory)
-        episodes = val_episodes if val_episodes is not None else self.suite.episodes("val")
+        if cfg.val_scenes:
+            from cirn_mj.episodes import sample_episodes
+
+            episodes = sample_episodes(cfg.val_scenes, cfg.val_episodes or 200, seed=self.suite.seed,
+                                       targets=self.suite.seen, cache_directory=cache_directory,
+                                       start_rule=self.suite.start_rule)
+        else:
+            episodes = self.suite.episodes("val")
         if cfg.val_episodes:
             episodes = episodes[:cfg.val_episodes]
         self.val_specs = specs_for(episodes, "val", self.suite.seed)
@@ -188,10 +197,8 @@ class Trainer:
         from cirn_mj.agents.learned import read_checkpoint
 
         last = self.out / "last.pt"
+        check_run_folder(self.out, resume)
         if resume:
-            if not last.is_file():
-                raise CirnError(f"nothing to resume in {str(self.out)!r} (no last.pt); start the "
-                                "run without --resume")
             record = read_checkpoint(last)
             saved = TrainConfig.from_json(record["config"])
             changed = [k for k, v in asdict(saved).items()
@@ -204,9 +211,6 @@ class Trainer:
             self.first = np.ones(self.cfg.num_envs, dtype=bool)
             self._restore(record)
             return
-        if last.is_file():
-            raise CirnError(f"{str(self.out)!r} already holds a run; continue it with --resume or "
-                            "choose another --out")
         self.obs, _ = self.env.reset(seed=self.cfg.seed)
         self.recurrent = self.net.initial_state(self.cfg.num_envs)
         self.first = np.ones(self.cfg.num_envs, dtype=bool)
@@ -329,8 +333,20 @@ class Trainer:
         return {"best_val_SR": self.best_val, **self.log[-1]}
 
 
+def check_run_folder(out: Path, resume: bool) -> None:
+    """A run starts in a folder without one and resumes in a folder with one."""
+    last = Path(out) / "last.pt"
+    if resume and not last.is_file():
+        raise CirnError(f"nothing to resume in {str(out)!r} (no last.pt); start the run without "
+                        "--resume")
+    if not resume and last.is_file():
+        raise CirnError(f"{str(out)!r} already holds a run; continue it with --resume or choose "
+                        "another --out")
+
+
 def train(cfg: TrainConfig, out: Path | None = None, resume: bool = False, **kwargs) -> dict:
     out = Path(out) if out else default_run_dir(cfg.agent, cfg.suite, cfg.seed)
+    check_run_folder(out, resume)  # before anything is built
     trainer = Trainer(cfg, out, **kwargs)
     trainer.start(resume=resume)
     result = trainer.run()

@@ -72,10 +72,11 @@ def select_specs(suite, groups, per_room: int | None):
         episodes = suite.episodes(group)
         chosen = specs_for(episodes, group, suite.seed)
         if per_room is not None:
+            rooms = {n: load_scene(n).room_type for n in {s.episode.scene for s in chosen}}
             taken: dict[str, int] = {}
             keep = []
             for spec in chosen:
-                room = load_scene(spec.episode.scene).room_type
+                room = rooms[spec.episode.scene]
                 if taken.get(room, 0) < per_room:
                     taken[room] = taken.get(room, 0) + 1
                     keep.append(spec)
@@ -159,6 +160,8 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
     records = _prepare_folder(folder, run, request.fresh)
     done = {r["id"] for r in records}
     todo = [s for group in request.groups for s in specs[group] if s.id not in done]
+    # Connect first: an unreachable cluster fails before any work is done.
+    ray_session = RaySession(request.address, request.workers) if request.backend == "ray" and todo else None
     scenes = sorted({s.episode.scene for s in todo})
     if scenes:
         build_caches(scenes, progress=progress)
@@ -177,10 +180,14 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
             steps += sum(r["P"] for r in batch_records)
             bar.update(len(batch_records))
             elapsed = max(time.perf_counter() - started, 1e-9)
-            bar.set_postfix(steps_s=f"{steps / elapsed:,.0f}",
+            bar.set_postfix(steps_s=f"{steps / elapsed:,.0f}", refresh=False,
                             SR=f"{100 * sum(r['success'] for r in records) / len(records):.1f}%")
 
-        _dispatch(request, suite, checkpoint, todo, keep)
+        try:
+            _dispatch(request, suite, checkpoint, todo, keep, ray_session)
+        finally:
+            if ray_session is not None:
+                ray_session.close()
     elapsed = time.perf_counter() - started
     by_id = {r["id"]: r for r in records}
     metrics = {"suite": suite.name, "agent": request.agent, "checkpoint": run["checkpoint"],
@@ -237,16 +244,18 @@ def _prepare_folder(folder: Path, run: dict, fresh: bool) -> list[dict]:
     return []
 
 
-def _dispatch(request: EvalRequest, suite, checkpoint, todo, keep) -> None:
+def _dispatch(request: EvalRequest, suite, checkpoint, todo, keep, ray_session=None) -> None:
     """Run `todo` in shards on the chosen backend, handing each shard's records to `keep`."""
     if not todo:
         return
     shards = [todo[i:i + SHARD] for i in range(0, len(todo), SHARD)]
-    threads = 0 if request.workers == 1 else 1
-    jobs = [(suite.name, request.agent, checkpoint, shard, request.mode, request.batch, threads)
+    # One torch thread per worker process or Ray task: they share the cores between them.
+    threads = 0 if request.workers == 1 and request.backend == "local" else 1
+    # Workers find the suite by its file, so suites outside tasks/ work too.
+    jobs = [(str(suite.path), request.agent, checkpoint, shard, request.mode, request.batch, threads)
             for shard in shards]
     if request.backend == "ray":
-        _dispatch_ray(request, jobs, keep)
+        ray_session.run(jobs, keep)
     elif request.workers == 1:
         import cirn_mj.eval.runner as runner
 
@@ -267,29 +276,53 @@ def _dispatch(request: EvalRequest, suite, checkpoint, todo, keep) -> None:
                 keep(future.result())
 
 
-def _dispatch_ray(request: EvalRequest, jobs, keep) -> None:
+def _check_reachable(address: str, timeout: float = 3.0) -> None:
+    """Fail fast on an address nothing listens at (ray.init would retry for minutes)."""
+    import socket
+
+    if address == "auto":
+        return
+    hostport = address.split("://", 1)[-1]
+    host, _, port = hostport.rpartition(":")
     try:
-        import ray
-    except ImportError:
-        raise CirnError("--backend ray needs Ray; install cirn-mj[ray] (or pip install ray)") from None
-    started_here = False
-    if not ray.is_initialized():
+        with socket.create_connection((host or "127.0.0.1", int(port)), timeout=timeout):
+            pass
+    except (OSError, ValueError) as error:
+        raise CirnError(f"cannot connect to Ray at {address!r} ({error}); start a cluster with "
+                        "`ray start --head` or check --address") from None
+
+
+class RaySession:
+    """A Ray connection for one evaluation: to `address`, or a local instance started here."""
+
+    def __init__(self, address: str | None, workers: int):
         try:
-            if request.address:
-                ray.init(address=request.address, log_to_driver=False)
+            import ray
+        except ImportError:
+            raise CirnError("--backend ray needs Ray; install cirn-mj[ray] (or pip install ray)") from None
+        self.ray, self.started = ray, False
+        if ray.is_initialized():
+            return
+        if address:
+            _check_reachable(address)
+        try:
+            if address:
+                ray.init(address=address, log_to_driver=False)
             else:
-                ray.init(num_cpus=request.workers if request.workers > 1 else None,
-                         include_dashboard=False, log_to_driver=False)
+                ray.init(num_cpus=workers if workers > 1 else None, include_dashboard=False,
+                         log_to_driver=False)
         except Exception as error:
-            raise CirnError(f"cannot connect to Ray at {request.address or 'a local instance'!r}: "
+            raise CirnError(f"cannot connect to Ray at {address or 'a local instance'!r}: "
                             f"{str(error).splitlines()[0][:200]}") from None
-        started_here = True
-    try:
-        task = ray.remote(num_cpus=1)(_run_shard)
+        self.started = True
+
+    def run(self, jobs, keep) -> None:
+        task = self.ray.remote(num_cpus=1)(_run_shard)
         pending = [task.remote(job) for job in jobs]
         while pending:
-            ready, pending = ray.wait(pending, num_returns=1)
-            keep(ray.get(ready[0]))
-    finally:
-        if started_here:
-            ray.shutdown()
+            ready, pending = self.ray.wait(pending, num_returns=1)
+            keep(self.ray.get(ready[0]))
+
+    def close(self) -> None:
+        if self.started:
+            self.ray.shutdown()

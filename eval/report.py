@@ -35,7 +35,13 @@ def _paper_cell(paper: dict | None, group: str, bucket: str) -> list[str]:
     if not paper or group not in paper:
         return ["–", "–"]
     m = paper[group][bucket]
-    return [f"{m['SR']:g}", f"{m['SPL']:g}"]
+    return [_as_printed(m["SR"]), _as_printed(m["SPL"])]
+
+
+def _as_printed(value: float) -> str:
+    """A paper number with the decimals the paper gave (at least one): 1 -> 1.0, 0.68 -> 0.68."""
+    text = f"{value:g}"
+    return text if "." in text else f"{value:.1f}"
 
 
 def _order(labels) -> list[str]:

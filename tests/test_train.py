@@ -1,0 +1,142 @@
+"""Training: a short run learns, a killed run resumes to the same weights, checkpoints load
+(and bad ones are refused with one sentence)."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import torch
+
+from cirn_mj.agents import make_agent
+from cirn_mj.agents.learned import read_checkpoint, save_checkpoint
+from cirn_mj.errors import CirnError
+from cirn_mj.eval.metrics import compute_metrics
+from cirn_mj.eval.runner import run_episodes, specs_for
+from cirn_mj.train import TrainConfig, train
+
+from conftest import SCENES
+
+FEW = [SCENES["bathroom"], SCENES["bedroom"]]
+
+
+def small(**kw) -> TrainConfig:
+    base = dict(agent="cirn", suite="zs-18-4", episodes=2_000, num_envs=16, rollout=5,
+                eval_every=4, train_scenes=FEW, val_scenes=FEW, val_episodes=20, threads=1)
+    base.update(kw)
+    return TrainConfig(**base)
+
+
+def run_cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "cirn_mj.cli", *args], capture_output=True, text=True,
+                          env=dict(os.environ))
+
+
+def cli_args(cfg: TrainConfig, out) -> list[str]:
+    return ["train", "--agent", cfg.agent, "--suite", cfg.suite, "--episodes", str(cfg.episodes),
+            "--num-envs", str(cfg.num_envs), "--rollout", str(cfg.rollout), "--eval-every",
+            str(cfg.eval_every), "--threads", str(cfg.threads), "--train-scenes", *cfg.train_scenes,
+            "--val-scenes", *cfg.val_scenes, "--val-episodes", str(cfg.val_episodes), "--out", str(out)]
+
+
+@pytest.fixture(scope="module")
+def caches(scene_cache):
+    for name in FEW:
+        scene_cache(name)
+
+
+def test_a_short_run_beats_random_on_its_val_episodes(caches, tmp_path):
+    cfg = small(episodes=40_000, num_envs=128, rollout=20, eval_every=25, val_episodes=200,
+                threads=0, lr=1e-3)
+    result = train(cfg, out=tmp_path / "run", progress=False)
+    log = [json.loads(line) for line in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
+    assert log[-1]["episodes"] >= cfg.episodes and (tmp_path / "run" / "curve.png").is_file()
+    # The kept checkpoint, evaluated again through the protocol, against random on the same
+    # val episodes.
+    from cirn_mj.episodes import sample_episodes
+    from cirn_mj.tasks import load_suite
+
+    suite = load_suite("zs-18-4")
+    val = specs_for(sample_episodes(FEW, 200, seed=suite.seed, targets=suite.seen,
+                                    start_rule=suite.start_rule), "val", suite.seed)
+    cirn = compute_metrics(run_episodes(make_agent("cirn", checkpoint=tmp_path / "run" / "best.pt",
+                                                   suite="zs-18-4"), val))["L>=1"]["SR"]
+    rand = compute_metrics(run_episodes(make_agent("random"), val))["L>=1"]["SR"]
+    assert cirn == pytest.approx(result["best_val_SR"], abs=0.01)
+    assert cirn > rand + 15, (cirn, rand)
+
+
+def test_sigkill_and_resume_give_the_same_weights(caches, tmp_path):
+    cfg = small(episodes=3_000)
+    whole = train(cfg, out=tmp_path / "whole", progress=False)
+    out = tmp_path / "killed"
+    proc = subprocess.Popen([sys.executable, "-m", "cirn_mj.cli", *cli_args(cfg, out)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while not (out / "last.pt").exists() and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    killed_at = read_checkpoint(out / "last.pt")["stats"]["updates"]
+    assert killed_at < whole["updates"], "killed before the end"
+    result = run_cli(*cli_args(cfg, out), "--resume")
+    assert result.returncode == 0, result.stderr
+    a = read_checkpoint(tmp_path / "whole" / "last.pt")
+    b = read_checkpoint(out / "last.pt")
+    assert a["stats"]["episodes"] == b["stats"]["episodes"]
+    for key in a["weights"]:
+        assert torch.equal(a["weights"][key], b["weights"][key]), key
+    assert json.loads(a["log"]) == json.loads(b["log"])
+
+
+def test_checkpoints_load_weights_only_and_bad_ones_are_refused(caches, tmp_path):
+    train(small(episodes=300), out=tmp_path / "run", progress=False)
+    best = tmp_path / "run" / "best.pt"
+    record = torch.load(best, weights_only=True)
+    assert record["agent"] == "cirn" and record["suite"] == "zs-18-4"
+    agent = make_agent("cirn", checkpoint=best, suite="zs-18-4")
+    for key, value in agent.network.state_dict().items():
+        assert torch.equal(value, record["weights"][key].float())
+    with pytest.raises(CirnError, match="is a 'cirn' checkpoint, not 'ssnet'"):
+        make_agent("ssnet", checkpoint=best, suite="zs-18-4")
+    with pytest.raises(CirnError, match="was trained on suite 'zs-18-4', not 'zs-14-8'"):
+        make_agent("cirn", checkpoint=best, suite="zs-14-8")
+    corrupt = tmp_path / "corrupt.pt"
+    corrupt.write_bytes(best.read_bytes()[:1000])
+    with pytest.raises(CirnError, match="is not a readable cirn-mj checkpoint"):
+        make_agent("cirn", checkpoint=corrupt)
+    reshaped = dict(record)
+    reshaped["weights"] = {k: (v[:, :3] if k == "lstm.weight_ih" else v) for k, v in record["weights"].items()}
+    save_checkpoint(tmp_path / "reshaped.pt", reshaped)
+    with pytest.raises(CirnError, match="does not fit the cirn network"):
+        make_agent("cirn", checkpoint=tmp_path / "reshaped.pt")
+    with pytest.raises(CirnError, match="does not exist"):
+        make_agent("cirn", checkpoint=tmp_path / "none.pt")
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--agent", "cirn", "--suite", "zs-99"], "unknown suite 'zs-99'; allowed: cross-kitchen-bedroom"),
+    (["--agent", "random", "--suite", "zs-18-4"], "unknown agent to train 'random'; allowed: cirn, ssnet"),
+    (["--agent", "cirn", "--suite", "zs-18-4", "--resume"], "nothing to resume in"),
+    (["--agent", "cirn", "--suite", "zs-18-4", "--episodes", "0"], "episodes must be a positive integer"),
+])
+def test_bad_training_input(args, message, tmp_path):
+    result = run_cli("train", *args, "--out", str(tmp_path / "run"))
+    assert result.returncode == 2, result.stderr
+    lines = [x for x in result.stderr.splitlines() if x.startswith("cirn-mj: error:")]
+    assert len(lines) == 1 and message in lines[0], result.stderr
+    assert not (tmp_path / "run").exists() or not any((tmp_path / "run").iterdir())
+
+
+def test_a_finished_run_is_not_overwritten(caches, tmp_path):
+    train(small(episodes=100, eval_every=2), out=tmp_path / "run", progress=False)
+    with pytest.raises(CirnError, match="already holds a run; continue it with --resume"):
+        train(small(episodes=100), out=tmp_path / "run", progress=False)
+    with pytest.raises(CirnError, match="other settings"):
+        train(small(episodes=100, lr=1e-3), out=tmp_path / "run", resume=True, progress=False)
