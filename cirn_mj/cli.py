@@ -99,13 +99,23 @@ def _cmd_bench(args) -> None:
             print(f"torch threads: {result['torch_threads']}")
             return
         keys = ()
+    elif args.what == "eval":
+        from cirn_mj.bench_eval import bench_eval
+        result = bench_eval(suite=args.suite)
+        if not args.json:
+            for agent, rate in result["eval_agent_steps_per_s"].items():
+                print(f"{agent:>8}: {rate:,.0f} env-steps/s through the runner")
+            print(f"cached env alone: {result['cached_env_steps_per_s']:,.0f} steps/s; CIRN on all "
+                  f"{result['suite_episodes']} episodes of {result['suite']}: {result['suite_seconds']:.1f} s")
+            return
+        keys = ()
     elif args.what == "env":
         from cirn_mj.bench_env import bench_env
         result = bench_env(args.scenes or _test_scenes(), steps_per_scene=args.views)
         keys = ("online_steps_per_s", "limit_render_per_s", "online_ratio", "cached_steps_per_s",
                 "vector_steps_per_s", "cache_build_s_per_scene", "states_per_scene")
     else:
-        raise CirnError(f"unknown benchmark {args.what!r}; allowed: render, env, train")
+        raise CirnError(f"unknown benchmark {args.what!r}; allowed: render, env, train, eval")
     if args.json:
         print(json.dumps(result))
     else:
@@ -134,9 +144,10 @@ def _cmd_episodes(args) -> None:
     rooms = [check_room_type(r) for r in args.room_type] if args.room_type else list(ROOM_TYPES)
     if args.action == "sample":
         scenes = args.scenes or [c.name for r in rooms for c in canonical_scenes(args.split, r)]
-        episodes = sample_episodes(scenes, args.count, args.seed)
+        episodes = sample_episodes(scenes, args.count, args.seed, start_rule=args.start_rule)
         out = Path(args.out or f"episodes_{args.split}_seed{args.seed}.json.gz")
-        save_episodes(out, episodes, meta={"seed": args.seed, "scenes": scenes})
+        save_episodes(out, episodes, meta={"seed": args.seed, "scenes": scenes,
+                                           "start_rule": args.start_rule})
         print(f"wrote {len(episodes)} episodes to {out}")
         return
     if args.action == "show":
@@ -150,11 +161,12 @@ def _cmd_episodes(args) -> None:
     report = {}
     for room in rooms:
         scenes = [c.name for c in canonical_scenes(args.split, room)]
-        episodes = sample_episodes(scenes, args.count, args.seed)
+        episodes = sample_episodes(scenes, args.count, args.seed, start_rule=args.start_rule)
         success = random_policy_success(episodes, seed=args.seed)
         lengths = np.array([e.optimal_length for e in episodes])
         long = lengths >= 5
         report[room] = {"episodes": len(episodes), "L_histogram": length_histogram(episodes),
+                        "share_L=1": round(float((lengths == 1).mean()), 3),
                         "share_L>=5": round(float(long.mean()), 3),
                         "random_SR_L>=1": round(float(success.mean()), 3),
                         "random_SR_L>=5": round(float(success[long].mean()) if long.any() else 0.0, 3)}
@@ -162,7 +174,7 @@ def _cmd_episodes(args) -> None:
         print(json.dumps(report))
         return
     for room, r in report.items():
-        print(f"{room}: {r['episodes']} episodes, L>=5: {r['share_L>=5']:.0%}, random SR "
+        print(f"{room}: {r['episodes']} episodes, L=1: {r['share_L=1']:.0%}, L>=5: {r['share_L>=5']:.0%}, random SR "
               f"{r['random_SR_L>=1']:.1%} (L>=1) {r['random_SR_L>=5']:.1%} (L>=5)")
         print("   L histogram: " + ", ".join(f"{k}: {v}" for k, v in r["L_histogram"].items()))
 
@@ -210,6 +222,17 @@ def _cmd_train(args) -> None:
     print(f"best val SR {result['best_val_SR']:.1f}% after {result['episodes']:,} episodes "
           f"({result['env_steps']:,} env steps, {result['wall_s'] / 60:.1f} min); "
           f"kept checkpoint: {out / 'best.pt'}")
+    if args.ship:
+        from cirn_mj.train import ship
+
+        shipped = ship(out)
+        print(f"shipped {shipped['path']} (val SR {shipped['val_SR_float16']:.1f}% with float16 weights)")
+
+
+def _cmd_checkpoints(args) -> None:
+    from cirn_mj.train import checkpoint_table
+
+    print(checkpoint_table())
 
 
 def _cmd_eval(args) -> None:
@@ -238,6 +261,21 @@ def _cmd_benchmark(args) -> None:
 
     run_benchmark(out=args.out, agents=args.agents, suites=args.suites, episodes=args.episodes,
                   report=args.report)
+
+
+def _cmd_reproduce(args) -> None:
+    from cirn_mj.eval.reproduce import reproduce
+
+    stages = tuple(args.stages.split(",")) if args.stages else None
+    allowed = ("scenes", "caches", "train", "eval", "report")
+    for stage in stages or ():
+        if stage not in allowed:
+            raise CirnError(f"unknown stage {stage!r}; allowed: {', '.join(allowed)}")
+    timings = reproduce(out=args.out, backend=args.backend, address=args.address,
+                        episodes=args.episodes, eval_episodes=args.eval_episodes, suites=args.suites,
+                        threads=args.threads, ship=args.ship, **({"stages": stages} if stages else {}))
+    for key, value in timings.items():
+        print(f"{key}: {value / 60:.1f} min" if isinstance(value, float) else f"{key}: {value}")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -271,9 +309,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.set_defaults(run=_cmd_contact_sheet)
 
     b = sub.add_parser("bench", help="speed benchmarks")
-    b.add_argument("what", help="render, env or train")
+    b.add_argument("what", help="render, env, train or eval")
     b.add_argument("--agents", nargs="+", default=["cirn", "ssnet"], help="train: agents to time")
-    b.add_argument("--suite", default="zs-18-4", help="train: the suite whose train scenes are used")
+    b.add_argument("--suite", default="zs-18-4", help="train, eval: the suite to use")
     b.add_argument("--scenes", nargs="+", help="scene names or paths (default: the canonical test scenes)")
     b.add_argument("--views", type=int, default=200, help="views (render) or steps (env) per scene")
     b.add_argument("--size", type=int, default=300)
@@ -296,6 +334,8 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--out", help="output .json.gz (sample)")
     e.add_argument("--file", help="episode file (show)")
     e.add_argument("--json", action="store_true")
+    e.add_argument("--start-rule", default="paper", help="paper (default: the target may be in view "
+                   "at the start) or not-visible")
     e.set_defaults(run=_cmd_episodes)
 
     s = sub.add_parser("suites", help="list the benchmark suites, or (re)make their episode datasets")
@@ -318,7 +358,12 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--train-scenes", nargs="+", help="train on these scenes instead of the suite's")
     t.add_argument("--val-scenes", nargs="+", help="draw val episodes (seen classes) on these scenes")
     t.add_argument("--val-episodes", type=int, default=0, help="val episodes (default: the suite's all)")
+    t.add_argument("--ship", action="store_true",
+                   help="afterwards write the kept checkpoint to agents/checkpoints/ (float16) and its curve to eval/curves/")
     t.set_defaults(run=_cmd_train)
+
+    k2 = sub.add_parser("checkpoints", help="the shipped checkpoints as a table")
+    k2.set_defaults(run=_cmd_checkpoints)
 
     v = sub.add_parser("eval", help="evaluate an agent on a suite's committed episodes")
     v.add_argument("--suite", required=True, help="a suite name (see `cirn-mj suites`)")
@@ -347,6 +392,22 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--out", default="results", help="results folder (default: results)")
     m.add_argument("--report", default="results/REPORT.md", help="report written at the end")
     m.set_defaults(run=_cmd_benchmark)
+
+    r2 = sub.add_parser("reproduce", help="from scratch: scenes, caches, 12 trainings, evaluations, report")
+    r2.add_argument("--out", default="reproduce", help="folder for runs, results and the report")
+    r2.add_argument("--backend", default="local", help="local (default) or ray")
+    r2.add_argument("--address", help="Ray cluster address (with --backend ray)")
+    r2.add_argument("--episodes", type=int, default=900_000, help="training episodes per model")
+    r2.add_argument("--eval-episodes", type=int, help="evaluation episodes per room type and group")
+    r2.add_argument("--suites", nargs="+", help="suites (default: all six)")
+    r2.add_argument("--threads", type=int, default=0, help="torch threads per training (default: every core)")
+    r2.add_argument("--ship", action="store_true", help="write each kept checkpoint to agents/checkpoints/")
+    r2.add_argument("--stages", help="comma-separated subset of scenes,caches,train,eval,report")
+    r2.set_defaults(run=_cmd_reproduce)
+
+    from cirn_mj.viewer.cli import add_commands  # view, video: their own module
+
+    add_commands(sub)
     return parser
 
 

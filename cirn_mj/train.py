@@ -389,3 +389,60 @@ def plot_curve(log: list[dict], path: Path, title: str) -> None:
     fig.savefig(buffer, format="png")
     plt.close(fig)
     atomic_write(path, buffer.getvalue())
+
+
+# --- shipping a run's kept checkpoint ------------------------------------------------------------
+
+def ship(run_dir: str | Path, checkpoints_dir: Path | None = None, curves_dir: Path | None = None) -> dict:
+    """Write a run's kept checkpoint (`best.pt`) as the shipped one: float16 weights in
+    `agents/checkpoints/<agent>-<suite>.pt`, its val SR measured again from exactly those
+    weights, and the run's learning curve in `eval/curves/`."""
+    import shutil
+
+    from cirn_mj.agents import make_agent
+    from cirn_mj.agents.learned import CHECKPOINTS_DIR, half_weights, read_checkpoint, save_checkpoint
+    from cirn_mj.eval.metrics import compute_metrics
+    from cirn_mj.eval.runner import run_episodes, specs_for
+    from cirn_mj.tasks import load_suite
+
+    run_dir = Path(run_dir)
+    best = read_checkpoint(run_dir / "best.pt")
+    log = [json.loads(x) for x in (run_dir / "log.jsonl").read_text().splitlines()]
+    suite = load_suite(best["suite"])
+    dest = Path(checkpoints_dir or CHECKPOINTS_DIR) / f"{best['agent']}-{suite.name}.pt"
+    info = dict(best["training"])
+    info["run_episodes"] = log[-1]["episodes"]  # the whole run; the kept checkpoint is earlier
+    info["run_wall_s"] = log[-1]["wall_s"]
+    record = {"agent": best["agent"], "suite": suite.name, "network": best["network"],
+              "weights": half_weights(best["weights"]), "training": info}
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        probe = save_checkpoint(Path(tmp) / "probe.pt", record)
+        agent = make_agent(best["agent"], checkpoint=probe, suite=suite)
+        results = run_episodes(agent, specs_for(suite.episodes("val"), "val", suite.seed))
+    info["val_SR_float16"] = compute_metrics(results)["L>=1"]["SR"]
+    path = save_checkpoint(dest, record)
+    curves = Path(curves_dir or Path(__file__).resolve().parents[1] / "eval" / "curves")
+    curves.mkdir(parents=True, exist_ok=True)
+    if (run_dir / "curve.png").is_file():
+        shutil.copyfile(run_dir / "curve.png", curves / f"{best['agent']}-{suite.name}.png")
+    return {"path": str(path), **info}
+
+
+def checkpoint_table(checkpoints_dir: Path | None = None) -> str:
+    """The shipped checkpoints as a markdown table (what the README shows)."""
+    from cirn_mj.agents.learned import CHECKPOINTS_DIR, read_checkpoint
+
+    rows = ["| suite | agent | episodes trained (kept / run) | env steps (kept) | wall time (run) | "
+            "machine | val SR at the kept checkpoint (float16 as shipped) |",
+            "|---|---|---|---|---|---|---|"]
+    for path in sorted(Path(checkpoints_dir or CHECKPOINTS_DIR).glob("*.pt")):
+        r = read_checkpoint(path)
+        t = r["training"]
+        m = t.get("machine", {})
+        rows.append(f"| {r['suite']} | {r['agent']} | {t['episodes']:,} / {t.get('run_episodes', t['episodes']):,} "
+                    f"| {t['env_steps'] / 1e6:.1f}M | {t.get('run_wall_s', t['wall_s']) / 60:.0f} min "
+                    f"| {m.get('cpu_count', '?')}-core {m.get('processor', '?')}, {t.get('torch_threads', '?')} "
+                    f"torch threads | {t['val_SR']:.1f}% ({t.get('val_SR_float16', float('nan')):.1f}%) |")
+    return "\n".join(rows)

@@ -1,0 +1,1 @@
+"""The browser viewer for episodes (viser), live agents and episode videos."""

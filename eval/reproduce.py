@@ -1,0 +1,93 @@
+"""`cirn-mj reproduce`: every number of the report from nothing but the code.
+
+Stages: generate the canonical scenes (byte-identical to the committed ones) → build every
+navigation cache → train CIRN and SSNet on each suite (12 runs, each resumable; a finished
+run is not redone) → evaluate random, SSNet, CIRN and the oracle on each suite with the new
+checkpoints → write the report. With `backend="ray"` the trainings and the evaluations are
+Ray tasks spread over the cluster (one per run, each with `threads` CPUs).
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from cirn_mj.errors import CirnError
+
+LEARNED = ("cirn", "ssnet")
+EVALUATED = ("random", "ssnet", "cirn", "oracle")
+
+
+def _train_one(args) -> dict:
+    import cirn_mj  # noqa: F401  (GL backend choice before mujoco is imported)
+    from cirn_mj.train import TrainConfig, train
+
+    agent, suite, episodes, out, threads, ship = args
+    cfg = TrainConfig(agent=agent, suite=suite, episodes=episodes, threads=threads)
+    out = Path(out)
+    if (out / "last.pt").is_file():
+        from cirn_mj.agents.learned import read_checkpoint
+
+        done = read_checkpoint(out / "last.pt")["stats"]["episodes"]
+        result = train(cfg, out=out, resume=True, progress=True) if done < episodes else {"done": True}
+    else:
+        result = train(cfg, out=out, progress=True)
+    if ship:
+        from cirn_mj.train import ship as ship_run
+
+        ship_run(out)
+    return {"agent": agent, "suite": suite, "out": str(out), **{k: v for k, v in result.items() if k != "out"}}
+
+
+def reproduce(out: str | Path = "reproduce", backend: str = "local", address: str | None = None,
+              episodes: int = 900_000, eval_episodes: int | None = None, suites=None,
+              threads: int = 0, ship: bool = False, stages=("scenes", "caches", "train", "eval", "report")) -> dict:
+    from cirn_mj.eval.evaluate import EvalRequest, RaySession, evaluate
+    from cirn_mj.eval.report import write_report
+    from cirn_mj.navcache import build_caches
+    from cirn_mj.scene import scenes_dir
+    from cirn_mj.scenegen import canonical_scenes, generate_canonical
+    from cirn_mj.tasks import all_suites, load_suite
+
+    if episodes < 1:
+        raise CirnError(f"--episodes must be a positive number of training episodes, got {episodes}")
+    out = Path(out)
+    chosen = [load_suite(s) for s in suites] if suites else all_suites()
+    timings = {}
+    ray_session = RaySession(address, 0) if backend == "ray" else None
+    try:
+        if "scenes" in stages:
+            start = time.perf_counter()
+            generate_canonical(scenes_dir())
+            timings["scenes_s"] = time.perf_counter() - start
+        if "caches" in stages:
+            start = time.perf_counter()
+            build_caches([c.name for c in canonical_scenes()])
+            timings["caches_s"] = time.perf_counter() - start
+        runs = {(a, s.name): out / "runs" / f"{a}-{s.name}" for s in chosen for a in LEARNED}
+        if "train" in stages:
+            start = time.perf_counter()
+            jobs = [(a, s, episodes, str(path), threads, ship) for (a, s), path in runs.items()]
+            if ray_session is not None:
+                task = ray_session.ray.remote(num_cpus=max(1, threads or 2))(_train_one)
+                ray_session.ray.get([task.remote(job) for job in jobs])
+            else:
+                for job in jobs:
+                    _train_one(job)
+            timings["train_s"] = time.perf_counter() - start
+        if "eval" in stages:
+            start = time.perf_counter()
+            for suite in chosen:
+                for agent in EVALUATED:
+                    checkpoint = str(runs[(agent, suite.name)] / "best.pt") if agent in LEARNED else None
+                    evaluate(EvalRequest(suite=suite.name, agent=agent, checkpoint=checkpoint,
+                                         episodes=eval_episodes, backend=backend, address=address),
+                             out=out / "results")
+            timings["eval_s"] = time.perf_counter() - start
+        if "report" in stages:
+            md, png = write_report(out / "results", out / "REPORT.md")
+            timings["report"] = str(md)
+    finally:
+        if ray_session is not None:
+            ray_session.close()
+    return timings
