@@ -229,6 +229,12 @@ def _cmd_train(args) -> None:
         print(f"shipped {shipped['path']} (val SR {shipped['val_SR_float16']:.1f}% with float16 weights)")
 
 
+def _cmd_curves(args) -> None:
+    from cirn_mj.train import compare_runs
+
+    print(f"wrote {compare_runs(args.runs, Path(args.out))}")
+
+
 def _cmd_checkpoints(args) -> None:
     from cirn_mj.train import checkpoint_table
 
@@ -361,6 +367,11 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--ship", action="store_true",
                    help="afterwards write the kept checkpoint to agents/checkpoints/ (float16) and its curve to eval/curves/")
     t.set_defaults(run=_cmd_train)
+
+    c2 = sub.add_parser("curves", help="val SR of several training runs on one plot")
+    c2.add_argument("runs", nargs="+", help="run folders")
+    c2.add_argument("--out", default="curves.png")
+    c2.set_defaults(run=_cmd_curves)
 
     k2 = sub.add_parser("checkpoints", help="the shipped checkpoints as a table")
     k2.set_defaults(run=_cmd_checkpoints)

@@ -391,6 +391,37 @@ def plot_curve(log: list[dict], path: Path, title: str) -> None:
     atomic_write(path, buffer.getvalue())
 
 
+def compare_runs(run_dirs, out: Path, title: str = "val SR of training runs") -> Path:
+    """Val SR against training episodes of several runs on one plot (their config in the
+    legend): how learning rates and batches were chosen."""
+    import io
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 3.6), dpi=110)
+    for run in map(Path, run_dirs):
+        if not (run / "log.jsonl").is_file():
+            raise CirnError(f"{str(run)!r} is not a training run folder (no log.jsonl)")
+        cfg = json.loads((run / "config.json").read_text())
+        log = [json.loads(x) for x in (run / "log.jsonl").read_text().splitlines()]
+        ax.plot([r["episodes"] for r in log], [r["val_SR"] for r in log],
+                label=f"{cfg['agent']} {cfg['suite']}, lr {cfg['lr']:g}, {cfg['num_envs']} envs x {cfg['rollout']}")
+    ax.set_xlabel("training episodes")
+    ax.set_ylabel("val SR (%)")
+    ax.set_ylim(0, 100)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png")
+    plt.close(fig)
+    return atomic_write(out, buffer.getvalue())
+
+
 # --- shipping a run's kept checkpoint ------------------------------------------------------------
 
 def ship(run_dir: str | Path, checkpoints_dir: Path | None = None, curves_dir: Path | None = None) -> dict:
