@@ -193,7 +193,7 @@ def _cmd_suites(args) -> None:
     if args.action != "list":
         raise CirnError(f"unknown suites action {args.action!r}; allowed: list, make-episodes")
     suites = [load_suite(n) for n in args.names] if args.names else all_suites()
-    header = (f"{'suite':28} {'table':>5} {'train rooms':>11} {'seen':>4} {'unseen':>6} "
+    header = (f"{'suite':28} {'table':>5} {'train rooms':>11} {'seen':>4} {'test classes':>12} "
               f"{'train/val/test scenes':>21}  episodes (test class / train class / val)")
     print(header)
     for s in suites:
@@ -203,7 +203,7 @@ def _cmd_suites(args) -> None:
         scenes = f"{len(s.scenes('train'))}/{len(s.scenes('val'))}/{len(s.group_scenes('test_class'))}"
         print(f"{s.name:28} {s.table or '':>5} {len(s.train_room_types):>11} "
               f"{sum(len(c) for c in s.seen.values()):>4} "
-              f"{sum(len(c) for c in s.targets('test_class').values()):>6} {scenes:>21}  "
+              f"{sum(len(c) for c in s.targets('test_class').values()):>12} {scenes:>21}  "
               + " / ".join(n_eps))
 
 

@@ -29,15 +29,23 @@ def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"
     print(f"cirn-mj benchmark: {len(agents)} agents x {len(chosen)} suites; navigation caches of "
           f"{len(scenes)} test scenes first")
     build_caches(scenes)
-    results = {}
+    from cirn_mj.agents.learned import shipped_checkpoint
+
+    results, skipped = {}, []
     for suite in chosen:
         for agent in agents:
+            if agent in ("cirn", "ssnet") and not shipped_checkpoint(agent, suite.name).is_file():
+                skipped.append(f"{agent} on {suite.name}")
+                continue
             metrics = evaluate(EvalRequest(suite=suite.name, agent=agent, episodes=episodes), out=out)
             results[(suite.name, agent)] = metrics
         from cirn_mj.eval.report import load_results, suite_table
 
         print(f"\n## {suite.name}: {suite.title}\n")
         print(suite_table(suite, load_results(out)[suite.name]))
+    if skipped:
+        print(f"\nnot run, no shipped checkpoint yet (train with `cirn-mj train ... --ship`): "
+              f"{', '.join(skipped)}")
     if report:
         md, png = write_report(out, report)
         print(f"\nwrote {md} and {png}")

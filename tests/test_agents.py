@@ -176,3 +176,31 @@ def test_learned_agents_act_through_the_protocol(specs):
         assert len(results) == 8 and all(r.end in ("success", "done", "max_steps") for r in results)
         single = run_episodes(agent, specs[:2], engine="single")
         assert all(0 <= a < 6 for r in single for a in r.actions)
+
+
+@pytest.mark.parametrize("suite", ["zs-18-4", "zs-14-8", "cross-kitchen-bedroom", "cross-kitchen-living_room",
+                                   "cross-living_room-bathroom", "cross-living_room-kitchen"])
+def test_oracle_succeeds_on_every_suite(suite, scene_cache):
+    """Every committed episode of the suite that lies on a scene the tests cache (the whole
+    set with `pytest -m slow`): the oracle's SR and SPL are 100%."""
+    from cirn_mj.tasks import GROUPS, load_suite
+
+    s = load_suite(suite)
+    mine = []
+    for group in GROUPS:
+        mine += [x for x in specs_for(s.episodes(group), group, s.seed) if x.episode.scene in SCENE_LIST]
+    assert mine, "some episodes lie on the cached scenes"
+    m = compute_metrics(run_episodes(make_agent("oracle"), mine, max_steps=s.eval_steps))
+    assert m["L>=1"]["SR"] == 100.0 and m["L>=1"]["SPL"] == 100.0, m
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("suite", ["zs-18-4", "zs-14-8", "cross-kitchen-bedroom", "cross-kitchen-living_room",
+                                   "cross-living_room-bathroom", "cross-living_room-kitchen"])
+def test_oracle_succeeds_on_every_episode_of_every_suite(suite):
+    from cirn_mj.tasks import GROUPS, load_suite
+
+    s = load_suite(suite)
+    specs = [x for g in GROUPS for x in specs_for(s.episodes(g), g, s.seed)]
+    m = compute_metrics(run_episodes(make_agent("oracle"), specs, max_steps=s.eval_steps))
+    assert m["L>=1"]["SR"] == 100.0 and m["L>=1"]["SPL"] == 100.0

@@ -105,3 +105,12 @@ def test_episodes_sample_and_show(tmp_path, monkeypatch):
     assert len(episodes) == 7 and {e.scene for e in episodes} == {"bathroom_test_02"}
     shown = run_cli("episodes", "show", "--file", str(out), "--count", "3")
     assert shown.returncode == 0 and len(shown.stdout.strip().splitlines()) == 3
+
+
+def test_suites_lists_the_six_with_their_counts():
+    result = run_cli("suites")
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert len(lines) == 7 and lines[0].startswith("suite")
+    zs = next(x for x in lines if x.startswith("zs-18-4"))
+    assert zs.split()[1:6] == ["1", "4", "18", "4", "80/20/40"] and zs.endswith("1000 / 1000 / 1000")

@@ -14,7 +14,7 @@ from cirn_mj.episodes import (SCHEMA_VERSION, load_episodes, random_policy_succe
 from cirn_mj.errors import CirnError
 from cirn_mj.navcache import build_caches
 from cirn_mj.vector_env import VectorObjectNavEnv
-from cirn_mj.taxonomy import VOCABULARY
+from cirn_mj.taxonomy import CLASS_ID, VOCABULARY
 
 SCENES = ["bathroom_test_00", "bathroom_test_01", "bedroom_test_02"]
 
@@ -114,3 +114,16 @@ def test_random_policy_is_rarely_successful_and_oracle_always(cache_dir):
     assert 0.0 < success.mean() < 0.3
     short = np.array([e.optimal_length <= 3 for e in episodes])
     assert success[short].mean() > success[~short].mean()
+
+
+def test_vector_env_accepts_scenes_lacking_requested_targets(cache_dir):
+    """A requested class a scene lacks is skipped, and a scene with none of them is never
+    drawn (as the sampler does), instead of an error."""
+    bath, bed = SCENES[0], SCENES[2]
+    vec = VectorObjectNavEnv([bath, bed], 64, seed=0, cache_directory=cache_dir,
+                             targets={"bathroom": ("Mirror", "Laptop")})
+    vec.reset()
+    assert set(vec.scene.tolist()) == {0}
+    assert {vec.target_classes[t] for t in vec.target} == {CLASS_ID["Mirror"]}
+    with pytest.raises(CirnError, match="none of the 1 scenes holds a findable target"):
+        VectorObjectNavEnv([bed], 4, cache_directory=cache_dir, targets={"bathroom": ("Mirror",)})
