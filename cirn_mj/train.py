@@ -359,67 +359,47 @@ def machine() -> dict:
             "processor": platform.processor() or platform.machine(), "torch": torch.__version__}
 
 
-def plot_curve(log: list[dict], path: Path, title: str) -> None:
-    """Train and val success rate against training episodes."""
-    import matplotlib
+def read_log(run_dir: str | Path) -> list[dict]:
+    """A run's `log.jsonl`: one record per val evaluation."""
+    path = Path(run_dir) / "log.jsonl"
+    if not path.is_file():
+        raise CirnError(f"{str(run_dir)!r} is not a training run folder (no log.jsonl)")
+    return [json.loads(x) for x in path.read_text().splitlines()]
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+
+def plot_curve(log: list[dict], path: Path, title: str) -> None:
+    """Train and val success rate against training episodes, the kept checkpoint marked."""
+    from cirn_mj.plots import figure, save_png, success_axes
 
     if not log:
         return
     episodes = [r["episodes"] for r in log]
-    fig, ax = plt.subplots(figsize=(6.4, 3.6), dpi=110)
+    fig, ax = figure()
     ax.plot(episodes, [r["train_SR"] for r in log], label="train SR (30-step episodes, sampled)",
             color="#9aa5b1")
     ax.plot(episodes, [r["val_SR"] for r in log], label="val SR (val scenes, greedy)", color="#1f6feb")
     best = max(range(len(log)), key=lambda i: (log[i]["val_SR"], -i))
     ax.scatter([episodes[best]], [log[best]["val_SR"]], color="#d1242f", zorder=3,
                label=f"kept: {log[best]['val_SR']:.1f}% at {episodes[best]:,} episodes")
-    ax.set_xlabel("training episodes")
-    ax.set_ylabel("success rate (%)")
-    ax.set_ylim(0, 100)
-    ax.set_title(title)
-    ax.grid(alpha=0.3)
+    success_axes(ax, title)
     ax.legend(loc="lower right", fontsize=8)
-    fig.tight_layout()
-    import io
-
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png")
-    plt.close(fig)
-    atomic_write(path, buffer.getvalue())
+    save_png(fig, path)
 
 
 def compare_runs(run_dirs, out: Path, title: str = "val SR of training runs") -> Path:
     """Val SR against training episodes of several runs on one plot (their config in the
     legend): how learning rates and batches were chosen."""
-    import io
+    from cirn_mj.plots import figure, save_png, success_axes
 
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6.4, 3.6), dpi=110)
+    fig, ax = figure()
     for run in map(Path, run_dirs):
-        if not (run / "log.jsonl").is_file():
-            raise CirnError(f"{str(run)!r} is not a training run folder (no log.jsonl)")
+        log = read_log(run)
         cfg = json.loads((run / "config.json").read_text())
-        log = [json.loads(x) for x in (run / "log.jsonl").read_text().splitlines()]
         ax.plot([r["episodes"] for r in log], [r["val_SR"] for r in log],
                 label=f"{cfg['agent']} {cfg['suite']}, lr {cfg['lr']:g}, {cfg['num_envs']} envs x {cfg['rollout']}")
-    ax.set_xlabel("training episodes")
-    ax.set_ylabel("val SR (%)")
-    ax.set_ylim(0, 100)
-    ax.set_title(title)
-    ax.grid(alpha=0.3)
+    success_axes(ax, title, ylabel="val SR (%)")
     ax.legend(loc="lower right", fontsize=8)
-    fig.tight_layout()
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png")
-    plt.close(fig)
-    return atomic_write(out, buffer.getvalue())
+    return save_png(fig, out)
 
 
 # --- shipping a run's kept checkpoint ------------------------------------------------------------
@@ -438,7 +418,7 @@ def ship(run_dir: str | Path, checkpoints_dir: Path | None = None, curves_dir: P
 
     run_dir = Path(run_dir)
     best = read_checkpoint(run_dir / "best.pt")
-    log = [json.loads(x) for x in (run_dir / "log.jsonl").read_text().splitlines()]
+    log = read_log(run_dir)
     suite = load_suite(best["suite"])
     dest = Path(checkpoints_dir or CHECKPOINTS_DIR) / f"{best['agent']}-{suite.name}.pt"
     info = dict(best["training"])

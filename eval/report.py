@@ -8,7 +8,6 @@ and, where the paper reports that agent, a row of the paper's. `write_report` ga
 
 from __future__ import annotations
 
-import io
 import json
 from pathlib import Path
 
@@ -97,16 +96,14 @@ def load_results(results_dir: str | Path) -> dict[str, dict[str, dict]]:
 
 def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) -> Path:
     """SR (L>=1, test classes) with 95% intervals per suite and agent, the paper's beside."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     import numpy as np
+
+    from cirn_mj.plots import figure, save_png
 
     names = [s for s in suites if s in results]
     agents = _order({a for s in names for a in results[s]})
     colours = {"random": "#9aa5b1", "ssnet": "#e3a008", "cirn": "#1f6feb", "oracle": "#2da44e"}
-    fig, ax = plt.subplots(figsize=(max(7.0, 1.7 * len(names)), 4.2), dpi=110)
+    fig, ax = figure(max(7.0, 1.7 * len(names)), 4.2)
     width = 0.8 / max(1, len(agents))
     x = np.arange(len(names))
     for k, agent in enumerate(agents):
@@ -130,11 +127,7 @@ def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) 
     ax.set_title("Success rate on unseen (test) classes: ours (bars, 95% CI) and the paper's (black)")
     ax.grid(axis="y", alpha=0.3)
     ax.legend(fontsize=8, ncol=len(agents) + 1, loc="upper left")
-    fig.tight_layout()
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png")
-    plt.close(fig)
-    return atomic_write(path, buffer.getvalue())
+    return save_png(fig, path)
 
 
 def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
