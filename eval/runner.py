@@ -91,14 +91,20 @@ def _error_message(error: BaseException) -> str:
 def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batch: int = 256,
                  max_steps=None, on_result: Callable[[EpisodeResult], None] | None = None,
                  cache_directory=None, progress: Callable[[int], None] | None = None,
-                 engine: str | None = None) -> list[EpisodeResult]:
+                 engine: str | None = None,
+                 on_step: Callable[[EpisodeResult], None] | None = None) -> list[EpisodeResult]:
     """Run `agent` on `specs`; results in the order episodes finish (ids say which is which).
 
     `max_steps`: None (the evaluation lengths), an int, or a dict room type -> length.
-    `engine`: "batched" or "single" (default: batched when possible)."""
+    `engine`: "batched" or "single" (default: batched when possible).
+    `on_step(result)`: called with the running episode's record so far (its `actions` and
+    `states`) when it starts and after each step, as the live viewer shows them; episodes
+    then run one by one (the single engine)."""
+    if on_step is not None and engine == "batched":
+        raise ValueError("on_step needs the single engine (episodes stepped one by one)")
     if engine is None:
         engine = "batched" if mode == "cached" and is_batched(agent) and not is_privileged(agent) \
-            else "single"
+            and on_step is None else "single"
     if not specs:
         return []
     run = _run_batched if engine == "batched" else _run_single
@@ -111,8 +117,9 @@ def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batc
         if progress is not None:
             progress(1)
 
+    step_hook = {"on_step": on_step} if on_step is not None else {}
     run(agent, list(specs), mode=mode, batch=batch, max_steps=max_steps, emit=emit,
-        cache_directory=cache_directory)
+        cache_directory=cache_directory, **step_hook)
     return results
 
 
@@ -129,7 +136,7 @@ def _task(spec: EpisodeSpec, room_type: str, max_steps: int, privileged: bool) -
 
 # --- one by one --------------------------------------------------------------------------------
 
-def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory):
+def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None):
     from cirn_mj.env import ObjectNavEnv, episode_length
 
     rooms = _room_types(specs)
@@ -151,6 +158,8 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory):
             except Exception as error:
                 emit(result.finish("agent_error", False, info["distance_to_goal"], _error_message(error)))
                 continue
+            if on_step is not None:
+                on_step(result)
             while True:
                 try:
                     raw = agent.act(obs)
@@ -166,6 +175,8 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory):
                 obs, _, terminated, truncated, info = env.step(action)
                 result.actions.append(action)
                 result.states.append(info["state"])
+                if on_step is not None:
+                    on_step(result)
                 if terminated or truncated:
                     end = ("success" if info["success"] else "done") if terminated else "max_steps"
                     emit(result.finish(end, info["success"], info["distance_to_goal"]))

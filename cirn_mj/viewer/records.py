@@ -1,0 +1,156 @@
+"""Reading episode records: the `episodes.jsonl` that `cirn-mj eval` writes, one JSON per line.
+
+A record (`cirn_mj.eval.runner.EpisodeResult.to_json`) holds the scene, room type, target,
+start pose, L, the actions, the scene-local state ids (start first, one more per action),
+success, P, SPL, how the episode ended and the distance to the goal at the end. The suite and
+agent come from `run.json` beside the file (or, without one, from the folder names
+`<suite>/<agent>/`), so that records of several runs can be told apart in the viewer.
+
+This is the viewer's only reader of records: `cirn-mj view`, `cirn-mj video` and the live
+mode (whose finished episodes go through `EpisodeRecord.from_json`) all use it.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+from cirn_mj.errors import CirnError
+
+RECORDS_FILE = "episodes.jsonl"
+RUN_FILE = "run.json"
+REQUIRED = ("id", "scene", "room_type", "target", "start", "L", "actions", "states", "success",
+            "P", "spl", "end")
+
+
+@dataclass(frozen=True)
+class EpisodeRecord:
+    """One episode as the evaluation recorded it, plus the run (suite, agent) it belongs to."""
+
+    id: str
+    scene: str
+    room_type: str
+    target: str
+    start: tuple[float, float, float, float]  # x, y, heading degrees, horizon degrees
+    L: int
+    actions: tuple[int, ...]
+    states: tuple[int, ...]  # scene-local state ids, start first: len(actions) + 1
+    success: bool
+    P: int
+    spl: float
+    end: str
+    error: str | None = None
+    distance_to_goal: int = -1
+    suite: str = ""
+    agent: str = ""
+
+    @property
+    def key(self) -> str:
+        """Unique across runs: ids repeat from one suite or agent to the next."""
+        return f"{self.suite}/{self.agent}/{self.id}"
+
+    @property
+    def steps(self) -> int:
+        """The last step index: step k shows the view after k actions (0 = the start)."""
+        return len(self.states) - 1
+
+    @classmethod
+    def from_json(cls, data: dict, suite: str = "", agent: str = "", where: str = "record") -> EpisodeRecord:
+        if not isinstance(data, dict):
+            raise CirnError(f"{where} is a JSON {type(data).__name__}, not an episode record object")
+        missing = [k for k in REQUIRED if k not in data]
+        if missing:
+            raise CirnError(f"{where} has no {', '.join(map(repr, missing))}; an episode record "
+                            f"needs {', '.join(REQUIRED)}")
+        try:
+            record = cls(id=str(data["id"]), scene=str(data["scene"]), room_type=str(data["room_type"]),
+                         target=str(data["target"]), start=tuple(float(v) for v in data["start"]),
+                         L=int(data["L"]), actions=tuple(int(a) for a in data["actions"]),
+                         states=tuple(int(s) for s in data["states"]), success=bool(data["success"]),
+                         P=int(data["P"]), spl=float(data["spl"]), end=str(data["end"]),
+                         error=data.get("error"), distance_to_goal=int(data.get("distance_to_goal", -1)),
+                         suite=suite, agent=agent)
+        except (TypeError, ValueError) as error:
+            raise CirnError(f"{where} has a malformed value ({error})") from None
+        if len(record.start) != 4 or len(record.states) != len(record.actions) + 1:
+            raise CirnError(f"{where} has {len(record.states)} states for {len(record.actions)} actions "
+                            f"and a start of {len(record.start)} numbers; expected one state more than "
+                            "actions and a start x, y, heading, horizon")
+        return record
+
+
+def record_files(path: str | Path) -> list[Path]:
+    """The `episodes.jsonl` files that PATH names: the file itself, a results folder
+    `DIR/<suite>/<agent>/`, or a folder above such folders (every run found under it)."""
+    path = Path(path)
+    if not path.exists():
+        raise CirnError(f"results folder {str(path)!r} does not exist; give a folder written by "
+                        f"`cirn-mj eval --out DIR` (DIR/<suite>/<agent>/) or its {RECORDS_FILE}")
+    if path.is_file():
+        return [path]
+    if (path / RECORDS_FILE).is_file():
+        return [path / RECORDS_FILE]
+    found = sorted(path.glob(f"*/{RECORDS_FILE}")) + sorted(path.glob(f"*/*/{RECORDS_FILE}"))
+    if not found:
+        raise CirnError(f"no {RECORDS_FILE} in {str(path)!r} or its <suite>/<agent>/ folders; "
+                        "run `cirn-mj eval --out DIR` first")
+    return found
+
+
+def _run_names(file: Path) -> tuple[str, str]:
+    """(suite, agent) of a records file: its run.json, else its folders' names."""
+    run = file.parent / RUN_FILE
+    if run.is_file():
+        try:
+            meta = json.loads(run.read_text())
+            return str(meta.get("suite") or file.parent.parent.name), str(meta.get("agent") or file.parent.name)
+        except (OSError, json.JSONDecodeError, AttributeError):
+            pass  # a damaged run.json still leaves the folder names, which say the same
+    return file.parent.parent.name, file.parent.name
+
+
+def read_records(file: str | Path) -> list[EpisodeRecord]:
+    """The records of one `episodes.jsonl`. A torn last line (a run killed mid-write, which
+    `cirn-mj eval` resumes from) is left out; a bad line elsewhere is an error."""
+    file = Path(file)
+    suite, agent = _run_names(file)
+    try:
+        data = file.read_bytes()
+    except OSError as error:
+        raise CirnError(f"cannot read episode records {str(file)!r}: {error.strerror}") from None
+    lines = data.splitlines(keepends=True)
+    records = []
+    for number, line in enumerate(lines, start=1):
+        if not line.strip():
+            continue
+        last = number == len(lines)
+        try:
+            row = json.loads(line)
+        except (json.JSONDecodeError, UnicodeDecodeError):
+            if last and not line.endswith(b"\n"):
+                break
+            raise CirnError(f"line {number} of {str(file)!r} is not JSON; expected one episode "
+                            "record per line as `cirn-mj eval` writes them") from None
+        records.append(EpisodeRecord.from_json(row, suite, agent, where=f"line {number} of {str(file)!r}"))
+    return records
+
+
+def load_records(path: str | Path) -> list[EpisodeRecord]:
+    """Every record under PATH (see `record_files`), in file then line order."""
+    records = [r for file in record_files(path) for r in read_records(file)]
+    if not records:
+        raise CirnError(f"{str(path)!r} holds no episode records yet")
+    return records
+
+
+def find_episode(records: list[EpisodeRecord], episode: str) -> EpisodeRecord:
+    """The record whose id (or `suite/agent/id` key) is `episode`; the first run's when
+    the same id is in several runs."""
+    for record in records:
+        if episode in (record.id, record.key):
+            return record
+    runs = len({(r.suite, r.agent) for r in records})
+    sample = ", ".join(r.id for r in records[:3])
+    raise CirnError(f"no episode {episode!r} among the {len(records)} episodes of "
+                    f"{runs} run{'s' if runs != 1 else ''} here; ids look like {sample}")

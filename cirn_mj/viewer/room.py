@@ -1,0 +1,143 @@
+"""The room in the browser: the scene's MJCF put on a viser server by mjviser, opened from above.
+
+mjviser (`ViserMujocoScene`) turns the compiled `MjModel` into viser meshes with the model's
+own geoms, meshes and colours, so the browser shows exactly what MuJoCo renders. Two edits
+are made to a copy of the model first, for looking in from outside:
+
+- the ceiling is hidden (its alpha set to 0, which mjviser skips): the generator names it
+  `shell_ceiling`, and with it the room is a closed box;
+- the shell walls that face the opening camera are cut down to a skirting
+  (`CUTAWAY_HEIGHT`), as in a doll's house: from a three-quarter view above, a 2.5 m wall
+  between the camera and the room would otherwise hide most of the floor and the path.
+  Objects stay as they are (a painting on a cut wall still shows where it hangs).
+
+`opening_camera` frames the whole room (and so the path, which lies on its floor) from that
+three-quarter view; viser's default camera would land inside or behind a wall.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from cirn_mj.scene import Scene
+
+CEILING_PREFIX = "shell_ceiling"  # the generator's name for the ceiling geom
+SHELL_PREFIX = "shell_"  # floor, walls, lintels, doors, handles: the room's shell
+CUTAWAY_HEIGHT = 0.3  # metres left of a wall that faces the opening camera
+VIEW_AZIMUTH_DEG = -120.0  # camera direction seen from the room's centre (CCW from +x)
+VIEW_ELEVATION_DEG = 52.0
+VIEW_FOV_DEG = 50.0
+LOOK_HEIGHT = 0.5  # the camera looks at this height above the centre of the floor
+PAN_RIGHT = 0.15  # of the camera distance: the room moves left, clear of viser's side panel
+
+
+@dataclass(frozen=True)
+class CameraView:
+    position: tuple[float, float, float]
+    look_at: tuple[float, float, float]
+    fov_rad: float
+
+
+def view_direction() -> np.ndarray:
+    """Horizontal unit vector from the room's centre towards the opening camera."""
+    a = math.radians(VIEW_AZIMUTH_DEG)
+    return np.array([math.cos(a), math.sin(a)])
+
+
+def opening_camera(scene: Scene, pan_right: float = PAN_RIGHT) -> CameraView:
+    """A three-quarter view from above that keeps the whole floor in sight, panned right
+    by `pan_right` of the camera distance (0 for a view without the side panel)."""
+    x0, y0, x1, y1 = scene.bounds
+    centre = np.array([(x0 + x1) / 2, (y0 + y1) / 2, LOOK_HEIGHT])
+    radius = 0.5 * math.hypot(x1 - x0, y1 - y0) + 0.3
+    # The floor's bounding circle fits the vertical field of view with a margin.
+    distance = 1.3 * radius / math.sin(math.radians(VIEW_FOV_DEG) / 2)
+    e = math.radians(VIEW_ELEVATION_DEG)
+    d = view_direction()
+    offset = np.array([d[0] * math.cos(e), d[1] * math.cos(e), math.sin(e)]) * distance
+    right = np.array([-d[1], d[0], 0.0])  # forward (-d) x up
+    look_at = centre + pan_right * distance * right
+    return CameraView(tuple(map(float, look_at + offset)), tuple(map(float, look_at)),
+                      math.radians(VIEW_FOV_DEG))
+
+
+def room_model(scene: Scene) -> mujoco.MjModel:
+    """The scene compiled for the browser: no ceiling, the camera-side walls cut away."""
+    model = scene.compile()
+    toward_camera = view_direction()
+    for g in range(model.ngeom):
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
+        if model.geom_bodyid[g] != 0 or not name.startswith(SHELL_PREFIX):
+            continue
+        if name.startswith(CEILING_PREFIX):
+            model.geom_rgba[g, 3] = 0.0
+        elif model.geom_type[g] == mujoco.mjtGeom.mjGEOM_BOX and _faces(scene, model, g, toward_camera):
+            _cut_down(model, g)
+    return model
+
+
+def _faces(scene: Scene, model: mujoco.MjModel, g: int, direction: np.ndarray) -> bool:
+    """Whether box geom `g` is an upright wall piece whose outside faces `direction`."""
+    rot = np.empty(9)
+    mujoco.mju_quat2Mat(rot, model.geom_quat[g])
+    rot = rot.reshape(3, 3)
+    if abs(rot[2, 2]) < 0.999:  # tilted: not a wall
+        return False
+    size = model.geom_size[g]
+    if size[2] < 0.2:  # the floor (and anything flat)
+        return False
+    thin = int(np.argmin(size[:2]))
+    normal = rot[:2, thin] / max(np.linalg.norm(rot[:2, thin]), 1e-9)
+    pos = model.geom_pos[g]
+    inward_probe = pos[:2] + 0.3 * normal
+    if scene.contains(*inward_probe):
+        normal = -normal
+    return float(normal @ direction) > 0.25
+
+
+def _cut_down(model: mujoco.MjModel, g: int) -> None:
+    bottom = model.geom_pos[g, 2] - model.geom_size[g, 2]
+    if bottom >= CUTAWAY_HEIGHT:  # a lintel or a handle: nothing of it is below the cut
+        model.geom_rgba[g, 3] = 0.0
+        return
+    half = (CUTAWAY_HEIGHT - bottom) / 2
+    model.geom_size[g, 2] = half
+    model.geom_pos[g, 2] = bottom + half
+
+
+class RoomView:
+    """The room shown on a viser server; `show(scene)` swaps it when the scene changes."""
+
+    def __init__(self, server):
+        self.server = server
+        self.scene_name: str | None = None
+        self._mjviser = None
+
+    def show(self, scene: Scene) -> bool:
+        """Put `scene`'s room on the server; False when it is already there."""
+        if scene.name == self.scene_name:
+            return False
+        from mjviser import ViserMujocoScene
+
+        with self.server.atomic():
+            for root in ("/fixed_bodies", "/bodies", "/hull"):
+                self.server.scene.remove_by_name(root)
+            self._mjviser = ViserMujocoScene(self.server, room_model(scene), num_envs=1)
+            light_without_environment_map(self.server)
+        self.scene_name = scene.name
+        return True
+
+
+def light_without_environment_map(server) -> None:
+    """Replace the environment map mjviser sets with a sky light and a sun. Prefiltering an
+    environment map took about 8 s of the first view in software WebGL (SwiftShader, where
+    headless Chromium runs without a GPU) here; two plain lights cost nothing."""
+    server.scene.configure_environment_map(hdri=None)
+    server.scene.add_light_hemisphere("/lights/sky", sky_color=(255, 255, 255),
+                                      ground_color=(120, 110, 100), intensity=2.0)
+    server.scene.add_light_directional("/lights/sun", color=(255, 255, 255), intensity=1.5,
+                                       position=(-3.0, -5.0, 8.0), cast_shadow=False)
