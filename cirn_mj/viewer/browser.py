@@ -85,7 +85,8 @@ def canvas_image(page) -> np.ndarray:
 
 def left_of_panel(page, image: np.ndarray) -> np.ndarray:
     """The part of a canvas screenshot left of viser's floating panel (which lies over it)."""
-    panel = page.get_by_text("Pick an episode").first.bounding_box()
+    tab = page.get_by_text("Pick an episode")
+    panel = tab.first.bounding_box() if tab.count() else None  # a replay has no panel
     if panel is None:
         return image
     return image[:, : max(int(panel["x"]) - 24, 1)]

@@ -89,6 +89,8 @@ def write_video(record: EpisodeRecord, out: str | Path, fps: float = 4.0,
     if not fps > 0:
         raise CirnError(f"--fps must be positive, got {fps:g}")
     out = Path(out)
+    if out.suffix.lower() not in CODECS:
+        raise CirnError(f"video file {str(out)!r} must end in .mp4 or .webm (codecs a browser plays)")
     out.parent.mkdir(parents=True, exist_ok=True)
     own = renderer is None
     renderer = renderer or FrameRenderer()
