@@ -98,7 +98,10 @@ def read_checkpoint(path: str | Path) -> dict:
     if not path.is_file():
         raise CirnError(f"checkpoint {str(path)!r} does not exist")
     try:
-        record = torch.load(path, map_location="cpu", weights_only=True)
+        # TorchVersion (a str) is allowed for files whose training record kept torch.__version__
+        # as it is (runs before that record stored it as a plain string).
+        with torch.serialization.safe_globals([torch.torch_version.TorchVersion]):
+            record = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as error:
         raise CirnError(f"checkpoint {str(path)!r} is not a readable cirn-mj checkpoint "
                         f"({type(error).__name__}: {str(error).splitlines()[0][:120]})") from None

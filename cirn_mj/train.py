@@ -356,7 +356,7 @@ def train(cfg: TrainConfig, out: Path | None = None, resume: bool = False, **kwa
 
 def machine() -> dict:
     return {"platform": platform.platform(), "cpu_count": os.cpu_count(),
-            "processor": platform.processor() or platform.machine(), "torch": torch.__version__}
+            "processor": platform.processor() or platform.machine(), "torch": str(torch.__version__)}
 
 
 def read_log(run_dir: str | Path) -> list[dict]:

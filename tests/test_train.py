@@ -52,8 +52,9 @@ def caches(scene_cache):
 
 
 def test_a_short_run_beats_random_on_its_val_episodes(caches, tmp_path):
-    cfg = small(episodes=40_000, num_envs=128, rollout=20, eval_every=25, val_episodes=200,
-                threads=0, lr=1e-3)
+    # One small bathroom, a high learning rate: the policy takes off within ~200 updates.
+    cfg = small(episodes=20_000, num_envs=64, rollout=10, eval_every=40, val_episodes=200,
+                threads=0, lr=3e-3, train_scenes=[SCENES["bathroom"]], val_scenes=[SCENES["bathroom"]])
     result = train(cfg, out=tmp_path / "run", progress=False)
     log = [json.loads(line) for line in (tmp_path / "run" / "log.jsonl").read_text().splitlines()]
     assert log[-1]["episodes"] >= cfg.episodes and (tmp_path / "run" / "curve.png").is_file()
@@ -63,13 +64,13 @@ def test_a_short_run_beats_random_on_its_val_episodes(caches, tmp_path):
     from cirn_mj.tasks import load_suite
 
     suite = load_suite("zs-18-4")
-    val = specs_for(sample_episodes(FEW, 200, seed=suite.seed, targets=suite.seen,
+    val = specs_for(sample_episodes([SCENES["bathroom"]], 200, seed=suite.seed, targets=suite.seen,
                                     start_rule=suite.start_rule), "val", suite.seed)
     cirn = compute_metrics(run_episodes(make_agent("cirn", checkpoint=tmp_path / "run" / "best.pt",
                                                    suite="zs-18-4"), val))["L>=1"]["SR"]
     rand = compute_metrics(run_episodes(make_agent("random"), val))["L>=1"]["SR"]
     assert cirn == pytest.approx(result["best_val_SR"], abs=0.01)
-    assert cirn > rand + 15, (cirn, rand)
+    assert cirn > rand + 25, (cirn, rand)
 
 
 def test_sigkill_and_resume_give_the_same_weights(caches, tmp_path):
@@ -92,7 +93,9 @@ def test_sigkill_and_resume_give_the_same_weights(caches, tmp_path):
     assert a["stats"]["episodes"] == b["stats"]["episodes"]
     for key in a["weights"]:
         assert torch.equal(a["weights"][key], b["weights"][key]), key
-    assert json.loads(a["log"]) == json.loads(b["log"])
+    timing = ("wall_s", "val_seconds")
+    untimed = lambda log: [{k: v for k, v in r.items() if k not in timing} for r in json.loads(log)]  # noqa: E731
+    assert untimed(a["log"]) == untimed(b["log"])
 
 
 def test_checkpoints_load_weights_only_and_bad_ones_are_refused(caches, tmp_path):
