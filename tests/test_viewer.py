@@ -95,6 +95,16 @@ def test_records_are_read_from_a_folder_a_file_or_a_parent(results):
     assert find_episode(every, f"viewer-mini/random/{r.id}").agent == "random"
 
 
+def test_two_folders_of_one_suite_and_agent_keep_apart(results, tmp_path):
+    import shutil
+
+    for seed in ("seed0", "seed1"):
+        shutil.copytree(results / "viewer-mini" / "oracle", tmp_path / seed)
+    records = load_records(tmp_path)
+    assert {r.agent for r in records} == {"oracle (seed0)", "oracle (seed1)"}
+    assert len({r.key for r in records}) == len(records)
+
+
 def test_a_torn_last_line_is_dropped_and_a_bad_line_is_named(results, tmp_path):
     lines = (results / "viewer-mini" / "oracle" / "episodes.jsonl").read_text().splitlines()
     torn = tmp_path / "torn" / "episodes.jsonl"

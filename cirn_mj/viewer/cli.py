@@ -12,7 +12,12 @@ VIEW_HELP = """PATH is a results folder (DIR/<suite>/<agent>/ as `cirn-mj eval -
 DIR itself for every run in it), an episodes.jsonl, a scene name or MJCF file (the room alone),
 or a .viser recording (served with viser's static client). The server listens on 127.0.0.1
 only, unless --host says otherwise (--host 0.0.0.0: every interface, reachable from other
-machines)."""
+machines).
+
+A recording from --export replays without a Python server in viser's static client, the
+single file viser/client/build/index.html of the viser package: `cirn-mj view OUT.viser` serves
+both on this machine, or put index.html and OUT.viser on any static web server and open
+index.html?playbackPath=OUT.viser."""
 
 
 def add_commands(sub) -> None:

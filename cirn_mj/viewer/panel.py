@@ -64,9 +64,9 @@ def state_html(frame: Frame) -> str:
                         else f"<td style='{cell};color:#bbb'>0</td>" for c, v in enumerate(values))
         rows.append(f"<tr><td style='{cell};color:#888'>{r}</td>"
                     f"<td style='{cell};text-align:left;{weight}'>{html.escape(name)}</td>{cells}</tr>")
-    return (f"<div style='font-size:11px;margin-bottom:2px'>CIRN state (20 × 5), rows by similarity "
-            f"to the target</div><table style='border-collapse:collapse'><tr>{head}</tr>"
-            + "".join(rows) + "</table>")
+    return (f"<div style='padding:0 10px'><div style='font-size:11px;margin-bottom:2px'>CIRN state "
+            f"(20 × 5), rows by similarity to the target</div><table style='border-collapse:collapse'>"
+            f"<tr>{head}</tr>" + "".join(rows) + "</table></div>")
 
 
 @dataclass(frozen=True)
@@ -101,5 +101,7 @@ def option_label(record: EpisodeRecord) -> str:
 def picker_options(records: list[EpisodeRecord], filters: Filters) -> tuple[list[str], int]:
     """Labels of the records the filters keep (at most `MAX_PICKER_OPTIONS`), and how many
     they keep in all."""
-    kept = [r for r in records if filters.keeps(r)]
-    return [option_label(r) for r in kept[:MAX_PICKER_OPTIONS]], len(kept)
+    # Labels are unique (viser's dropdown breaks on repeated options): the first record of
+    # a key wins, as in `find_episode`.
+    labels = list(dict.fromkeys(option_label(r) for r in records if filters.keeps(r)))
+    return labels[:MAX_PICKER_OPTIONS], len(labels)

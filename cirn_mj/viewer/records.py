@@ -13,6 +13,7 @@ mode (whose finished episodes go through `EpisodeRecord.from_json`) all use it.
 from __future__ import annotations
 
 import json
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -110,11 +111,12 @@ def _run_names(file: Path) -> tuple[str, str]:
     return file.parent.parent.name, file.parent.name
 
 
-def read_records(file: str | Path) -> list[EpisodeRecord]:
-    """The records of one `episodes.jsonl`. A torn last line (a run killed mid-write, which
+def read_records(file: str | Path, run: tuple[str, str] | None = None) -> list[EpisodeRecord]:
+    """The records of one `episodes.jsonl`, of the run (suite, agent) `run` (default: what
+    `run.json` or the folders say). A torn last line (a run killed mid-write, which
     `cirn-mj eval` resumes from) is left out; a bad line elsewhere is an error."""
     file = Path(file)
-    suite, agent = _run_names(file)
+    suite, agent = run or _run_names(file)
     try:
         data = file.read_bytes()
     except OSError as error:
@@ -137,8 +139,17 @@ def read_records(file: str | Path) -> list[EpisodeRecord]:
 
 
 def load_records(path: str | Path) -> list[EpisodeRecord]:
-    """Every record under PATH (see `record_files`), in file then line order."""
-    records = [r for file in record_files(path) for r in read_records(file)]
+    """Every record under PATH (see `record_files`), in file then line order. Two folders
+    of the same suite and agent (two seeds, say) keep apart: the agent's name gets its
+    folder in brackets."""
+    files = record_files(path)
+    runs = [_run_names(f) for f in files]
+    counts = Counter(runs)
+    records = []
+    for file, (suite, agent) in zip(files, runs):
+        if counts[(suite, agent)] > 1:
+            agent = f"{agent} ({file.parent.relative_to(path) if file.is_relative_to(path) else file.parent})"
+        records.extend(read_records(file, (suite, agent)))
     if not records:
         raise CirnError(f"{str(path)!r} holds no episode records yet")
     return records

@@ -108,7 +108,7 @@ class EpisodeViewer:
         with tabs.add_tab("Episode"):
             self.g_episode = gui.add_markdown("No episode open.")
             self.g_slider = gui.add_slider("Step", min=0, max=1, step=1, initial_value=0)
-            buttons = gui.add_button_group("Playback", ("◀ step", "play / pause", "step ▶"))
+            self.g_buttons = buttons = gui.add_button_group("Playback", ("◀ step", "play / pause", "step ▶"))
             self.g_speed = gui.add_slider("Steps per second", min=1, max=20, step=1, initial_value=4)
             if self.live:
                 self.g_follow = gui.add_checkbox("Follow the live episode", initial_value=True)
@@ -145,13 +145,18 @@ class EpisodeViewer:
             if record is not None and (self.record is None or record.key != self.record.key):
                 if self.live:
                     self.g_follow.value = False  # the user chose to look elsewhere
-                self.open(record)
+                try:
+                    self.open(record)
+                except CirnError as error:  # a stale record: say so where the user looks
+                    self.g_episode.content = f"Cannot show {record.id}: {error}"
 
     def _refresh_picker(self) -> None:
         with self._lock:
             filters = panel.Filters(**{name: d.value for name, d in self.g_filters.items()})
             labels, total = panel.picker_options(self.records, filters)
-            self._by_label = {panel.option_label(r): r for r in self.records}
+            self._by_label = {}
+            for r in self.records:
+                self._by_label.setdefault(panel.option_label(r), r)
             shown = "" if total <= len(labels) else f" (the first {len(labels)} listed; filter to narrow)"
             self.g_count.content = f"{total} of {len(self.records)} episodes match{shown}"
             current = panel.option_label(self.record) if self.record is not None else None
@@ -191,6 +196,8 @@ class EpisodeViewer:
         with self._lock:
             if self.room.show(scene):
                 self._frame_cameras(scene)
+            for widget in (self.g_slider, self.g_buttons, self.g_speed, self.g_step, self.g_image, self.g_state):
+                widget.visible = False
             self.g_episode.content = (f"Scene `{scene.name}` ({scene.room_type}): "
                                       f"{len(scene.instances)} objects. No episode to show.")
 
