@@ -133,11 +133,14 @@ class RoomView:
 
 
 def light_without_environment_map(server) -> None:
-    """Replace the environment map mjviser sets with a sky light and a sun. Prefiltering an
-    environment map took about 8 s of the first view in software WebGL (SwiftShader, where
-    headless Chromium runs without a GPU) here; two plain lights cost nothing."""
+    """Cheap light for software WebGL (SwiftShader, where headless Chromium runs without a
+    GPU): a sky light and a sun without shadows, instead of the environment map mjviser
+    sets (prefiltering it took about 8 s of the first view here) and viser's default lights
+    (their cascaded shadow maps are three more passes over the scene every frame: about
+    half of each update's time here)."""
     server.scene.configure_environment_map(hdri=None)
+    server.scene.configure_default_lights(enabled=False)
     server.scene.add_light_hemisphere("/lights/sky", sky_color=(255, 255, 255),
-                                      ground_color=(120, 110, 100), intensity=2.0)
-    server.scene.add_light_directional("/lights/sun", color=(255, 255, 255), intensity=1.5,
+                                      ground_color=(150, 140, 130), intensity=3.2)
+    server.scene.add_light_directional("/lights/sun", color=(255, 255, 255), intensity=2.2,
                                        position=(-3.0, -5.0, 8.0), cast_shadow=False)
