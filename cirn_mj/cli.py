@@ -13,6 +13,7 @@ from pathlib import Path
 from cirn_mj.errors import CirnError
 
 DEFAULT_SHEET = "contact_sheet.png"
+DEFAULT_NOTES = "eval/REPORT_NOTES.md"  # the hand-written analysis the committed report carries
 
 
 def _cmd_generate(args) -> None:
@@ -258,7 +259,10 @@ def _cmd_eval(args) -> None:
 def _cmd_report(args) -> None:
     from cirn_mj.eval.report import write_report
 
-    md, png = write_report(args.results, args.out)
+    notes = args.notes
+    if notes is None and Path(DEFAULT_NOTES).is_file() and Path(args.out) == Path("eval/REPORT.md"):
+        notes = DEFAULT_NOTES
+    md, png = write_report(args.results, args.out, notes=notes)
     print(f"wrote {md} and {png}")
 
 
@@ -394,6 +398,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("report", help="tables beside the paper's, and a plot, from a results folder")
     p.add_argument("results", nargs="?", default="results", help="results folder (default: results)")
     p.add_argument("--out", default="eval/REPORT.md", help="markdown file; results.png goes beside it")
+    p.add_argument("--notes", help="markdown to include after the plot (default for eval/REPORT.md: "
+                   "eval/REPORT_NOTES.md)")
     p.set_defaults(run=_cmd_report)
 
     m = sub.add_parser("benchmark", help="the main job: random, SSNet and CIRN on every suite, tables printed")

@@ -131,10 +131,17 @@ def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) 
 
 
 def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
-                 preface: str = "") -> tuple[Path, Path]:
-    """`REPORT.md` (every suite's table, the command and machine of each row) and, beside
-    it, `results.png`."""
+                 notes: str | Path | None = None) -> tuple[Path, Path]:
+    """`REPORT.md` (every suite's table, the command and machine of each row, then the
+    notes file's text: where and why the numbers differ from the paper's) and, beside it,
+    `results.png`."""
     from cirn_mj.tasks import load_suite
+
+    preface = ""
+    if notes is not None:
+        if not Path(notes).is_file():
+            raise CirnError(f"notes file {str(notes)!r} does not exist")
+        preface = Path(notes).read_text()
 
     results = load_results(results_dir)
     suites = {}
@@ -146,10 +153,11 @@ def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
     ordered = sorted(suites, key=lambda n: (suites[n].table or 99, n))
     out = Path(out)
     png = out.with_name("results.png")
-    parts = ["# cirn-mj results", ""]
+    parts = ["# cirn-mj results", "",
+             f"Written by `cirn-mj report {results_dir}` from the `metrics.json` files there.", "",
+             f"![Test-class SR per suite and agent, beside the paper's]({png.name})", ""]
     if preface:
         parts += [preface.strip(), ""]
-    parts += [f"![Test-class SR per suite and agent, beside the paper's]({png.name})", ""]
     for name in ordered:
         suite = suites[name]
         table = f"Table {suite.table}" if suite.table else "no paper table"
