@@ -117,9 +117,8 @@ def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batc
         if progress is not None:
             progress(1)
 
-    step_hook = {"on_step": on_step} if on_step is not None else {}
     run(agent, list(specs), mode=mode, batch=batch, max_steps=max_steps, emit=emit,
-        cache_directory=cache_directory, **step_hook)
+        cache_directory=cache_directory, on_step=on_step)
     return results
 
 
@@ -187,7 +186,7 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_
 
 # --- many at once ------------------------------------------------------------------------------
 
-def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory):
+def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None):
     from cirn_mj.vector_env import VectorObjectNavEnv
 
     rooms = _room_types(specs)
