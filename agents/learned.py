@@ -14,7 +14,6 @@ exactly those values.
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -219,8 +218,3 @@ class LearnedAgent:
         if first[0]:
             self._recurrent = None
         return int(self.act_batch(stack_observations([observation]), first)[0])
-
-
-def torch_threads() -> int:
-    """Threads for torch: `$CIRN_MJ_TORCH_THREADS`, else every core."""
-    return int(os.environ.get("CIRN_MJ_TORCH_THREADS") or os.cpu_count() or 1)
