@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cirn_mj.errors import CirnError
+from cirn_mj.eval.records import append_rows, read_rows
 from cirn_mj.files import atomic_write
 
 MODES = ("cached", "online")
@@ -103,26 +104,6 @@ def _run_shard(args) -> list[dict]:
     return [r.to_json() for r in results]
 
 
-def _read_records(path: Path) -> list[dict]:
-    """Finished records; a torn last line (the run was killed mid-write) is cut off."""
-    if not path.is_file():
-        return []
-    data = path.read_bytes()
-    records, good = [], 0
-    for line in data.splitlines(keepends=True):
-        if not line.endswith(b"\n"):
-            break
-        try:
-            records.append(json.loads(line))
-        except json.JSONDecodeError:
-            break
-        good += len(line)
-    if good != len(data):
-        with open(path, "r+b") as f:
-            f.truncate(good)
-    return records
-
-
 def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool = True) -> dict:
     """Run (or continue) an evaluation; returns the metrics record."""
     from tqdm import tqdm
@@ -173,9 +154,7 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
                  desc=f"{agent_label(request.agent)} on {suite.name}", dynamic_ncols=True) as bar:
         def keep(batch_records: list[dict]) -> None:
             nonlocal steps
-            sink.write(b"".join(json.dumps(r).encode() + b"\n" for r in batch_records))
-            sink.flush()
-            os.fsync(sink.fileno())
+            append_rows(sink, batch_records)
             records.extend(batch_records)
             steps += sum(r["P"] for r in batch_records)
             bar.update(len(batch_records))
@@ -237,7 +216,7 @@ def _prepare_folder(folder: Path, run: dict, fresh: bool) -> list[dict]:
                             f"({', '.join(f'{k}={old.get(k)!r}' for k in diff)}); pass --fresh to "
                             "replace it, or another --out")
         if old is not None:
-            return _read_records(folder / "episodes.jsonl")
+            return read_rows(folder / "episodes.jsonl", cut_torn=True)
     for name in ("episodes.jsonl", "metrics.json", "table.md"):
         (folder / name).unlink(missing_ok=True)
     atomic_write(run_path, (json.dumps(run, indent=1) + "\n").encode())

@@ -30,7 +30,7 @@ from cirn_mj.tasks.suite import SUITES_DIR, sha256_of
 from cirn_mj.viewer import browser, panel
 from cirn_mj.viewer.frames import FrameRenderer
 from cirn_mj.viewer.live import LiveRun, live_specs
-from cirn_mj.viewer.records import find_episode, load_records, read_records
+from cirn_mj.eval.records import find_episode, load_records, read_records
 from cirn_mj.viewer.room import opening_camera, room_model
 from cirn_mj.viewer.server import EpisodeViewer, free_port, start_server, stop_server
 

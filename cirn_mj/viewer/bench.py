@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cirn_mj.viewer.records import EpisodeRecord
+from cirn_mj.eval.records import EpisodeRecord
 
 SEED = 0
 

@@ -100,13 +100,18 @@ def scene_coverage(image: np.ndarray) -> float:
 def wait_for_scene(page, min_coverage: float = 0.15, timeout_s: float = 30.0) -> np.ndarray:
     """Poll the canvas until the room covers `min_coverage` of it; its last screenshot."""
     deadline = time.monotonic() + timeout_s
+    coverage = 0.0
     while True:
-        image = left_of_panel(page, canvas_image(page))
-        if scene_coverage(image) >= min_coverage:
+        try:
+            image = left_of_panel(page, canvas_image(page))
+            coverage = scene_coverage(image)
+        except AssertionError:  # the page is still loading: no canvas yet
+            image = None
+        if image is not None and coverage >= min_coverage:
             return image
         if time.monotonic() > deadline:
             raise AssertionError(f"the 3D canvas shows no room after {timeout_s:g} s "
-                                 f"(coverage {scene_coverage(image):.1%})")
+                                 f"(coverage {coverage:.1%})")
         time.sleep(0.2)
 
 

@@ -96,7 +96,7 @@ def _cmd_view(args) -> None:
 
         serve_recording(args.path, host=args.host, port=args.port)
         return
-    from cirn_mj.viewer.records import find_episode, load_records
+    from cirn_mj.eval.records import find_episode, load_records
 
     if _is_scene(args.path):
         if args.export or args.episode:
@@ -132,7 +132,7 @@ def _cmd_view(args) -> None:
 
 
 def _cmd_video(args) -> None:
-    from cirn_mj.viewer.records import find_episode, load_records
+    from cirn_mj.eval.records import find_episode, load_records
     from cirn_mj.viewer.video import write_failure_videos, write_video
 
     records = load_records(args.path)

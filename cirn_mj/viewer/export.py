@@ -24,7 +24,7 @@ from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
 from cirn_mj.viewer.frames import FrameRenderer
 from cirn_mj.viewer.overlay import EpisodeOverlay
-from cirn_mj.viewer.records import EpisodeRecord
+from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.room import RoomView, opening_camera
 from cirn_mj.viewer.server import DEFAULT_HOST, check_port, free_port, start_server, stop_server
 

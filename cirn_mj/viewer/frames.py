@@ -29,7 +29,7 @@ from cirn_mj.errors import CirnError
 from cirn_mj.navcache import SceneCache, load_scene_cache
 from cirn_mj.sim import IMAGE_SIZE, Pose, SceneRenderer
 from cirn_mj.taxonomy import CLASS_ID, VOCABULARY
-from cirn_mj.viewer.records import EpisodeRecord
+from cirn_mj.eval.records import EpisodeRecord
 
 ANNOTATION_SCALE = 2  # boxes and labels are drawn on a 2x upscale, so the text stays legible
 TARGET_COLOUR = (40, 200, 60)  # RGB

@@ -14,7 +14,7 @@ import threading
 import time
 
 from cirn_mj.errors import CirnError
-from cirn_mj.viewer.records import EpisodeRecord
+from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.server import EpisodeViewer, start_server, stop_server, wait_until_interrupted
 
 LIVE_GROUP = "test_class"  # the episodes of unseen classes: what a suite is about

@@ -11,7 +11,7 @@ import viser.transforms as vtf
 from cirn_mj.navgraph import ACTIONS
 from cirn_mj.scene import Scene
 from cirn_mj.sim import AGENT_HALF_HEIGHT, AGENT_RADIUS, CAMERA_FOVY, CAMERA_HEIGHT, Pose
-from cirn_mj.viewer.records import EpisodeRecord
+from cirn_mj.eval.records import EpisodeRecord
 
 ROOT = "/episode"
 PATH_HEIGHT = 0.04  # metres above the floor, so the path is not hidden in it

@@ -11,7 +11,7 @@ import numpy as np
 
 from cirn_mj.viewer.frames import Frame
 from cirn_mj.viewer.overlay import action_text
-from cirn_mj.viewer.records import EpisodeRecord
+from cirn_mj.eval.records import EpisodeRecord
 
 ALL = "all"
 OUTCOMES = (ALL, "success", "failure")

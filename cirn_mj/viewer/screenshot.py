@@ -9,7 +9,7 @@ import argparse
 
 from cirn_mj.files import atomic_write
 from cirn_mj.viewer import browser
-from cirn_mj.viewer.records import find_episode, load_records
+from cirn_mj.eval.records import find_episode, load_records
 from cirn_mj.viewer.server import EpisodeViewer, free_port, start_server, stop_server
 
 SIZE = {"width": 1440, "height": 1020}

@@ -24,7 +24,7 @@ from cirn_mj.scene import Scene
 from cirn_mj.viewer import panel
 from cirn_mj.viewer.frames import RenderThread
 from cirn_mj.viewer.overlay import EpisodeOverlay
-from cirn_mj.viewer.records import EpisodeRecord
+from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.room import RoomView, opening_camera
 
 DEFAULT_HOST = "127.0.0.1"

@@ -21,7 +21,7 @@ import numpy as np
 from cirn_mj.errors import CirnError
 from cirn_mj.viewer.frames import ANNOTATION_SCALE, FrameRenderer
 from cirn_mj.viewer.overlay import action_text
-from cirn_mj.viewer.records import EpisodeRecord
+from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.topdown import RoomMap
 
 CODECS = {".mp4": (("avc1", "H.264"), ("vp09", "VP9")), ".webm": (("VP90", "VP9"),)}

@@ -6,8 +6,9 @@ success, P, SPL, how the episode ended and the distance to the goal at the end. 
 agent come from `run.json` beside the file (or, without one, from the folder names
 `<suite>/<agent>/`), so that records of several runs can be told apart in the viewer.
 
-This is the viewer's only reader of records: `cirn-mj view`, `cirn-mj video` and the live
-mode (whose finished episodes go through `EpisodeRecord.from_json`) all use it.
+This module is the one reader and writer of records: `cirn-mj eval` appends them with
+`append_rows` and resumes from `read_rows`; `cirn-mj view`, `cirn-mj video` and the live mode
+(whose finished episodes go through `EpisodeRecord.from_json`) read them with `load_records`.
 """
 
 from __future__ import annotations
@@ -111,6 +112,47 @@ def _run_names(file: Path) -> tuple[str, str]:
     return file.parent.parent.name, file.parent.name
 
 
+def append_rows(sink, rows: list[dict]) -> None:
+    """Append records to an open binary file, one JSON per line, and flush them to disk, so
+    that a run killed at any moment loses none that finished."""
+    import os
+
+    sink.write(b"".join(json.dumps(r).encode() + b"\n" for r in rows))
+    sink.flush()
+    os.fsync(sink.fileno())
+
+
+def read_rows(file: str | Path, cut_torn: bool = False) -> list[dict]:
+    """The JSON rows of a records file. A torn last line (a run killed mid-write) is left
+    out, and with `cut_torn` cut from the file, so that appending can go on after it; a bad
+    line elsewhere is an error naming it."""
+    file = Path(file)
+    if not file.is_file():
+        return []
+    data = file.read_bytes()
+    lines = data.splitlines(keepends=True)
+    rows, good = [], 0
+    for number, line in enumerate(lines, start=1):
+        if not line.strip():
+            good += len(line)
+            continue
+        try:
+            rows.append(json.loads(line))
+        except (json.JSONDecodeError, UnicodeDecodeError):
+            if number == len(lines) and not line.endswith(b"\n"):
+                break  # torn
+            raise CirnError(f"line {number} of {str(file)!r} is not JSON; expected one episode "
+                            "record per line as `cirn-mj eval` writes them") from None
+        good += len(line)
+    if cut_torn and good != len(data):
+        with open(file, "r+b") as f:
+            f.truncate(good)
+    elif cut_torn and data and not data.endswith(b"\n"):
+        with open(file, "ab") as f:  # a whole last line without its newline: complete it
+            f.write(b"\n")
+    return rows
+
+
 def read_records(file: str | Path, run: tuple[str, str] | None = None) -> list[EpisodeRecord]:
     """The records of one `episodes.jsonl`, of the run (suite, agent) `run` (default: what
     `run.json` or the folders say). A torn last line (a run killed mid-write, which
@@ -118,24 +160,11 @@ def read_records(file: str | Path, run: tuple[str, str] | None = None) -> list[E
     file = Path(file)
     suite, agent = run or _run_names(file)
     try:
-        data = file.read_bytes()
+        rows = read_rows(file)
     except OSError as error:
         raise CirnError(f"cannot read episode records {str(file)!r}: {error.strerror}") from None
-    lines = data.splitlines(keepends=True)
-    records = []
-    for number, line in enumerate(lines, start=1):
-        if not line.strip():
-            continue
-        last = number == len(lines)
-        try:
-            row = json.loads(line)
-        except (json.JSONDecodeError, UnicodeDecodeError):
-            if last and not line.endswith(b"\n"):
-                break
-            raise CirnError(f"line {number} of {str(file)!r} is not JSON; expected one episode "
-                            "record per line as `cirn-mj eval` writes them") from None
-        records.append(EpisodeRecord.from_json(row, suite, agent, where=f"line {number} of {str(file)!r}"))
-    return records
+    return [EpisodeRecord.from_json(row, suite, agent, where=f"line {number} of {str(file)!r}")
+            for number, row in enumerate(rows, start=1)]
 
 
 def load_records(path: str | Path) -> list[EpisodeRecord]:
