@@ -13,7 +13,6 @@ from __future__ import annotations
 import tempfile
 import time
 
-import numpy as np
 import torch
 
 from cirn_mj.train import TrainConfig, Trainer, a2c_loss, machine

@@ -37,3 +37,22 @@ def scene_cache(navcache_dir):
         return caches[name]
 
     return get
+
+
+def write_small_suite(directory, name: str, per_group: int, seed: int = 0):
+    """A copy of zs-18-4 named `name` whose committed episodes (`per_group` per group) lie
+    on the four scenes of SCENES, so that runs need only the caches the tests build."""
+    from cirn_mj.episodes import sample_episodes, save_episodes
+    from cirn_mj.tasks import GROUPS, load_suite
+    from cirn_mj.tasks.suite import SUITES_DIR, sha256_of
+
+    base = load_suite("zs-18-4")
+    text = (SUITES_DIR / "zs-18-4.toml").read_text().split("# Episode datasets")[0]
+    text = text.replace('name = "zs-18-4"', f'name = "{name}"')
+    lines = ["[datasets]"]
+    for g, group in enumerate(GROUPS):
+        episodes = sample_episodes(sorted(SCENES.values()), per_group, seed=seed + g, targets=base.targets(group))
+        path = save_episodes(directory / f"{group}.json.gz", episodes)
+        lines.append(f'{group} = {{ file = "{path.name}", sha256 = "{sha256_of(path)}" }}')
+    (directory / f"{name}.toml").write_text(text + "\n".join(lines) + "\n")
+    return directory / f"{name}.toml"

@@ -4,7 +4,6 @@ runner CLI (resume after SIGKILL, online = cached, local = Ray), the report, bad
 from __future__ import annotations
 
 import json
-import os
 import signal
 import subprocess
 import sys
@@ -14,15 +13,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cirn_mj.episodes import sample_episodes, save_episodes
 from cirn_mj.errors import CirnError
 from cirn_mj.eval.evaluate import EvalRequest, evaluate
 from cirn_mj.eval.metrics import bootstrap_ci, compute_metrics
 from cirn_mj.tasks import GROUPS, all_suites, load_suite
-from cirn_mj.tasks.suite import SUITES_DIR, sha256_of
+from cirn_mj.tasks.suite import SUITES_DIR
 from cirn_mj.taxonomy import SPLITS, TARGETS
 
-from conftest import SCENES
+from conftest import SCENES, write_small_suite
 
 SCENE_LIST = sorted(SCENES.values())
 SLOW_AGENT = '''
@@ -127,17 +125,7 @@ def mini(tmp_path_factory, scene_cache):
     """A copy of zs-18-4 whose committed episodes lie on the four scenes the tests cache."""
     for name in SCENE_LIST:
         scene_cache(name)
-    directory = tmp_path_factory.mktemp("suite")
-    base = load_suite("zs-18-4")
-    text = (SUITES_DIR / "zs-18-4.toml").read_text().split("# Episode datasets")[0]
-    text = text.replace('name = "zs-18-4"', 'name = "mini"')
-    lines = ["[datasets]"]
-    for g, group in enumerate(GROUPS):
-        episodes = sample_episodes(SCENE_LIST, 12, seed=g, targets=base.targets(group))
-        path = save_episodes(directory / f"{group}.json.gz", episodes)
-        lines.append(f'{group} = {{ file = "{path.name}", sha256 = "{sha256_of(path)}" }}')
-    (directory / "mini.toml").write_text(text + "\n".join(lines) + "\n")
-    return directory / "mini.toml"
+    return write_small_suite(tmp_path_factory.mktemp("suite"), "mini", per_group=12)
 
 
 def run_cli(*args: str, **kw) -> subprocess.CompletedProcess:

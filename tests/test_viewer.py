@@ -5,13 +5,11 @@ headless Chromium (Playwright; software WebGL)."""
 from __future__ import annotations
 
 import json
-import os
 import re
 import socket
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import cv2
 import mujoco
@@ -21,20 +19,18 @@ import pytest
 from cirn_mj.agents import make_agent
 from cirn_mj.agents.states import cirn_state, similarity_table, stack_observations
 from cirn_mj.cli import main
-from cirn_mj.episodes import sample_episodes, save_episodes
 from cirn_mj.errors import CirnError
 from cirn_mj.eval.evaluate import EvalRequest, evaluate
+from cirn_mj.eval.records import find_episode, load_records, read_records
 from cirn_mj.eval.runner import run_episodes, specs_for
-from cirn_mj.tasks import GROUPS, load_suite
-from cirn_mj.tasks.suite import SUITES_DIR, sha256_of
+from cirn_mj.tasks import load_suite
 from cirn_mj.viewer import browser, panel
 from cirn_mj.viewer.frames import FrameRenderer
 from cirn_mj.viewer.live import LiveRun, live_specs
-from cirn_mj.eval.records import find_episode, load_records, read_records
 from cirn_mj.viewer.room import opening_camera, room_model
 from cirn_mj.viewer.server import EpisodeViewer, free_port, start_server, stop_server
 
-from conftest import SCENES
+from conftest import SCENES, write_small_suite
 
 SCENE_LIST = sorted(SCENES.values())
 EPISODES_PER_GROUP = 8
@@ -42,21 +38,11 @@ EPISODES_PER_GROUP = 8
 
 @pytest.fixture(scope="module")
 def suite_file(tmp_path_factory, scene_cache):
-    """A copy of zs-18-4 whose episodes lie on the four scenes the tests cache (as in
-    test_eval's `mini`)."""
+    """A copy of zs-18-4 whose episodes lie on the four scenes the tests cache."""
     for name in SCENE_LIST:
         scene_cache(name)
-    directory = tmp_path_factory.mktemp("viewer_suite")
-    base = load_suite("zs-18-4")
-    text = (SUITES_DIR / "zs-18-4.toml").read_text().split("# Episode datasets")[0]
-    text = text.replace('name = "zs-18-4"', 'name = "viewer-mini"')
-    lines = ["[datasets]"]
-    for g, group in enumerate(GROUPS):
-        episodes = sample_episodes(SCENE_LIST, EPISODES_PER_GROUP, seed=10 + g, targets=base.targets(group))
-        path = save_episodes(directory / f"{group}.json.gz", episodes)
-        lines.append(f'{group} = {{ file = "{path.name}", sha256 = "{sha256_of(path)}" }}')
-    (directory / "viewer-mini.toml").write_text(text + "\n".join(lines) + "\n")
-    return directory / "viewer-mini.toml"
+    return write_small_suite(tmp_path_factory.mktemp("viewer_suite"), "viewer-mini",
+                             per_group=EPISODES_PER_GROUP, seed=10)
 
 
 @pytest.fixture(scope="module")
