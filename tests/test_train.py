@@ -142,3 +142,18 @@ def test_a_finished_run_is_not_overwritten(caches, tmp_path):
         train(small(episodes=100), out=tmp_path / "run", progress=False)
     with pytest.raises(CirnError, match="other settings"):
         train(small(episodes=100, lr=1e-3), out=tmp_path / "run", resume=True, progress=False)
+
+
+def test_shipped_checkpoints_load_weights_only_and_fit_their_suite():
+    from cirn_mj.agents.learned import CHECKPOINTS_DIR
+
+    shipped = sorted(CHECKPOINTS_DIR.glob("*.pt"))
+    assert shipped, "checkpoints are committed"
+    for path in shipped:
+        record = torch.load(path, weights_only=True)
+        assert path.name == f"{record['agent']}-{record['suite']}.pt"
+        assert all(v.dtype == torch.float16 for v in record["weights"].values())
+        assert path.stat().st_size < 8_000_000
+        agent = make_agent(record["agent"], suite=record["suite"])  # the shipped file, by default
+        assert agent.checkpoint_path == str(path)
+        assert record["training"]["episodes"] <= record["training"]["run_episodes"]
