@@ -324,8 +324,8 @@ class Trainer:
                 if s.updates % cfg.eval_every == 0:
                     row = self.checkpoint()
                     bar.set_postfix(steps_s=f"{s.env_steps / max(s.wall_s, 1e-9):,.0f}",
-                                    train_SR=f"{row['train_SR']:.1f}", val_SR=f"{row['val_SR']:.1f}",
-                                    best=f"{self.best_val:.1f}")
+                                    reward=f"{row['train_reward']:.2f}", train_SR=f"{row['train_SR']:.1f}",
+                                    val_SR=f"{row['val_SR']:.1f}", best=f"{self.best_val:.1f}")
             if not self.log or self.log[-1]["updates"] != s.updates:
                 self.checkpoint()
         finally:
