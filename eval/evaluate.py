@@ -128,10 +128,9 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
     suite = load_suite(request.suite)
     agent_cls = load_agent_class(request.agent)
     # Construct once here: a bad checkpoint or agent fails now, with one sentence.
-    probe = make_agent(request.agent, checkpoint=request.checkpoint, suite=suite, seed=suite.seed)
-    checkpoint = request.checkpoint or getattr(probe, "checkpoint_path", None)
-    privileged = is_privileged(probe)
-    del probe
+    agent = make_agent(request.agent, checkpoint=request.checkpoint, suite=suite, seed=suite.seed)
+    checkpoint = request.checkpoint or getattr(agent, "checkpoint_path", None)
+    privileged = is_privileged(agent)
     specs = select_specs(suite, request.groups, request.episodes)
     folder = Path(out) / suite.name / agent_label(request.agent)
     run = {"suite": suite.name, "agent": request.agent, "agent_class": agent_cls.__name__,
@@ -163,7 +162,7 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
                             SR=f"{100 * sum(r['success'] for r in records) / len(records):.1f}%")
 
         try:
-            _dispatch(request, suite, checkpoint, todo, keep, ray_session)
+            _dispatch(request, suite, agent, checkpoint, todo, keep, ray_session)
         finally:
             if ray_session is not None:
                 ray_session.close()
@@ -223,8 +222,9 @@ def _prepare_folder(folder: Path, run: dict, fresh: bool) -> list[dict]:
     return []
 
 
-def _dispatch(request: EvalRequest, suite, checkpoint, todo, keep, ray_session=None) -> None:
-    """Run `todo` in shards on the chosen backend, handing each shard's records to `keep`."""
+def _dispatch(request: EvalRequest, suite, agent, checkpoint, todo, keep, ray_session=None) -> None:
+    """Run `todo` in shards on the chosen backend, handing each shard's records to `keep`;
+    in this process with `agent`, elsewhere with agents built from the same name."""
     if not todo:
         return
     shards = [todo[i:i + SHARD] for i in range(0, len(todo), SHARD)]
@@ -238,12 +238,7 @@ def _dispatch(request: EvalRequest, suite, checkpoint, todo, keep, ray_session=N
     elif request.workers == 1:
         import cirn_mj.eval.runner as runner
 
-        agent = None
-        for job in jobs:  # in process: the agent is built once
-            if agent is None:
-                from cirn_mj.agents import make_agent
-
-                agent = make_agent(request.agent, checkpoint=checkpoint, suite=suite, seed=suite.seed)
+        for job in jobs:
             runner.run_episodes(agent, job[3], mode=request.mode, batch=request.batch,
                                 max_steps=suite.eval_steps, on_result=lambda r: keep([r.to_json()]))
     else:

@@ -113,13 +113,12 @@ def _run_names(file: Path) -> tuple[str, str]:
 
 
 def append_rows(sink, rows: list[dict]) -> None:
-    """Append records to an open binary file, one JSON per line, and flush them to disk, so
-    that a run killed at any moment loses none that finished."""
-    import os
-
+    """Append records to an open binary file, one JSON per line, and flush them to the OS,
+    so that a run killed at any moment (Ctrl-C, SIGKILL) loses none that finished. (No
+    fsync per episode: the OS keeps what a killed process wrote; only a power cut would
+    lose the last lines, and the resume reader drops a torn one.)"""
     sink.write(b"".join(json.dumps(r).encode() + b"\n" for r in rows))
     sink.flush()
-    os.fsync(sink.fileno())
 
 
 def read_rows(file: str | Path, cut_torn: bool = False) -> list[dict]:
