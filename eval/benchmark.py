@@ -15,37 +15,39 @@ from cirn_mj.navcache import build_caches
 
 def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"), suites=None,
                   episodes: int | None = None, report: str | Path | None = "results/REPORT.md") -> dict:
+    from cirn_mj.agents import load_agent_class
+    from cirn_mj.agents.learned import shipped_checkpoint
     from cirn_mj.eval.evaluate import EvalRequest, evaluate
-    from cirn_mj.eval.report import write_report
+    from cirn_mj.eval.report import load_results, suite_table, suites_of, summary_table, write_report
     from cirn_mj.tasks import all_suites, load_suite
 
     started = time.perf_counter()
-    chosen = [load_suite(s) for s in suites] if suites else all_suites()
+    # A suite is named as the user named it (a registered name or a suite file's path).
+    names = [str(s) for s in suites] if suites else [s.name for s in all_suites()]
+    chosen = [load_suite(s) for s in names]
     for agent in agents:  # bad agent names fail before any work
-        from cirn_mj.agents import load_agent_class
-
         load_agent_class(agent)
-    scenes = sorted({n for s in chosen for g in ("test_class", "train_class") for n in s.group_scenes(g)})
+    # The caches of the scenes the episodes lie on (loading them also checks their hashes).
+    scenes = sorted({e.scene for s in chosen for g in ("test_class", "train_class") for e in s.episodes(g)})
     print(f"cirn-mj benchmark: {len(agents)} agents x {len(chosen)} suites; navigation caches of "
           f"{len(scenes)} test scenes first")
     build_caches(scenes)
-    from cirn_mj.agents.learned import shipped_checkpoint
-
     results, skipped = {}, []
-    for suite in chosen:
+    for given, suite in zip(names, chosen):
         for agent in agents:
             if agent in ("cirn", "ssnet") and not shipped_checkpoint(agent, suite.name).is_file():
                 skipped.append(f"{agent} on {suite.name}")
                 continue
-            metrics = evaluate(EvalRequest(suite=suite.name, agent=agent, episodes=episodes), out=out)
+            metrics = evaluate(EvalRequest(suite=given, agent=agent, episodes=episodes), out=out)
             results[(suite.name, agent)] = metrics
-        from cirn_mj.eval.report import load_results, suite_table
-
         print(f"\n## {suite.name}: {suite.title}\n")
         print(suite_table(suite, load_results(out)[suite.name]))
     if skipped:
         print(f"\nnot run, no shipped checkpoint yet (train with `cirn-mj train ... --ship`): "
               f"{', '.join(skipped)}")
+    everything = load_results(out)
+    print("\n## Test-class SR (%) at L>=1, the paper's in parentheses\n")
+    print(summary_table(everything, suites_of(everything)))
     if report:
         md, png = write_report(out, report)
         print(f"\nwrote {md} and {png}")

@@ -76,6 +76,33 @@ def suite_table(suite, results: dict[str, dict], ci: bool = True) -> str:
     return "\n".join(lines)
 
 
+def summary_table(results: dict[str, dict[str, dict]], suites: dict) -> str:
+    """One row per suite: each agent's test-class SR at L>=1 with the paper's in parentheses,
+    and CIRN's train-class SR (the zero-shot gap) -- the README's results table."""
+    names = sorted((s for s in suites if s in results), key=lambda n: (suites[n].table or 99, n))
+    agents = _order({a for s in names for a in results[s]})
+
+    def cell(suite, agent: str, group: str) -> str:
+        m = results[suite.name].get(agent, {}).get(group, {}).get("L>=1")
+        p = suite.paper.get(agent, {}).get(group, {}).get("L>=1")
+        if m is None:
+            return "–"
+        return f"{m['SR']:.1f}" + (f" ({_as_printed(p['SR'])})" if p else "")
+
+    head = ["suite", "paper table"] + [DISPLAY.get(a, a) for a in agents]
+    with_train = "cirn" in agents
+    if with_train:
+        head.append("CIRN, train classes")
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for name in names:
+        suite = suites[name]
+        row = [f"`{name}`", str(suite.table or "–")] + [cell(suite, a, "test_class") for a in agents]
+        if with_train:
+            row.append(cell(suite, "cirn", "train_class"))
+        lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
 def load_results(results_dir: str | Path) -> dict[str, dict[str, dict]]:
     """suite -> agent label -> metrics, from `<dir>/<suite>/<agent>/metrics.json`."""
     root = Path(results_dir)
@@ -92,6 +119,19 @@ def load_results(results_dir: str | Path) -> dict[str, dict[str, dict]]:
     if not out:
         raise CirnError(f"no results (*/*/metrics.json) in {str(root)!r}")
     return out
+
+
+def suites_of(results: dict[str, dict[str, dict]]) -> dict:
+    """The suite records of a results folder's suite names (folders of no suite are skipped)."""
+    from cirn_mj.tasks import load_suite
+
+    suites = {}
+    for name in results:
+        try:
+            suites[name] = load_suite(name)
+        except CirnError:
+            continue  # a folder that is not a suite's
+    return suites
 
 
 def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) -> Path:
@@ -126,7 +166,8 @@ def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) 
     ax.set_ylim(0, 105)
     ax.set_title("Success rate on unseen (test) classes: ours (bars, 95% CI) and the paper's (black)")
     ax.grid(axis="y", alpha=0.3)
-    ax.legend(fontsize=8, ncol=len(agents) + 1, loc="upper left")
+    if names:  # a results folder of no registered suite gives an empty plot
+        ax.legend(fontsize=8, ncol=len(agents) + 1, loc="upper left")
     return save_png(fig, path)
 
 
@@ -135,8 +176,6 @@ def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
     """`REPORT.md` (every suite's table, the command and machine of each row, then the
     notes file's text: where and why the numbers differ from the paper's) and, beside it,
     `results.png`."""
-    from cirn_mj.tasks import load_suite
-
     preface = ""
     if notes is not None:
         if not Path(notes).is_file():
@@ -144,18 +183,16 @@ def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
         preface = Path(notes).read_text()
 
     results = load_results(results_dir)
-    suites = {}
-    for name in results:
-        try:
-            suites[name] = load_suite(name)
-        except CirnError:
-            continue  # a folder that is not a suite's
+    suites = suites_of(results)
     ordered = sorted(suites, key=lambda n: (suites[n].table or 99, n))
     out = Path(out)
     png = out.with_name("results.png")
     parts = ["# cirn-mj results", "",
              f"Written by `cirn-mj report {results_dir}` from the `metrics.json` files there.", "",
              f"![Test-class SR per suite and agent, beside the paper's]({png.name})", ""]
+    parts += ["Test-class SR (%) at L≥1, the paper's in parentheses; the last column is CIRN on "
+              "the training classes of the same test scenes.", "",
+              summary_table(results, suites), ""]
     if preface:
         parts += [preface.strip(), ""]
     for name in ordered:

@@ -204,6 +204,26 @@ def test_report_puts_ours_beside_the_paper(mini, tmp_path):
     text = md.read_text()
     assert "## zs-18-4" in text and "| random | ours |" in text and "|  | paper | 10.8 |" in text
     assert "cirn-mj eval --suite" in text and png.stat().st_size > 10_000
+    # the summary row: ours with the paper's in parentheses, oracle (no paper number) bare
+    from cirn_mj.eval.report import load_results, suites_of, summary_table
+
+    results = load_results(tmp_path / "res")
+    row = summary_table(results, suites_of(results)).splitlines()[2]
+    random_sr = results["zs-18-4"]["random"]["test_class"]["L>=1"]["SR"]
+    assert row.startswith("| `zs-18-4` | 1 | ") and f"{random_sr:.1f} (10.8)" in row
+    assert row in text
+
+
+def test_benchmark_runs_every_agent_and_skips_missing_checkpoints(mini, tmp_path, capsys):
+    from cirn_mj.eval.benchmark import run_benchmark
+
+    results = run_benchmark(out=tmp_path / "res", agents=("random", "oracle", "cirn"),
+                            suites=[str(mini)], episodes=2, report=tmp_path / "REPORT.md")
+    printed = capsys.readouterr().out
+    assert set(results) == {("mini", "random"), ("mini", "oracle")}
+    assert results[("mini", "oracle")]["test_class"]["L>=1"]["SR"] == 100.0
+    assert "not run, no shipped checkpoint yet" in printed and "cirn on mini" in printed
+    assert "| oracle (privileged) | ours |" in printed and (tmp_path / "REPORT.md").is_file()
 
 
 @pytest.mark.parametrize("args, message", [
