@@ -448,8 +448,11 @@ def checkpoint_table(checkpoints_dir: Path | None = None) -> str:
     rows = ["| suite | agent | episodes trained (kept / run) | env steps (kept) | wall time (run) | "
             "machine | val SR at the kept checkpoint (float16 as shipped) |",
             "|---|---|---|---|---|---|---|"]
-    for path in sorted(Path(checkpoints_dir or CHECKPOINTS_DIR).glob("*.pt")):
-        r = read_checkpoint(path)
+    from cirn_mj.tasks import all_suites
+
+    order = {s.name: k for k, s in enumerate(sorted(all_suites(), key=lambda s: s.paper_order))}
+    records = [read_checkpoint(p) for p in Path(checkpoints_dir or CHECKPOINTS_DIR).glob("*.pt")]
+    for r in sorted(records, key=lambda r: (order.get(r["suite"], len(order)), r["suite"], r["agent"])):
         t = r["training"]
         m = t.get("machine", {})
         rows.append(f"| {r['suite']} | {r['agent']} | {t['episodes']:,} / {t.get('run_episodes', t['episodes']):,} "

@@ -79,7 +79,7 @@ def suite_table(suite, results: dict[str, dict], ci: bool = True) -> str:
 def summary_table(results: dict[str, dict[str, dict]], suites: dict) -> str:
     """One row per suite: each agent's test-class SR at L>=1 with the paper's in parentheses,
     and CIRN's train-class SR (the zero-shot gap) -- the README's results table."""
-    names = sorted((s for s in suites if s in results), key=lambda n: (suites[n].table or 99, n))
+    names = sorted((s for s in suites if s in results), key=lambda n: suites[n].paper_order)
     agents = _order({a for s in names for a in results[s]})
 
     def cell(suite, agent: str, group: str) -> str:
@@ -184,7 +184,7 @@ def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
 
     results = load_results(results_dir)
     suites = suites_of(results)
-    ordered = sorted(suites, key=lambda n: (suites[n].table or 99, n))
+    ordered = sorted(suites, key=lambda n: suites[n].paper_order)
     out = Path(out)
     png = out.with_name("results.png")
     parts = ["# cirn-mj results", "",

@@ -61,6 +61,11 @@ class Suite:
     paper: dict = field(repr=False)  # agent -> group -> bucket -> {"SR", "SPL"}
     path: Path | None = field(default=None, repr=False)
 
+    @property
+    def paper_order(self) -> tuple:
+        """Sort key: the paper's table, then 18/4 before 14/8 (fewer unseen classes first)."""
+        return (self.table or 99, len(self.unseen), self.name)
+
     # --- classes -----------------------------------------------------------------------------
     @property
     def seen(self) -> dict[str, tuple[str, ...]]:

@@ -157,3 +157,16 @@ def test_shipped_checkpoints_load_weights_only_and_fit_their_suite():
         agent = make_agent(record["agent"], suite=record["suite"])  # the shipped file, by default
         assert agent.checkpoint_path == str(path)
         assert record["training"]["episodes"] <= record["training"]["run_episodes"]
+
+
+def test_the_checkpoint_table_lists_every_shipped_file_in_the_papers_order():
+    from cirn_mj.agents.learned import CHECKPOINTS_DIR
+    from cirn_mj.tasks import all_suites
+    from cirn_mj.train import checkpoint_table
+
+    rows = checkpoint_table().splitlines()[2:]
+    assert len(rows) == len(list(CHECKPOINTS_DIR.glob("*.pt"))) > 0
+    listed = [tuple(c.strip() for c in r.split("|")[1:3]) for r in rows]
+    order = [s.name for s in sorted(all_suites(), key=lambda s: s.paper_order)]
+    assert order[:2] == ["zs-18-4", "zs-14-8"]
+    assert listed == sorted(listed, key=lambda sa: (order.index(sa[0]), sa[1]))
