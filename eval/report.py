@@ -163,7 +163,8 @@ def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) 
                    label="paper" if k == 0 else None)
     ax.set_xticks(x, [s.replace("cross-", "cross\n") for s in names], fontsize=8)
     ax.set_ylabel("test-class SR, L≥1 (%)")
-    ax.set_ylim(0, 105)
+    ax.set_ylim(0, 119)  # headroom for the legend above the 100% bars
+    ax.set_yticks(range(0, 101, 20))
     ax.set_title("Success rate on unseen (test) classes: ours (bars, 95% CI) and the paper's (black)")
     ax.grid(axis="y", alpha=0.3)
     if names:  # a results folder of no registered suite gives an empty plot
