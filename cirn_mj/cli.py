@@ -257,14 +257,13 @@ def _cmd_eval(args) -> None:
 
 
 def _cmd_report(args) -> None:
-    from cirn_mj.eval.report import load_results, suites_of, summary_table, write_report
+    from cirn_mj.eval.report import summary_of, write_report
 
     notes = args.notes
     if notes is None and Path(DEFAULT_NOTES).is_file() and Path(args.out) == Path("eval/REPORT.md"):
         notes = DEFAULT_NOTES
     md, png = write_report(args.results, args.out, notes=notes)
-    results = load_results(args.results)
-    print(summary_table(results, suites_of(results)))
+    print(summary_of(args.results))
     print(f"wrote {md} and {png}")
 
 

@@ -444,13 +444,12 @@ def ship(run_dir: str | Path, checkpoints_dir: Path | None = None, curves_dir: P
 def checkpoint_table(checkpoints_dir: Path | None = None) -> str:
     """The shipped checkpoints as a markdown table (what the README shows)."""
     from cirn_mj.agents.learned import CHECKPOINTS_DIR, read_checkpoint
+    from cirn_mj.tasks import all_suites
 
     rows = ["| suite | agent | episodes trained (kept / run) | env steps (kept) | wall time (run) | "
             "machine | val SR at the kept checkpoint (float16 as shipped) |",
             "|---|---|---|---|---|---|---|"]
-    from cirn_mj.tasks import all_suites
-
-    order = {s.name: k for k, s in enumerate(sorted(all_suites(), key=lambda s: s.paper_order))}
+    order = {s.name: k for k, s in enumerate(all_suites())}
     records = [read_checkpoint(p) for p in Path(checkpoints_dir or CHECKPOINTS_DIR).glob("*.pt")]
     for r in sorted(records, key=lambda r: (order.get(r["suite"], len(order)), r["suite"], r["agent"])):
         t = r["training"]

@@ -18,7 +18,7 @@ def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"
     from cirn_mj.agents import load_agent_class
     from cirn_mj.agents.learned import shipped_checkpoint
     from cirn_mj.eval.evaluate import EvalRequest, evaluate
-    from cirn_mj.eval.report import load_results, suite_table, suites_of, summary_table, write_report
+    from cirn_mj.eval.report import load_results, suite_table, summary_of, write_report
     from cirn_mj.tasks import all_suites, load_suite
 
     started = time.perf_counter()
@@ -45,9 +45,8 @@ def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"
     if skipped:
         print(f"\nnot run, no shipped checkpoint yet (train with `cirn-mj train ... --ship`): "
               f"{', '.join(skipped)}")
-    everything = load_results(out)
     print("\n## Test-class SR (%) at L>=1, the paper's in parentheses\n")
-    print(summary_table(everything, suites_of(everything)))
+    print(summary_of(out))
     if report:
         md, png = write_report(out, report)
         print(f"\nwrote {md} and {png}")

@@ -103,6 +103,12 @@ def summary_table(results: dict[str, dict[str, dict]], suites: dict) -> str:
     return "\n".join(lines)
 
 
+def summary_of(results_dir: str | Path) -> str:
+    """`summary_table` of the results under a folder."""
+    results = load_results(results_dir)
+    return summary_table(results, suites_of(results))
+
+
 def load_results(results_dir: str | Path) -> dict[str, dict[str, dict]]:
     """suite -> agent label -> metrics, from `<dir>/<suite>/<agent>/metrics.json`."""
     root = Path(results_dir)

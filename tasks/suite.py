@@ -241,7 +241,8 @@ def _positive(value, key: str, where: str, allow_zero: bool = False) -> int:
 
 
 def all_suites() -> list[Suite]:
-    return [load_suite(n) for n in available_suites()]
+    """Every registered suite, in the paper's order (Table 1 18/4 and 14/8, then Tables 2-5)."""
+    return sorted((load_suite(n) for n in available_suites()), key=lambda s: s.paper_order)
 
 
 # --- making the committed episode datasets ---------------------------------------------------------
