@@ -5,7 +5,7 @@ means the benchmark, not the agent, is broken."""
 from __future__ import annotations
 
 from cirn_mj.errors import CirnError
-from cirn_mj.navgraph import DONE
+from cirn_mj.rules import DONE
 
 
 class OracleAgent:

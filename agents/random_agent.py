@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cirn_mj.navgraph import N_ACTIONS
+from cirn_mj.rules import N_ACTIONS
 
 
 class RandomAgent:

@@ -2,9 +2,9 @@
 
 A label image holds, per pixel, the index of the instance seen there (into the scene's
 `instances`) or -1 for nothing / the room's shell. An instance is *detected* when at least
-`MIN_PIXELS` of its pixels are visible; this is also the "minimum number of pixels" of the
-success rule in DESIGN.md (Done succeeds while a target instance is detected and its
-distance is at most `SUCCESS_DISTANCE`).
+`rules.MIN_PIXELS` of its pixels are visible; this is also the "minimum number of pixels" of
+the success rule (`cirn_mj.rules`: Done succeeds while a target instance is detected and
+within reach).
 
 Boxes are in pixels of the image, `x1, y1, x2, y2` with x1/y1 inclusive and x2/y2
 *exclusive* (numpy slice style: the instance's pixels lie in `labels[y1:y2, x1:x2]`, the box
@@ -22,11 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-MIN_PIXELS = 16  # fewest visible pixels for an instance to count as detected (and for success)
-SUCCESS_DISTANCE = 1.5  # metres from the camera to the closest point of the instance's AABB
-# Observations and caches keep distances as float32; the success rule is decided on those
-# (online and cached modes, the single and the vectorised env all decide alike).
-SUCCESS_DISTANCE_F32 = np.float32(SUCCESS_DISTANCE)
+from cirn_mj.rules import MIN_PIXELS, view_sees_target
+
 SEGMENT_ID_MASK = 0xFFFFFF  # the id bits of a read-back pixel: r | g << 8 | b << 16, alpha above
 
 
@@ -56,9 +53,9 @@ class Detections:
         z = np.zeros(0, dtype=np.int32)
         return cls(z, z, np.zeros((0, 4), dtype=np.int32), z, np.zeros(0), height, width)
 
-    def sees(self, class_id: int, max_distance: float = SUCCESS_DISTANCE) -> bool:
-        """The success test: an instance of `class_id` is detected within `max_distance`."""
-        return bool(np.any((self.class_id == class_id) & (self.distance <= max_distance)))
+    def sees(self, class_id: int) -> bool:
+        """The success test on this view (`rules.view_sees_target`)."""
+        return view_sees_target(self.class_id, self.pixels, self.distance, class_id)
 
 
 def aabb_distance(point: np.ndarray, aabbs: np.ndarray) -> np.ndarray:

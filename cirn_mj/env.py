@@ -1,20 +1,12 @@
 """`ObjectNavEnv`: zero-shot object-goal navigation as a gymnasium environment.
 
-Rules (DESIGN.md, after the paper and its released code):
-- Actions: MoveAhead (0.25 m on the grid, both axes at 45 degrees), RotateLeft, RotateRight
-  (45 degrees), LookUp, LookDown (horizon 0 or 30 degrees down; a look past them is a failed
-  no-op), Done. A blocked MoveAhead leaves the agent where it is.
-- Done always ends the episode (`terminated`); it succeeds when an instance of the target
-  class is visible: detected (at least `MIN_PIXELS` pixels) and within 1.5 m of the camera.
-- Reward: +5 on success; -0.01 on every other step (a failed Done too), except that a step
-  on which the highest cosine similarity to the target among the classes seen so far in
-  the episode rises earns +0.1 x that new maximum instead. The reset view sets the start.
-- Starts: horizon 0, any heading, a grid point from which the target is reachable; by
-  the paper's rule (`start_rule="paper"`, the default) the target may already be in view
-  there, with `start_rule="not-visible"` it may not (see `navgraph.START_RULES`).
-- Episodes end by truncation after `max_steps` actions: by default 100 (200 in living
-  rooms), the evaluation lengths; training uses 30 (`max_steps=30`). `max_steps` may also
-  map room types to lengths, and `reset(options={"max_steps": n})` sets one episode's.
+One episode at a time, by the task's rules (`cirn_mj.rules`: actions, success, reward, the
+detection cut, episode lengths; docs/design.md says where they come from). Starts: horizon 0,
+any heading, a grid point from which the target is reachable; by the paper's rule
+(`start_rule="paper"`, the default) the target may already be in view there, with
+`start_rule="not-visible"` it may not (see `navgraph.START_RULES`). Episodes end by
+truncation after `max_steps` actions: by default the evaluation lengths; `max_steps` may be
+an int or map room types to lengths, and `reset(options={"max_steps": n})` sets one episode's.
 
 `mode="online"` renders every observation with MuJoCo; `mode="cached"` reads the
 detections that the same renderer stored in the scene's cache. Both read moves and the
@@ -26,47 +18,20 @@ from __future__ import annotations
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
-from gymnasium.error import InvalidAction, ResetNeeded
+from gymnasium.error import ResetNeeded
 
-from cirn_mj.detections import SUCCESS_DISTANCE_F32
+from cirn_mj import rules
 from cirn_mj.embeddings import load_embeddings
 from cirn_mj.errors import CirnError, unknown
 from cirn_mj.navcache import SceneCache, load_scene_cache
-from cirn_mj.navgraph import (ACTIONS, DEFAULT_START_RULE, DONE, HEADINGS, HORIZONS, N_ACTIONS,
-                              UNREACHABLE, NavGraph, check_start_rule)
+from cirn_mj.navgraph import (DEFAULT_START_RULE, HEADINGS, HORIZONS, UNREACHABLE, NavGraph,
+                              check_start_rule)
+from cirn_mj.rules import ACTIONS, MAX_DETECTIONS, N_ACTIONS, BadAction, episode_length, eval_steps
 from cirn_mj.scene import available_scenes
 from cirn_mj.sim import IMAGE_SIZE, Pose
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 
-MAX_DETECTIONS = 48
-SUCCESS_REWARD = 5.0
-STEP_PENALTY = -0.01
-SHAPING_SCALE = 0.1
-TRAIN_STEPS = 30
-
-
 RESET_OPTIONS = ("scene", "target", "start", "max_steps")
-
-
-def eval_steps(room_type: str) -> int:
-    """Evaluation episode length: 100 actions, 200 in living rooms."""
-    return 200 if room_type == "living_room" else 100
-
-
-def episode_length(max_steps, room_type: str) -> int:
-    """An episode's length from a `max_steps` setting: None (the evaluation lengths), an
-    int, or a dict from room type to int."""
-    if max_steps is None:
-        return eval_steps(room_type)
-    if isinstance(max_steps, dict):
-        return int(max_steps.get(room_type) or eval_steps(room_type))
-    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
-        raise CirnError(f"max_steps must be a positive integer, got {max_steps!r}")
-    return int(max_steps)
-
-
-class BadAction(CirnError, InvalidAction):
-    """An action outside 0..5 or not an integer."""
 
 
 class EpisodeOver(CirnError, ResetNeeded):
@@ -74,13 +39,12 @@ class EpisodeOver(CirnError, ResetNeeded):
 
 
 def pack_detections(instance, boxes, pixels, distance, class_of_instance, k: int = MAX_DETECTIONS):
-    """Fixed-size observation arrays from one view's detections (instance order). Views
-    with more than `k` detections keep the `k` with most pixels."""
-    n = len(instance)
-    if n > k:
-        keep = np.sort(np.argsort(-np.asarray(pixels), kind="stable")[:k])
+    """Fixed-size observation arrays from one view's detections (instance order), cut to `k`
+    by `rules.keep_most_visible`."""
+    keep = rules.keep_most_visible(pixels, [0, len(instance)], k)
+    if keep is not None:
         instance, boxes, pixels, distance = instance[keep], boxes[keep], pixels[keep], distance[keep]
-        n = k
+    n = len(instance)
     obs_class = np.full(k, -1, dtype=np.int32)
     obs_boxes = np.zeros((k, 4), dtype=np.int32)
     obs_pixels = np.zeros(k, dtype=np.int32)
@@ -230,25 +194,19 @@ class ObjectNavEnv(gym.Env):
     def step(self, action):
         if self._done:
             raise EpisodeOver("the episode has ended; call reset() before step()")
-        action = self._check_action(action)
+        action = rules.check_action(action)
         self._steps += 1
-        if action == DONE:
-            obs = self._observe()
-            success = self._sees_target(obs)
-            reward = SUCCESS_REWARD if success else STEP_PENALTY
-            terminated = True
-        else:
-            self._state = int(self.graph.next_state[self._state, action])
+        self._state = int(rules.next_states(self.graph.next_state, self._state, action))
+        if action != rules.DONE:
             self._path.append(self._state)
-            obs = self._observe()
-            success = False
-            best = max(self._best_sim, self._view_similarity(obs))
-            reward = SHAPING_SCALE * best if best > self._best_sim else STEP_PENALTY
-            self._best_sim = best
-            terminated = False
-        truncated = not terminated and self._steps >= self.max_steps
+        obs = self._observe()
+        reward, success, terminated, truncated, best = rules.judge_steps(
+            [action], [self._sees_target(obs)], [self._view_similarity(obs)], [self._best_sim],
+            self._steps, self.max_steps, dtype=np.float64)
+        self._best_sim = float(best[0])
+        terminated, truncated, success = bool(terminated[0]), bool(truncated[0]), bool(success[0])
         self._done = terminated or truncated
-        return obs, float(reward), terminated, truncated, self._info(success)
+        return obs, float(reward[0]), terminated, truncated, self._info(success)
 
     def render(self):
         if self.render_mode != "rgb_array" or self._state is None:
@@ -261,18 +219,6 @@ class ObjectNavEnv(gym.Env):
         self._renderers.clear()
 
     # --- pieces -----------------------------------------------------------------------------
-    @staticmethod
-    def _check_action(action) -> int:
-        if isinstance(action, (bool, np.bool_)) or not isinstance(action, (int, np.integer)) \
-                and not (isinstance(action, np.ndarray) and action.shape == ()
-                         and np.issubdtype(action.dtype, np.integer)):
-            raise BadAction(f"action {action!r} is not an integer; allowed: 0..5 "
-                            f"({', '.join(ACTIONS)})")
-        action = int(action)
-        if not 0 <= action < N_ACTIONS:
-            raise BadAction(f"action {action} is out of range; allowed: 0..5 ({', '.join(ACTIONS)})")
-        return action
-
     def _start_state(self, graph: NavGraph, cache: SceneCache, start) -> int:
         try:
             x, y, heading, horizon = (float(v) for v in start)
@@ -314,14 +260,11 @@ class ObjectNavEnv(gym.Env):
 
     def _view_similarity(self, obs) -> float:
         n = obs["count"]
-        if n == 0:
-            return -np.inf
-        return float(self._sim[obs["class_id"][:n]].max())
+        return float(rules.best_similarity(self._sim, obs["class_id"][:n], [0, n])[0])
 
     def _sees_target(self, obs) -> bool:
         n = obs["count"]
-        return bool(np.any((obs["class_id"][:n] == self.target_id)
-                           & (obs["distance"][:n] <= SUCCESS_DISTANCE_F32)))
+        return rules.sees_target(obs["class_id"][:n], obs["distance"][:n], self.target_id)
 
     def _info(self, success: bool) -> dict:
         d = self._dist[self._state]
@@ -331,4 +274,4 @@ class ObjectNavEnv(gym.Env):
                 "steps": self._steps, "path": list(self._path)}
 
 
-__all__ = ["ACTIONS", "HEADINGS", "ObjectNavEnv", "TRAIN_STEPS", "eval_steps"]
+__all__ = ["ACTIONS", "BadAction", "EpisodeOver", "HEADINGS", "ObjectNavEnv", "eval_steps"]

@@ -19,7 +19,6 @@ from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
 from cirn_mj.navcache import load_scene_cache
 from cirn_mj.navgraph import DEFAULT_START_RULE, check_start_rule
-from cirn_mj.scene import load_scene
 from cirn_mj.taxonomy import CLASS_ID, TARGETS
 
 SCHEMA_VERSION = 1
@@ -112,36 +111,16 @@ def load_episodes(path: str | Path) -> list[Episode]:
 
 def random_policy_success(episodes: list[Episode], seed: int = 0, cache_directory=None,
                           max_steps: int | None = None) -> np.ndarray:
-    """Success (bool per episode) of a uniform-random policy over the six actions, run in
-    the vectorised env from each episode's start until it ends (evaluation lengths)."""
-    from cirn_mj.vector_env import VectorObjectNavEnv
+    """Success (bool per episode) of the `random` agent on `episodes`, run by the evaluation
+    runner as `cirn-mj eval --agent random` runs it (evaluation lengths by default)."""
+    from cirn_mj.agents import make_agent
+    from cirn_mj.eval.runner import run_episodes, specs_for
 
-    if not episodes:
-        return np.zeros(0, dtype=bool)
-    scenes = sorted({e.scene for e in episodes})
-    room_of = {name: load_scene(name).room_type for name in scenes}  # manifests only
-    targets: dict[str, set[str]] = {}  # the vector env plays just the targets asked for
-    for e in episodes:
-        targets.setdefault(room_of[e.scene], set()).add(e.target)
-    env = VectorObjectNavEnv(scenes, len(episodes), max_steps=max_steps, seed=seed,
-                             targets=targets, cache_directory=cache_directory, autoreset=False)
-    index = {name: k for k, name in enumerate(scenes)}
-    states = []
-    for e in episodes:
-        state = env.graphs[index[e.scene]].state_at(*e.start)
-        if state is None:
-            raise CirnError(f"episode start {e.start} is not a state of {e.scene!r}")
-        states.append(env.state_offsets[index[e.scene]] + state)
-    env.set_episodes(np.array([index[e.scene] for e in episodes]),
-                     np.array([CLASS_ID[e.target] for e in episodes]), np.array(states))
-    rng = np.random.default_rng(seed)
-    success = np.zeros(len(episodes), dtype=bool)
-    running = np.ones(len(episodes), dtype=bool)
-    while running.any():
-        _, _, terminated, truncated, info = env.step(rng.integers(0, 6, size=len(episodes)))
-        success |= running & info["success"]
-        running &= ~(terminated | truncated)
-    return success
+    specs = specs_for(episodes, "calibration", seed)
+    records = run_episodes(make_agent("random", seed=seed), specs, max_steps=max_steps,
+                           cache_directory=cache_directory)
+    success = {r.id: r.success for r in records}
+    return np.array([success[s.id] for s in specs], dtype=bool)
 
 
 def length_histogram(episodes: list[Episode], edges=(1, 5, 10, 15, 20, 30, 1000)) -> dict[str, int]:

@@ -22,12 +22,13 @@ from pathlib import Path
 
 import numpy as np
 
-from cirn_mj.detections import MIN_PIXELS, SUCCESS_DISTANCE, SUCCESS_DISTANCE_F32
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
 from cirn_mj.geometry import GRID
 from cirn_mj.navgraph import HEADINGS, HORIZONS, NavGraph, build_transitions
 from cirn_mj.parallel import map_with_progress
+from cirn_mj.provenance import mujoco_version
+from cirn_mj.rules import MIN_PIXELS, SUCCESS_DISTANCE, keep_most_visible, within_reach
 from cirn_mj.scene import Scene, load_scene
 from cirn_mj.sim import IMAGE_SIZE, Pose, SceneRenderer
 from cirn_mj.taxonomy import CLASS_ID
@@ -43,7 +44,9 @@ def scene_key(scene: Scene, size: int = IMAGE_SIZE) -> str:
     h = hashlib.sha256()
     h.update(Path(scene.xml_path).read_bytes())
     h.update(Path(scene.xml_path).with_suffix(".json").read_bytes())
-    h.update(f"v{CACHE_VERSION}:size{size}:min{MIN_PIXELS}:dist{SUCCESS_DISTANCE}".encode())
+    # The simulator renders the detections: another MuJoCo makes another cache.
+    h.update(f"v{CACHE_VERSION}:size{size}:min{MIN_PIXELS}:dist{SUCCESS_DISTANCE}:"
+             f"mujoco{mujoco_version()}".encode())
     return h.hexdigest()[:16]
 
 
@@ -71,6 +74,21 @@ def _cache_path(scene: Scene, key: str, directory: Path) -> Path:
     return directory / f"{scene.name}-{key}.npz"
 
 
+def visible_instances(offsets, det_instance, det_pixels, det_distance, n_instances: int) -> np.ndarray:
+    """(states, instances) bool: from which state's view each instance counts as seen by the
+    success rule. Judged on the views the agent gets, cut as observations are, so that goal
+    states (and with them L and the starts) are the states where Done succeeds."""
+    offsets = np.asarray(offsets)
+    visible = np.zeros((len(offsets) - 1, n_instances), dtype=bool)
+    near = within_reach(det_distance)
+    keep = keep_most_visible(det_pixels, offsets)
+    if keep is not None:
+        near &= keep
+    rows = np.repeat(np.arange(len(offsets) - 1), np.diff(offsets))
+    visible[rows[near], np.asarray(det_instance)[near]] = True
+    return visible
+
+
 def build_scene_cache(scene: Scene | str, size: int = IMAGE_SIZE) -> SceneCache:
     """Build (without saving) the cache of one scene: graph, detections, visibility."""
     scene = scene if isinstance(scene, Scene) else load_scene(scene)
@@ -88,10 +106,7 @@ def build_scene_cache(scene: Scene | str, size: int = IMAGE_SIZE) -> SceneCache:
     det_boxes = np.concatenate([d.boxes for d in parts]).astype(np.int16).reshape(-1, 4)
     det_pixels = np.concatenate([d.pixels for d in parts]).astype(np.int32)
     det_distance = np.concatenate([d.distance for d in parts]).astype(np.float32)
-    visible = np.zeros((graph_stub.n_states, len(scene.instances)), dtype=bool)
-    rows = np.repeat(np.arange(graph_stub.n_states), np.diff(offsets))
-    near = det_distance <= SUCCESS_DISTANCE_F32
-    visible[rows[near], det_instance[near]] = True
+    visible = visible_instances(offsets, det_instance, det_pixels, det_distance, len(scene.instances))
     graph = NavGraph(cells, next_state, visible, scene.class_ids)
     return SceneCache(scene, scene_key(scene, size), graph, offsets, det_instance, det_boxes,
                       det_pixels, det_distance, time.perf_counter() - start)
@@ -100,7 +115,7 @@ def build_scene_cache(scene: Scene | str, size: int = IMAGE_SIZE) -> SceneCache:
 def save_scene_cache(cache: SceneCache, directory: Path | None = None) -> Path:
     directory = directory or cache_dir()
     meta = {"version": CACHE_VERSION, "scene": cache.scene.name, "key": cache.key,
-            "build_seconds": cache.build_seconds}
+            "build_seconds": cache.build_seconds, "mujoco": mujoco_version()}
     buffer = io.BytesIO()
     np.savez_compressed(buffer, meta=np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8),
                         cells=cache.graph.cells, next_state=cache.graph.next_state,
@@ -178,16 +193,10 @@ def unfindable_targets(scene: Scene, classes, size: int = IMAGE_SIZE) -> list[st
             near = np.hypot(dx, dy).min(axis=1)
             order = [c for c in np.argsort(near, kind="stable") if near[c] <= SUCCESS_DISTANCE]
             target = CLASS_ID[cls]
-            if not any(_sees(renderer.detect(Pose(*points[c], 45.0 * h, v)), target)
+            if not any(renderer.detect(Pose(*points[c], 45.0 * h, v)).sees(target)
                        for c in order for h in range(HEADINGS) for v in HORIZONS):
                 missing.append(cls)
     return missing
-
-
-def _sees(det, class_id: int) -> bool:
-    # Decided on float32 distances, as the cache and the env decide success.
-    return bool(np.any((det.class_id == class_id)
-                       & (det.distance.astype(np.float32) <= SUCCESS_DISTANCE_F32)))
 
 
 def _build_one(args) -> tuple[str, float, int]:

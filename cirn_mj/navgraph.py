@@ -23,6 +23,7 @@ import numpy as np
 from cirn_mj.errors import unknown
 from cirn_mj.geometry import GRID
 from cirn_mj.scene import Scene
+from cirn_mj.rules import DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
 from cirn_mj.sim import AGENT_GEOM, AGENT_JOINTS, compile_with_agent
 
 HEADINGS = 8
@@ -30,10 +31,6 @@ HORIZONS = (0.0, 30.0)
 STATES_PER_CELL = HEADINGS * len(HORIZONS)
 SWEEP_STEP = 0.05  # metres between collision checks along a move
 
-# Actions, in the order of DESIGN.md (and the paper's released code).
-ACTIONS = ("MoveAhead", "RotateLeft", "RotateRight", "LookUp", "LookDown", "Done")
-MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT, LOOK_UP, LOOK_DOWN, DONE = range(6)
-N_ACTIONS = len(ACTIONS)
 UNREACHABLE = -1
 
 # Where episodes may start (always at horizon 0, with the target reachable). "paper": any

@@ -1,8 +1,8 @@
 """`VectorObjectNavEnv`: N cached episodes stepped at once in numpy, for training.
 
-It follows `ObjectNavEnv`'s rules exactly (tested against it): the same transitions, the
-same observations (fixed-size detection arrays, `MAX_DETECTIONS` per view), the same
-reward, success, termination and truncation. Everything an episode can need is put in
+It plays by the same rules as `ObjectNavEnv`, the same functions of `cirn_mj.rules` (tested
+against it): the same transitions, the same observations (fixed-size detection arrays, at
+most `MAX_DETECTIONS` per view), the same reward, success, termination and truncation. Everything an episode can need is put in
 flat tables over all states of all its scenes when it is built:
 
 - `next_state` (all states x 5), scenes' state ids shifted to one global range;
@@ -24,17 +24,23 @@ from __future__ import annotations
 
 import numpy as np
 
-from cirn_mj.detections import SUCCESS_DISTANCE_F32
+from cirn_mj import rules
 from cirn_mj.embeddings import load_embeddings
-from cirn_mj.env import (MAX_DETECTIONS, SHAPING_SCALE, STEP_PENALTY, SUCCESS_REWARD, BadAction,
-                         episode_length)
 from cirn_mj.errors import CirnError
 from cirn_mj.navcache import load_scene_cache
-from cirn_mj.navgraph import DEFAULT_START_RULE, DONE, N_ACTIONS, UNREACHABLE, check_start_rule
+from cirn_mj.navgraph import DEFAULT_START_RULE, UNREACHABLE, check_start_rule
+from cirn_mj.rules import MAX_DETECTIONS, episode_length
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 
 
 class VectorObjectNavEnv:
+    """`num_envs` cached episodes on `scenes`, stepped together (see the module docstring).
+
+    `reset(seed)` starts new episodes in every slot; `step(actions)` takes one action per
+    slot and returns (observations, rewards, terminated, truncated, info) as arrays over
+    slots; `set_episodes` places given episodes in given slots (evaluation, tests).
+    Observations are dicts of arrays with a leading slot axis, as `ObjectNavEnv`'s stacked."""
+
     def __init__(self, scenes, num_envs: int, max_steps: int | None = None, targets=None,
                  seed: int | None = None, embeddings=None, cache_directory=None,
                  start_rule: str = DEFAULT_START_RULE, autoreset: bool = True):
@@ -74,13 +80,10 @@ class VectorObjectNavEnv:
             inst, _, _, distance = (det_parts[-1][i] for i in range(4))
             counts = np.diff(det_parts[-1][4])
             cls = g.instance_class[inst]
+            det_offsets = det_parts[-1][4]
             # Best similarity in view, per state and target (-inf: nothing in view).
-            vs = np.full((g.n_states, n_t), -np.inf, dtype=np.float32)
-            nonempty = counts > 0
-            starts = det_parts[-1][4][:-1][nonempty]
-            for ti in range(n_t):
-                if len(cls):
-                    vs[nonempty, ti] = np.maximum.reduceat(sim[ti, cls], starts)
+            vs = np.stack([rules.best_similarity(sim[ti], cls, det_offsets) for ti in range(n_t)],
+                          axis=1) if n_t else np.zeros((g.n_states, 0), np.float32)
             view_sim.append(vs)
             gl = np.zeros((g.n_states, n_t), dtype=bool)
             dd = np.full((g.n_states, n_t), UNREACHABLE, dtype=np.int32)
@@ -88,9 +91,7 @@ class VectorObjectNavEnv:
             rows = np.repeat(np.arange(g.n_states), counts)  # the state of each detection
             for c in allowed:
                 ti = t_index[CLASS_ID[c]]
-                # Success as ObjectNavEnv decides it: from the observation's float32 distances.
-                near = (cls == CLASS_ID[c]) & (distance <= SUCCESS_DISTANCE_F32)
-                gl[np.unique(rows[near]), ti] = True
+                gl[:, ti] = rules.views_seeing(cls, distance, rows, g.n_states, CLASS_ID[c])
                 dd[:, ti] = g.distances_to(gl[:, ti])
             goal.append(gl)
             dist.append(dd)
@@ -141,18 +142,14 @@ class VectorObjectNavEnv:
     # --- tables -------------------------------------------------------------------------------
     @staticmethod
     def _truncated_detections(cache):
-        """The cache's flat detections, with views of more than MAX_DETECTIONS cut as
-        `pack_detections` cuts them (the most pixels kept, in instance order)."""
+        """The cache's flat detections, views cut by `rules.keep_most_visible` as
+        `pack_detections` cuts them."""
         off = cache.det_offsets
-        counts = np.diff(off)
         arrays = [cache.det_instance, cache.det_boxes, cache.det_pixels, cache.det_distance]
-        if counts.max(initial=0) <= MAX_DETECTIONS:
+        keep = rules.keep_most_visible(cache.det_pixels, off)
+        if keep is None:
             return (*arrays, off)
-        keep = np.ones(len(cache.det_instance), dtype=bool)
-        for s in np.flatnonzero(counts > MAX_DETECTIONS):
-            a, b = off[s], off[s + 1]
-            order = np.argsort(-cache.det_pixels[a:b], kind="stable")
-            keep[a + order[MAX_DETECTIONS:]] = False
+        counts = np.diff(off)
         new_counts = np.add.reduceat(keep.astype(np.int64), off[:-1]) * (counts > 0)
         return (*(x[keep] for x in arrays), np.concatenate([[0], np.cumsum(new_counts)]))
 
@@ -194,26 +191,13 @@ class VectorObjectNavEnv:
         return self._observe(), self._info(np.zeros(self.num_envs, dtype=bool))
 
     def step(self, actions):
-        actions = np.asarray(actions)
-        if actions.shape != (self.num_envs,) or not np.issubdtype(actions.dtype, np.integer):
-            raise BadAction(f"actions must be {self.num_envs} integers in 0..5; got shape "
-                            f"{actions.shape} of {actions.dtype}")
-        if actions.min() < 0 or actions.max() >= N_ACTIONS:
-            raise BadAction(f"action {int(actions[(actions < 0) | (actions >= N_ACTIONS)][0])} is "
-                            f"out of range; allowed: 0..5")
+        actions = rules.check_actions(actions, self.num_envs)
         self.steps += 1
-        done = actions == DONE
-        moving = ~done
-        rows = self.state[moving]
-        self.state[moving] = self.next_state[rows, actions[moving]]
-        success = done & self.goal[self.state, self.target]
-        view = self.view_sim[self.state, self.target]
-        rises = moving & (view > self.best_sim)
-        reward = np.where(rises, SHAPING_SCALE * view, STEP_PENALTY).astype(np.float32)
-        reward[success] = SUCCESS_REWARD
-        np.maximum(self.best_sim, np.where(moving, view, self.best_sim), out=self.best_sim)
-        terminated = done
-        truncated = ~done & (self.steps >= self.scene_max_steps[self.scene])
+        self.state = rules.next_states(self.next_state, self.state, actions)
+        here = (self.state, self.target)
+        reward, success, terminated, truncated, self.best_sim = rules.judge_steps(
+            actions, self.goal[here], self.view_sim[here], self.best_sim, self.steps,
+            self.scene_max_steps[self.scene])
         info = self._info(success)
         ended = terminated | truncated
         if self.autoreset and ended.any():

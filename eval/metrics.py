@@ -15,7 +15,7 @@ same results always print the same interval. SR and SPL are reported in percent.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 
 import numpy as np
 
@@ -25,6 +25,7 @@ BOOTSTRAP_SEED = 0
 
 
 def episode_spl(success: bool, L: int, P: int) -> float:
+    """One episode's SPL, S * L / max(P, L): the one definition (records and metrics use it)."""
     return float(L / max(P, L)) if success else 0.0
 
 
@@ -63,8 +64,3 @@ def compute_metrics(results: Iterable) -> dict:
     dist = np.array([int(r["distance_to_goal"]) for r in rows])
     out["mean_distance_to_goal"] = round(float(dist[dist >= 0].mean()), 2) if (dist >= 0).any() else 0.0
     return out
-
-
-def success_rate(results: Sequence) -> float:
-    """SR in percent (every episode)."""
-    return 100.0 * float(np.mean([bool(r.success) for r in results])) if results else 0.0

@@ -1,6 +1,7 @@
 """Reading episode records: the `episodes.jsonl` that `cirn-mj eval` writes, one JSON per line.
 
-A record (`cirn_mj.eval.runner.EpisodeResult.to_json`) holds the scene, room type, target,
+A record (`EpisodeRecord`, the one type for an episode's outcome: the runner makes them,
+`cirn-mj eval` writes them with `to_json`, the viewer reads them back) holds the scene, room type, target,
 start pose, L, the actions, the scene-local state ids (start first, one more per action),
 success, P, SPL, how the episode ended and the distance to the goal at the end. The suite and
 agent come from `run.json` beside the file (or, without one, from the folder names
@@ -8,27 +9,34 @@ agent come from `run.json` beside the file (or, without one, from the folder nam
 
 This module is the one reader and writer of records: `cirn-mj eval` appends them with
 `append_rows` and resumes from `read_rows`; `cirn-mj view`, `cirn-mj video` and the live mode
-(whose finished episodes go through `EpisodeRecord.from_json`) read them with `load_records`.
+(which gets the runner's records directly) read them with `load_records`.
 """
 
 from __future__ import annotations
 
 import json
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 from cirn_mj.errors import CirnError
+from cirn_mj.eval.metrics import episode_spl
 
 RECORDS_FILE = "episodes.jsonl"
 RUN_FILE = "run.json"
 REQUIRED = ("id", "scene", "room_type", "target", "start", "L", "actions", "states", "success",
             "P", "spl", "end")
+ENDS = ("success", "done", "max_steps", "invalid_action", "agent_error")
+RUNNING = "running"  # the `end` of an episode still being played (the live viewer shows them)
+_RUN_FIELDS = ("suite", "agent")  # which run a record belongs to: not written per line
 
 
 @dataclass(frozen=True)
 class EpisodeRecord:
-    """One episode as the evaluation recorded it, plus the run (suite, agent) it belongs to."""
+    """One episode: what was asked (scene, target, start, L), what the agent did (actions,
+    the states they led to), how it ended (success, P, SPL, end, error, the distance to the
+    goal left) and the run (suite, agent) it belongs to. `finished` makes one from an
+    episode's actions and states; `to_json` / `from_json` are a line of `episodes.jsonl`."""
 
     id: str
     scene: str
@@ -41,7 +49,7 @@ class EpisodeRecord:
     success: bool
     P: int
     spl: float
-    end: str
+    end: str  # one of ENDS, or RUNNING
     error: str | None = None
     distance_to_goal: int = -1
     suite: str = ""
@@ -56,6 +64,29 @@ class EpisodeRecord:
     def steps(self) -> int:
         """The last step index: step k shows the view after k actions (0 = the start)."""
         return len(self.states) - 1
+
+    @classmethod
+    def finished(cls, id: str, scene: str, room_type: str, target: str, start, L: int, actions,
+                 states, end: str, success: bool, distance_to_goal: int,
+                 error: str | None = None) -> EpisodeRecord:
+        """The record of an episode that ended (`end` one of ENDS, or RUNNING for a snapshot of
+        one still going, which has not succeeded yet); P and SPL follow from the actions."""
+        success = bool(success) and end != RUNNING
+        P = len(actions)
+        return cls(id=id, scene=scene, room_type=room_type, target=target,
+                   start=tuple(float(v) for v in start), L=int(L), actions=tuple(int(a) for a in actions),
+                   states=tuple(int(s) for s in states), success=success, P=P,
+                   spl=episode_spl(success, int(L), P), end=end, error=error,
+                   distance_to_goal=int(distance_to_goal))
+
+    def to_json(self) -> dict:
+        """The record as one line of `episodes.jsonl` holds it (without the run's names)."""
+        out = {}
+        for f in fields(self):
+            if f.name not in _RUN_FIELDS:
+                value = getattr(self, f.name)
+                out[f.name] = list(value) if isinstance(value, tuple) else value
+        return out
 
     @classmethod
     def from_json(cls, data: dict, suite: str = "", agent: str = "", where: str = "record") -> EpisodeRecord:

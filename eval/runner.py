@@ -1,6 +1,6 @@
 """Running an agent on given episodes: one record per episode, whatever the agent does.
 
-Two engines, one result format:
+Two engines, one result type (`records.EpisodeRecord`):
 
 - *batched* (cached mode, agents with `act_batch`): `VectorObjectNavEnv` without autoreset
   steps B slots at once; a slot whose episode ended takes the next pending one.
@@ -10,7 +10,7 @@ Two engines, one result format:
 Both follow the env's rules to the letter, so an agent that acts the same on the same
 observations gets the same records from either (tested). An agent that raises, or returns
 something that is not an action, fails that episode with the reason recorded; the run goes
-on. `on_result` is called as each episode finishes (the evaluation CLI appends it to
+on. `on_result` is called with each episode's record as it finishes (the evaluation CLI appends it to
 `episodes.jsonl` there and then, which is what makes runs resumable).
 """
 
@@ -18,44 +18,18 @@ from __future__ import annotations
 
 import traceback
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from cirn_mj.agents import Task, is_batched, is_privileged
 from cirn_mj.episodes import Episode
-from cirn_mj.navgraph import ACTIONS, N_ACTIONS
+from cirn_mj.eval.records import ENDS, RUNNING, EpisodeRecord
+from cirn_mj.rules import ALLOWED_ACTIONS, N_ACTIONS, as_action
 from cirn_mj.scene import load_scene
 from cirn_mj.taxonomy import CLASS_ID
 
-ENDS = ("success", "done", "max_steps", "invalid_action", "agent_error")
-
-
-@dataclass
-class EpisodeResult:
-    id: str
-    scene: str
-    room_type: str
-    target: str
-    start: list[float]  # x, y, heading degrees, horizon degrees
-    L: int  # optimal length: actions of a shortest path, Done included (states on it)
-    actions: list[int] = field(default_factory=list)
-    states: list[int] = field(default_factory=list)  # the scene's state ids, start first
-    success: bool = False
-    P: int = 0  # actions taken, Done included
-    spl: float = 0.0
-    end: str = "max_steps"  # one of ENDS
-    error: str | None = None
-    distance_to_goal: int = -1  # shortest actions (without Done) to a goal state at the end
-
-    def finish(self, end: str, success: bool, distance: int, error: str | None = None) -> EpisodeResult:
-        self.end, self.success, self.distance_to_goal, self.error = end, bool(success), int(distance), error
-        self.P = len(self.actions)
-        self.spl = self.L / max(self.P, self.L) if self.success else 0.0
-        return self
-
-    def to_json(self) -> dict:
-        return asdict(self)
+__all__ = ["ENDS", "EpisodeSpec", "run_episodes", "specs_for"]
 
 
 @dataclass(frozen=True)
@@ -67,19 +41,25 @@ class EpisodeSpec:
     seed: int
 
 
-def check_action(action) -> int | None:
-    """The action as an int, or None where it is not one of the six."""
-    if isinstance(action, (bool, np.bool_)):
-        return None
-    if isinstance(action, (int, np.integer)) or (isinstance(action, np.ndarray) and action.shape == ()
-                                                 and np.issubdtype(action.dtype, np.integer)):
-        action = int(action)
-        return action if 0 <= action < N_ACTIONS else None
-    return None
+@dataclass
+class _Playing:
+    """An episode being played: what its record will be made of."""
+
+    spec: EpisodeSpec
+    room_type: str
+    L: int = 0
+    actions: list[int] = field(default_factory=list)
+    states: list[int] = field(default_factory=list)  # the scene's state ids, start first
+
+    def record(self, end: str, success: bool = False, distance: int = -1,
+               error: str | None = None) -> EpisodeRecord:
+        e = self.spec.episode
+        return EpisodeRecord.finished(self.spec.id, e.scene, self.room_type, e.target, e.start,
+                                      self.L, self.actions, self.states, end, success, distance, error)
 
 
 def _bad_action_message(action) -> str:
-    return f"agent returned {action!r}, not an action; allowed: 0..5 ({', '.join(ACTIONS)})"
+    return f"agent returned {action!r}, not an action; {ALLOWED_ACTIONS}"
 
 
 def _error_message(error: BaseException) -> str:
@@ -89,17 +69,17 @@ def _error_message(error: BaseException) -> str:
 
 
 def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batch: int = 256,
-                 max_steps=None, on_result: Callable[[EpisodeResult], None] | None = None,
+                 max_steps=None, on_result: Callable[[EpisodeRecord], None] | None = None,
                  cache_directory=None, progress: Callable[[int], None] | None = None,
                  engine: str | None = None,
-                 on_step: Callable[[EpisodeResult], None] | None = None) -> list[EpisodeResult]:
+                 on_step: Callable[[EpisodeRecord], None] | None = None) -> list[EpisodeRecord]:
     """Run `agent` on `specs`; results in the order episodes finish (ids say which is which).
 
     `max_steps`: None (the evaluation lengths), an int, or a dict room type -> length.
     `engine`: "batched" or "single" (default: batched when possible).
-    `on_step(result)`: called with the running episode's record so far (its `actions` and
-    `states`) when it starts and after each step, as the live viewer shows them; episodes
-    then run one by one (the single engine)."""
+    `on_step(record)`: called with a snapshot of the running episode (end "running", its
+    `actions` and `states` so far) when it starts and after each step, as the live viewer
+    shows them; episodes then run one by one (the single engine)."""
     if on_step is not None and engine == "batched":
         raise ValueError("on_step needs the single engine (episodes stepped one by one)")
     if engine is None:
@@ -110,7 +90,7 @@ def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batc
     run = _run_batched if engine == "batched" else _run_single
     results = []
 
-    def emit(result: EpisodeResult) -> None:
+    def emit(result: EpisodeRecord) -> None:
         results.append(result)
         if on_result is not None:
             on_result(result)
@@ -150,35 +130,34 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_
             length = episode_length(max_steps, rooms[e.scene])
             obs, info = env.reset(options={"scene": e.scene, "target": e.target, "start": e.start,
                                            "max_steps": length})
-            result = EpisodeResult(spec.id, e.scene, rooms[e.scene], e.target, list(e.start),
-                                   info["optimal_length"], states=[info["state"]])
+            playing = _Playing(spec, rooms[e.scene], info["optimal_length"], states=[info["state"]])
             try:
                 agent.reset(_task(spec, rooms[e.scene], length, privileged))
             except Exception as error:
-                emit(result.finish("agent_error", False, info["distance_to_goal"], _error_message(error)))
+                emit(playing.record("agent_error", False, info["distance_to_goal"], _error_message(error)))
                 continue
             if on_step is not None:
-                on_step(result)
+                on_step(playing.record(RUNNING))
             while True:
                 try:
                     raw = agent.act(obs)
                 except Exception as error:
-                    emit(result.finish("agent_error", False, info["distance_to_goal"],
-                                       _error_message(error)))
+                    emit(playing.record("agent_error", False, info["distance_to_goal"],
+                                        _error_message(error)))
                     break
-                action = check_action(raw)
+                action = as_action(raw)
                 if action is None:
-                    emit(result.finish("invalid_action", False, info["distance_to_goal"],
-                                       _bad_action_message(raw)))
+                    emit(playing.record("invalid_action", False, info["distance_to_goal"],
+                                        _bad_action_message(raw)))
                     break
                 obs, _, terminated, truncated, info = env.step(action)
-                result.actions.append(action)
-                result.states.append(info["state"])
+                playing.actions.append(action)
+                playing.states.append(info["state"])
                 if on_step is not None:
-                    on_step(result)
+                    on_step(playing.record(RUNNING))
                 if terminated or truncated:
                     end = ("success" if info["success"] else "done") if terminated else "max_steps"
-                    emit(result.finish(end, info["success"], info["distance_to_goal"]))
+                    emit(playing.record(end, info["success"], info["distance_to_goal"]))
                     break
     finally:
         env.close()
@@ -201,7 +180,7 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
     limit = int(env.scene_max_steps.max())
     act_buf = np.zeros((n, limit), dtype=np.int64)
     state_buf = np.zeros((n, limit + 1), dtype=np.int64)
-    running: list[EpisodeResult | None] = [None] * n
+    running: list[_Playing | None] = [None] * n
     pending = iter(specs)
     first = np.zeros(n, dtype=bool)
 
@@ -222,7 +201,7 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
             scene_ids.append(k)
             target_ids.append(CLASS_ID[e.target])
             states.append(env.state_offsets[k] + local)
-            running[slot] = EpisodeResult(spec.id, e.scene, rooms[e.scene], e.target, list(e.start), 0)
+            running[slot] = _Playing(spec, rooms[e.scene])
         if filled:
             env.set_episodes(np.array(scene_ids), np.array(target_ids), np.array(states), slots=filled)
             for slot in filled:
@@ -231,11 +210,11 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
         return filled
 
     def finish(slot: int, end: str, success: bool, error: str | None = None) -> None:
-        result, t = running[slot], int(env.steps[slot])
+        playing, t = running[slot], int(env.steps[slot])
         base = env.state_offsets[env.scene[slot]]
-        result.actions = act_buf[slot, :t].tolist()
-        result.states = (state_buf[slot, :t + 1] - base).tolist()
-        emit(result.finish(end, success, int(env.dist[env.state[slot], env.target[slot]]), error))
+        playing.actions = act_buf[slot, :t].tolist()
+        playing.states = (state_buf[slot, :t + 1] - base).tolist()
+        emit(playing.record(end, success, int(env.dist[env.state[slot], env.target[slot]]), error))
 
     first[start(list(range(n)))] = True
     obs = env.observe()

@@ -11,12 +11,12 @@ import pytest
 from gymnasium.error import InvalidAction, ResetNeeded
 from gymnasium.utils.env_checker import check_env
 
-from cirn_mj.detections import MIN_PIXELS
 from cirn_mj.embeddings import load_embeddings
-from cirn_mj.env import (TRAIN_STEPS, BadAction, EpisodeOver, ObjectNavEnv, eval_steps)
+from cirn_mj.env import BadAction, EpisodeOver, ObjectNavEnv
 from cirn_mj.errors import CirnError
-from cirn_mj.navgraph import (DONE, GRID, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT,
-                              ROTATE_RIGHT)
+from cirn_mj.navgraph import GRID
+from cirn_mj.rules import (DONE, LOOK_DOWN, LOOK_UP, MIN_PIXELS, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT,
+                           TRAIN_STEPS, eval_steps)
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 
 from conftest import SCENES

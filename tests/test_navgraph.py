@@ -20,12 +20,13 @@ import mujoco
 import numpy as np
 import pytest
 
-from cirn_mj.detections import MIN_PIXELS, SUCCESS_DISTANCE, aabb_distance
+from cirn_mj.detections import aabb_distance
 from cirn_mj.env import ObjectNavEnv
 from cirn_mj.errors import CirnError
 from cirn_mj.navcache import load_scene_cache, scene_key
-from cirn_mj.navgraph import (DONE, GRID, HEADINGS, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT,
-                              ROTATE_RIGHT, SWEEP_STEP, UNREACHABLE, NavGraph)
+from cirn_mj.navgraph import GRID, HEADINGS, SWEEP_STEP, UNREACHABLE, NavGraph
+from cirn_mj.rules import (DONE, LOOK_DOWN, LOOK_UP, MIN_PIXELS, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT,
+                           SUCCESS_DISTANCE)
 from cirn_mj.scene import SCENES_DIR, load_scene
 from cirn_mj.sim import AGENT_BODY, AGENT_GEOM, Pose, SceneRenderer, compile_with_agent, set_pose
 from cirn_mj.taxonomy import CLASS_ID, TARGETS

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from cirn_mj.errors import CirnError
+from cirn_mj.provenance import PINNED, installed_version, simulator_mismatch
 from cirn_mj.scenegen import canonical_scenes, generate_canonical, generate_scene, write_scene
 from cirn_mj.scenegen.pipeline import MIN_CLASSES, MIN_REACHABLE, manifest_bytes, plan_layout
 from cirn_mj.scenegen.settle import MAX_DROP, rest_report
@@ -36,9 +37,39 @@ def test_canonical_set_is_complete():
     assert sorted(index["scenes"]["test"]["kitchen"]) == [f"kitchen_test_{i:02d}" for i in range(10)]
 
 
+def _same_simulator() -> None:
+    """Fail with one sentence, not a byte offset, when another MuJoCo is installed than the
+    one that made the committed scenes."""
+    index = json.loads((SCENES / "index.json").read_text())
+    problem = simulator_mismatch(index.get("mujoco"), "the committed scenes")
+    if problem:
+        pytest.fail(problem, pytrace=False)
+
+
+def test_the_simulator_is_pinned_to_what_made_the_scenes():
+    index = json.loads((SCENES / "index.json").read_text())
+    assert (index["mujoco"], index["dm-control"]) == (PINNED["mujoco"], PINNED["dm-control"])
+    pyproject = (SCENES.parent / "pyproject.toml").read_text()
+    for package, version in PINNED.items():
+        assert f'"{package}=={version}"' in pyproject, f"pyproject.toml must pin {package}=={version}"
+    _same_simulator()
+    assert installed_version("dm-control") == PINNED["dm-control"]
+
+
+def test_a_simulator_mismatch_is_one_sentence(monkeypatch):
+    import cirn_mj.provenance as provenance
+
+    monkeypatch.setattr(provenance, "mujoco_version", lambda: "9.9.9")
+    message = provenance.simulator_mismatch("4.0.1", "the committed scenes")
+    assert message.startswith("the committed scenes were made with MuJoCo 4.0.1 but MuJoCo 9.9.9 "
+                              "is installed") and message.count(". ") == 0
+    assert provenance.simulator_mismatch("9.9.9", "x") is None
+
+
 @pytest.mark.parametrize("spec", CANONICAL[::7], ids=lambda c: c.name)
 def test_regenerating_gives_identical_bytes(spec, tmp_path):
     """A sample of the canonical set, regenerated from its seed, is byte-identical."""
+    _same_simulator()
     scene = generate_scene(spec.room_type, spec.seed, split=spec.split, name=spec.name)
     write_scene(scene, tmp_path)
     for suffix in (".xml", ".json"):
@@ -50,6 +81,7 @@ def test_regenerating_gives_identical_bytes(spec, tmp_path):
 
 @pytest.mark.slow
 def test_regenerating_the_whole_canonical_set(tmp_path):
+    _same_simulator()
     generate_canonical(tmp_path, progress=False)
     for spec in CANONICAL:
         for suffix in (".xml", ".json"):

@@ -15,12 +15,15 @@ import mujoco
 import numpy as np
 import pytest
 
-from cirn_mj.bench_render import bench_poses, bench_render, write_synthetic_scene
-from cirn_mj.detections import (MIN_PIXELS, DetectionExtractor, Detections, aabb_distance,
+from cirn_mj.bench.render import bench_poses, bench_render
+from cirn_mj.rules import MIN_PIXELS
+from cirn_mj.detections import (DetectionExtractor, Detections, aabb_distance,
                                 extract_detections)
 from cirn_mj.errors import CirnError
 from cirn_mj.scene import load_scene
 from cirn_mj.sim import AGENT_CAMERA, CAMERA_HEIGHT, Pose, SceneRenderer, set_pose
+
+from synthetic_scene import write_synthetic_scene
 
 SIZE = 120  # small images keep the tests fast; the geometry is the same at any size
 BOXES = [
@@ -117,8 +120,8 @@ def test_distance_to_closest_point_of_box(renderer):
     corner = np.array([3.5, 2.5, 2.0])  # off a corner of the Apple: 0.25 on each axis
     assert aabb_distance(corner, renderer.scene.aabbs[[APPLE]])[0] == pytest.approx(
         0.25 * math.sqrt(3))
-    assert dets.sees(renderer.scene.instances[APPLE].class_id, max_distance=1.8)
-    assert not dets.sees(renderer.scene.instances[APPLE].class_id, max_distance=1.5)
+    # Detected, but 1.75 m away: past the success distance, so Done would fail here.
+    assert not dets.sees(renderer.scene.instances[APPLE].class_id)
 
 
 def reference_detections(seg: np.ndarray, min_pixels: int):

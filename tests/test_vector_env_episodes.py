@@ -68,7 +68,7 @@ def test_vector_env_autoresets_and_rejects_bad_actions(cache_dir):
         _, _, term, trunc, _ = vec.step(np.zeros(16, dtype=np.int64))
     assert trunc.all() and not term.any()
     assert (vec.steps == 0).all(), "every episode restarted in the same step"
-    with pytest.raises(CirnError, match="out of range"):
+    with pytest.raises(CirnError, match="action 6 is not an action; allowed: 0..5"):
         vec.step(np.full(16, 6))
     with pytest.raises(CirnError, match="16 integers"):
         vec.step(np.zeros(3, dtype=np.int64))

@@ -32,7 +32,7 @@ SEED = 0
 def random_walk(scene: str, steps: int, seed: int = SEED) -> EpisodeRecord:
     """A record of `steps` random moves and turns (never Done) on `scene`."""
     from cirn_mj.navcache import load_scene_cache
-    from cirn_mj.navgraph import DONE
+    from cirn_mj.rules import DONE
 
     cache = load_scene_cache(scene)
     graph, rng = cache.graph, np.random.default_rng(seed)

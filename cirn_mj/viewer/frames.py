@@ -23,8 +23,8 @@ import cv2
 import numpy as np
 
 from cirn_mj.agents.states import cirn_state, class_boxes, similarity_table, stack_observations
-from cirn_mj.detections import SUCCESS_DISTANCE_F32
 from cirn_mj.env import pack_detections
+from cirn_mj.rules import view_sees_target
 from cirn_mj.errors import CirnError
 from cirn_mj.navcache import SceneCache, load_scene_cache
 from cirn_mj.sim import IMAGE_SIZE, Pose, SceneRenderer
@@ -59,10 +59,8 @@ class Frame:
 
     @property
     def sees_target(self) -> bool:
-        """Done here would succeed: a target instance is detected within the success distance
-        (decided on float32 distances, as the env decides)."""
-        near = self.distance <= SUCCESS_DISTANCE_F32
-        return bool(np.any((self.class_id == self.target_id) & near))
+        """Done here would succeed (`rules.view_sees_target`, as the env decides)."""
+        return view_sees_target(self.class_id, self.pixels, self.distance, self.target_id)
 
     def annotated(self) -> np.ndarray:
         """(2H, 2W, 3) the ego view with its boxes drawn (about 2 ms)."""

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import threading
 import time
+from dataclasses import replace
 
 from cirn_mj.errors import CirnError
 from cirn_mj.eval.records import EpisodeRecord
@@ -53,24 +54,21 @@ class LiveRun:
         self._stop = threading.Event()
         self._last_step = 0.0
 
-    def _record(self, result, running: bool) -> EpisodeRecord:
-        data = result.to_json()
-        if running:
-            data.update(end="running", success=False, spl=0.0, P=len(result.actions))
-        return EpisodeRecord.from_json(data, self.suite.name, self.agent_label)
+    def _labelled(self, record: EpisodeRecord) -> EpisodeRecord:
+        return replace(record, suite=self.suite.name, agent=self.agent_label)
 
-    def on_step(self, result) -> None:
+    def on_step(self, record: EpisodeRecord) -> None:
         if self._stop.is_set():
             raise _Stopped
-        self.viewer.live_step(self._record(result, running=True))
+        self.viewer.live_step(self._labelled(record))
         if self.pace and self.viewer.following():
             wait = 1.0 / max(float(self.viewer.g_speed.value), 1.0) - (time.perf_counter() - self._last_step)
             if wait > 0 and self._stop.wait(wait):
                 raise _Stopped
         self._last_step = time.perf_counter()
 
-    def on_result(self, result) -> None:
-        record = self._record(result, running=False)
+    def on_result(self, record: EpisodeRecord) -> None:
+        record = self._labelled(record)
         self.finished.append(record)
         self.viewer.add_record(record)
         self.viewer.set_live_status(f"live: {len(self.finished)} of {len(self.specs)} episodes done")

@@ -8,10 +8,10 @@ from __future__ import annotations
 import numpy as np
 import viser.transforms as vtf
 
-from cirn_mj.navgraph import ACTIONS
+from cirn_mj.rules import ACTIONS
 from cirn_mj.scene import Scene
 from cirn_mj.sim import AGENT_HALF_HEIGHT, AGENT_RADIUS, CAMERA_FOVY, CAMERA_HEIGHT, Pose
-from cirn_mj.eval.records import EpisodeRecord
+from cirn_mj.eval.records import RUNNING, EpisodeRecord
 
 ROOT = "/episode"
 PATH_HEIGHT = 0.04  # metres above the floor, so the path is not hidden in it
@@ -85,7 +85,7 @@ class EpisodeOverlay:
             colours = (PATH_START * (1 - t) + PATH_END * t).astype(np.uint8)
             s.add_line_segments(f"{ROOT}/path/line", segments, np.repeat(colours[:, None], 2, axis=1),
                                 thickness=0.05)
-        finished = record.end not in ("", "running")
+        finished = record.end not in ("", RUNNING)
         if finished and len(points) > 1:
             s.add_icosphere(f"{ROOT}/path/end", radius=0.09,
                             color=GOAL_COLOUR if record.success else FAIL_COLOUR,

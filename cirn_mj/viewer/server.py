@@ -24,7 +24,7 @@ from cirn_mj.scene import Scene
 from cirn_mj.viewer import panel
 from cirn_mj.viewer.frames import RenderThread
 from cirn_mj.viewer.overlay import EpisodeOverlay
-from cirn_mj.eval.records import EpisodeRecord
+from cirn_mj.eval.records import RUNNING, EpisodeRecord
 from cirn_mj.viewer.room import RoomView, opening_camera
 
 DEFAULT_HOST = "127.0.0.1"
@@ -183,12 +183,12 @@ class EpisodeViewer:
                     self._frame_cameras(scene)
                 self.overlay.show_episode(record, poses, scene)
             self.record = record
-            self.g_episode.content = panel.episode_markdown(record, live=record.end == "running")
+            self.g_episode.content = panel.episode_markdown(record, live=record.end == RUNNING)
             self.g_slider.max = max(record.steps, 1)
             self.g_slider.disabled = record.steps == 0
             self._refresh_picker()
             self._set_slider(min(step, record.steps))
-        if record.end != "running":
+        if record.end != RUNNING:
             self.frames.prefetch(record)
 
     def show_scene(self, scene: Scene) -> None:

@@ -1,0 +1,59 @@
+"""What a result was made with: the machine, and the versions of the packages that make the numbers.
+
+The simulator is part of the benchmark. The committed scenes were settled by MuJoCo's
+physics, the caches were rendered by its renderer and the checkpoints were trained on
+those caches, so a different MuJoCo (or dm_control, which composes the MJCF) can change
+the scene bytes and, through them, every number downstream. `pyproject.toml` pins
+`mujoco` and `dm-control` to `PINNED`; the canonical scene index and every cache key
+record the MuJoCo version that made them, and `simulator_mismatch` turns a mismatch into one
+sentence naming both versions instead of a diff at some byte of an MJCF file.
+"""
+
+from __future__ import annotations
+
+import os
+import platform
+from importlib import metadata
+
+# The versions the committed scenes, caches, episodes and checkpoints were made with.
+# Keep in step with pyproject.toml (a test checks the two agree).
+PINNED = {"mujoco": "4.0.1", "dm-control": "1.0.52"}
+# Versions that bear on results without being pinned exactly: recorded beside results.
+RESULT_PACKAGES = ("mujoco", "dm-control", "numpy", "torch")
+
+
+def installed_version(package: str) -> str | None:
+    """The installed distribution's version, or None where it is not installed."""
+    try:
+        return metadata.version(package)
+    except metadata.PackageNotFoundError:
+        return None
+
+
+def mujoco_version() -> str:
+    import mujoco
+
+    return str(mujoco.__version__)
+
+
+def versions() -> dict[str, str | None]:
+    """The installed versions of the results-bearing packages."""
+    return {name: installed_version(name) for name in RESULT_PACKAGES}
+
+
+def machine() -> dict:
+    """The machine and package versions a result was measured on (saved beside results)."""
+    return {"platform": platform.platform(), "cpu_count": os.cpu_count(),
+            "processor": platform.processor() or platform.machine(),
+            "python": platform.python_version(), **versions()}
+
+
+def simulator_mismatch(recorded: str | None, what: str) -> str | None:
+    """One sentence when `recorded` (the MuJoCo version that made `what`) is not the one
+    installed; None when they agree or nothing was recorded."""
+    running = mujoco_version()
+    if recorded is None or recorded == running:
+        return None
+    return (f"{what} were made with MuJoCo {recorded} but MuJoCo {running} is installed; "
+            f"install the pinned simulator (pip install mujoco=={PINNED['mujoco']} "
+            f"dm-control=={PINNED['dm-control']}) to reproduce them")
