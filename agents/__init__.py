@@ -3,7 +3,7 @@
 An agent is any object with
 
     reset(task: Task) -> None              # a new episode begins
-    act(observation: dict) -> int          # one of the 6 actions (cirn_mj.navgraph.ACTIONS)
+    act(observation: dict) -> int          # one of the 6 actions (cirn_mj.rules.ACTIONS)
 
 where `observation` is exactly `ObjectNavEnv`'s observation (fixed-size detection arrays
 `class_id`, `instance`, `boxes`, `pixels`, `distance`, `count`, and `target`,
@@ -59,9 +59,31 @@ class Task:
 
 @runtime_checkable
 class Agent(Protocol):
+    """What every agent has (see the module docstring); `load_agent_class` checks a class
+    against it, so an agent lacking a method fails when it is named, not mid-run."""
+
     def reset(self, task: Task) -> None: ...
 
     def act(self, observation: dict) -> int: ...
+
+
+def _protocol_methods() -> dict[str, str]:
+    """The `Agent` protocol's methods, each with how it is called: {"reset": "reset(task)", ...}."""
+    methods = {}
+    for name, function in vars(Agent).items():
+        if inspect.isfunction(function) and not name.startswith("_"):
+            params = [p for p in inspect.signature(function).parameters if p != "self"]
+            methods[name] = f"{name}({', '.join(params)})"
+    return methods
+
+
+def check_agent_class(cls: type, kind: str) -> None:
+    """One sentence naming the first method of the `Agent` protocol that `cls` lacks."""
+    methods = _protocol_methods()
+    for name, call in methods.items():
+        if not callable(getattr(cls, name, None)):
+            raise CirnError(f"{kind} ({cls.__name__}) has no {call} method; an agent needs "
+                            f"{' and '.join(methods.values())} (see agents/example_agent.py)")
 
 
 def registered_agents() -> dict[str, importlib.metadata.EntryPoint]:
@@ -91,10 +113,7 @@ def load_agent_class(name: str) -> type:
         kind = f"registered agent {name!r}"
     if not inspect.isclass(cls):
         raise CirnError(f"{kind} is not a class")
-    for method in ("reset", "act"):
-        if not callable(getattr(cls, method, None)):
-            raise CirnError(f"{kind} ({cls.__name__}) has no {method}() method; an agent needs "
-                            "reset(task) and act(observation)")
+    check_agent_class(cls, kind)
     return cls
 
 
@@ -160,5 +179,5 @@ def _import_file(path: str):
     return module
 
 
-__all__ = ["Agent", "ENTRY_POINT_GROUP", "Task", "is_batched", "is_privileged",
+__all__ = ["Agent", "ENTRY_POINT_GROUP", "Task", "check_agent_class", "is_batched", "is_privileged",
            "load_agent_class", "make_agent", "registered_agents"]

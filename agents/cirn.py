@@ -1,4 +1,4 @@
-"""`cirn`: the Class-Independent Relationship Network (DESIGN.md, after the paper and its code).
+"""`cirn`: the Class-Independent Relationship Network (docs/design.md §3, after the paper and its code).
 
 State: 20 x 5 similarity-ranked rows `[h, s, xc, yc, area]` (`states.cirn_state`). Network:
 five layers `ReLU(Linear(20, 20))` acting along the 20 ranked slots (a learned dense

@@ -1,6 +1,6 @@
 """What CIRN and SSNet share: the recurrent actor-critic head, checkpoints, and acting.
 
-Both networks end the same way (DESIGN.md): the flattened state, concatenated with the
+Both networks end the same way (docs/design.md §3): the flattened state, concatenated with the
 previous step's action probabilities (6), goes through `LSTMCell(in, 512)`, then an actor
 `Linear(512, 6)` and a critic `Linear(512, 1)`. A network's recurrent state is
 `(h, c, previous action probabilities)`, zero at the start of an episode.
@@ -21,11 +21,12 @@ import torch
 from torch import nn
 
 from cirn_mj.errors import CirnError
-from cirn_mj.navgraph import N_ACTIONS
+from cirn_mj.paths import checkpoints_dir
+from cirn_mj.rules import N_ACTIONS
 
 CHECKPOINT_FORMAT = "cirn-mj-checkpoint-1"
 HIDDEN = 512
-CHECKPOINTS_DIR = Path(__file__).resolve().parent / "checkpoints"
+CHECKPOINTS_DIR = checkpoints_dir()
 
 
 def shipped_checkpoint(agent: str, suite: str) -> Path:
@@ -189,10 +190,6 @@ class LearnedAgent:
         except RuntimeError as error:
             raise CirnError(f"checkpoint {str(path)!r} does not fit the {self.name} network: "
                             f"{str(error).splitlines()[0][:200]}") from None
-
-    def checkpoint_record(self) -> dict:
-        return {"agent": self.name, "suite": self.suite.name, "network": self.network_config(),
-                "weights": self.network.state_dict()}
 
     # --- acting --------------------------------------------------------------------------------
     @torch.no_grad()

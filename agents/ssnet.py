@@ -1,4 +1,4 @@
-"""`ssnet`: the SSNet baseline (DESIGN.md), in the same recurrent actor-critic as CIRN.
+"""`ssnet`: the SSNet baseline (docs/design.md §3), in the same recurrent actor-critic as CIRN.
 
 State: one row per class of a fixed vocabulary, the full one minus the suite's unseen
 classes, `[present, xc, yc, area, cos(class, target)]` (`states.ssnet_state`); detections of

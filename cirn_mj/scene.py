@@ -23,6 +23,7 @@ import numpy as np
 
 from cirn_mj.errors import CirnError, unknown
 from cirn_mj.geometry import point_in_polygon
+from cirn_mj.paths import scenes_dir
 from cirn_mj.taxonomy import CLASS_ID, VOCABULARY, check_room_type
 
 MANIFEST_FORMAT = 1
@@ -31,13 +32,10 @@ _SCENE_KEYS = ("format", "name", "room_type", "seed", "split", "footprint", "bou
 _INSTANCE_KEYS = ("body", "class", "class_id", "kind", "support", "aabb")
 
 
-def scenes_dir() -> Path:
-    """Where bare scene names are looked up: `$CIRN_MJ_SCENES`, else `<repo>/scenes_xml`."""
-    env = os.environ.get("CIRN_MJ_SCENES")
-    return Path(env) if env else Path(__file__).resolve().parents[1] / "scenes_xml"
-
-
-SCENES_DIR: Path = scenes_dir()
+# Where bare scene names are looked up: `$CIRN_MJ_SCENES`, else the canonical scenes
+# (`cirn_mj/scenes_xml/` in a wheel install, the checkout's `scenes_xml/` otherwise; see
+# `cirn_mj.paths`, the one place that finds the shipped data).
+SCENES_DIR: Path = scenes_dir()  # as it was at import time
 
 
 def available_scenes(directory: Path | None = None) -> list[str]:

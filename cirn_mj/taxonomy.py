@@ -1,6 +1,6 @@
 """The object vocabulary, the room types, their target classes and the class splits.
 
-Everything here is data taken from DESIGN.md (which follows the paper and its released code):
+Everything here is data taken from the paper and its released code (docs/design.md §3):
 the 22 target classes by room type, the 18/4 and 14/8 zero-shot splits and the four
 cross-scene settings. Class names are AI2-THOR object types. The index of a class in
 `VOCABULARY` is its class id everywhere in cirn-mj (detections, caches, embeddings).
@@ -69,7 +69,7 @@ def _ordered_union(*groups) -> tuple[str, ...]:
     return tuple(seen)
 
 
-# The 22 targets come first, in DESIGN.md's order, so that their ids are stable.
+# The 22 targets come first, in the paper's order, so that their ids are stable.
 VOCABULARY: tuple[str, ...] = _ordered_union(TARGETS, FIXTURES, SMALL_OBJECTS, _EXTRA)
 CLASS_ID: dict[str, int] = {name: i for i, name in enumerate(VOCABULARY)}
 ALL_TARGETS: tuple[str, ...] = _ordered_union(TARGETS)

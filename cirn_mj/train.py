@@ -16,15 +16,16 @@ exactly (weights, optimiser, env slots and generator states, recurrent states); 
 the weights that did best on the suite's val episodes (val scenes, seen classes, evaluation
 lengths; test scenes are never looked at); and `curve.png`. `--resume` continues from
 `last.pt`, and a resumed run ends with the same weights as one never interrupted.
+
+A run's settings are a `TrainConfig` (`cirn_mj.train_config`); shipping its kept checkpoint
+is `cirn_mj.shipping`.
 """
 
 from __future__ import annotations
 
 import json
-import os
-import platform
 import time
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -32,46 +33,8 @@ import torch
 
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
-
-LEARNED_AGENTS = ("cirn", "ssnet")
-
-
-@dataclass
-class TrainConfig:
-    agent: str
-    suite: str
-    episodes: int = 900_000  # the paper's budget
-    seed: int = 0
-    num_envs: int = 256
-    rollout: int = 20
-    lr: float = 3e-4  # chosen on val (README, "Training"); the paper's 1e-4 was for A3C workers
-    gamma: float = 0.99
-    tau: float = 1.0
-    entropy_coef: float = 0.01
-    value_coef: float = 0.5
-    grad_clip: float = 100.0
-    eval_every: int = 100  # updates between val evaluations and checkpoints
-    val_episodes: int = 0  # 0: all of the suite's val episodes
-    threads: int = 0  # torch threads; 0: every core
-    # Other scenes than the suite's (e.g. a quick run on a few): train scenes, and scenes
-    # on which val episodes of the seen classes are drawn with the suite's seed.
-    train_scenes: list[str] | None = None
-    val_scenes: list[str] | None = None
-
-    def __post_init__(self):
-        if self.agent not in LEARNED_AGENTS:
-            raise CirnError(f"unknown agent to train {self.agent!r}; allowed: {', '.join(LEARNED_AGENTS)}")
-        for key in ("episodes", "num_envs", "rollout", "eval_every"):
-            value = getattr(self, key)
-            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-                raise CirnError(f"{key} must be a positive integer, got {value!r}")
-        if not self.lr > 0:
-            raise CirnError(f"learning rate must be positive, got {self.lr!r}")
-
-    @classmethod
-    def from_json(cls, record: dict) -> TrainConfig:
-        known = {f.name for f in fields(cls)}
-        return cls(**{k: v for k, v in record.items() if k in known})
+from cirn_mj.provenance import machine
+from cirn_mj.train_config import TrainConfig
 
 
 def default_run_dir(agent: str, suite: str, seed: int) -> Path:
@@ -354,11 +317,6 @@ def train(cfg: TrainConfig, out: Path | None = None, resume: bool = False, **kwa
     return result
 
 
-def machine() -> dict:
-    return {"platform": platform.platform(), "cpu_count": os.cpu_count(),
-            "processor": platform.processor() or platform.machine(), "torch": str(torch.__version__)}
-
-
 def read_log(run_dir: str | Path) -> list[dict]:
     """A run's `log.jsonl`: one record per val evaluation."""
     path = Path(run_dir) / "log.jsonl"
@@ -400,62 +358,3 @@ def compare_runs(run_dirs, out: Path, title: str = "val SR of training runs") ->
     success_axes(ax, title, ylabel="val SR (%)")
     ax.legend(loc="lower right", fontsize=8)
     return save_png(fig, out)
-
-
-# --- shipping a run's kept checkpoint ------------------------------------------------------------
-
-def ship(run_dir: str | Path, checkpoints_dir: Path | None = None, curves_dir: Path | None = None) -> dict:
-    """Write a run's kept checkpoint (`best.pt`) as the shipped one: float16 weights in
-    `agents/checkpoints/<agent>-<suite>.pt`, its val SR measured again from exactly those
-    weights, and the run's learning curve in `eval/curves/`."""
-    import shutil
-
-    from cirn_mj.agents import make_agent
-    from cirn_mj.agents.learned import CHECKPOINTS_DIR, half_weights, read_checkpoint, save_checkpoint
-    from cirn_mj.eval.metrics import compute_metrics
-    from cirn_mj.eval.runner import run_episodes, specs_for
-    from cirn_mj.tasks import load_suite
-
-    run_dir = Path(run_dir)
-    best = read_checkpoint(run_dir / "best.pt")
-    log = read_log(run_dir)
-    suite = load_suite(best["suite"])
-    dest = Path(checkpoints_dir or CHECKPOINTS_DIR) / f"{best['agent']}-{suite.name}.pt"
-    info = dict(best["training"])
-    info["run_episodes"] = log[-1]["episodes"]  # the whole run; the kept checkpoint is earlier
-    info["run_wall_s"] = log[-1]["wall_s"]
-    record = {"agent": best["agent"], "suite": suite.name, "network": best["network"],
-              "weights": half_weights(best["weights"]), "training": info}
-    import tempfile
-
-    with tempfile.TemporaryDirectory() as tmp:
-        probe = save_checkpoint(Path(tmp) / "probe.pt", record)
-        agent = make_agent(best["agent"], checkpoint=probe, suite=suite)
-        results = run_episodes(agent, specs_for(suite.episodes("val"), "val", suite.seed))
-    info["val_SR_float16"] = compute_metrics(results)["L>=1"]["SR"]
-    path = save_checkpoint(dest, record)
-    curves = Path(curves_dir or Path(__file__).resolve().parents[1] / "eval" / "curves")
-    curves.mkdir(parents=True, exist_ok=True)
-    if (run_dir / "curve.png").is_file():
-        shutil.copyfile(run_dir / "curve.png", curves / f"{best['agent']}-{suite.name}.png")
-    return {"path": str(path), **info}
-
-
-def checkpoint_table(checkpoints_dir: Path | None = None) -> str:
-    """The shipped checkpoints as a markdown table (what the README shows)."""
-    from cirn_mj.agents.learned import CHECKPOINTS_DIR, read_checkpoint
-    from cirn_mj.tasks import all_suites
-
-    rows = ["| suite | agent | episodes trained (kept / run) | env steps (kept) | wall time (run) | "
-            "machine | val SR at the kept checkpoint (float16 as shipped) |",
-            "|---|---|---|---|---|---|---|"]
-    order = {s.name: k for k, s in enumerate(all_suites())}
-    records = [read_checkpoint(p) for p in Path(checkpoints_dir or CHECKPOINTS_DIR).glob("*.pt")]
-    for r in sorted(records, key=lambda r: (order.get(r["suite"], len(order)), r["suite"], r["agent"])):
-        t = r["training"]
-        m = t.get("machine", {})
-        rows.append(f"| {r['suite']} | {r['agent']} | {t['episodes']:,} / {t.get('run_episodes', t['episodes']):,} "
-                    f"| {t['env_steps'] / 1e6:.1f}M | {t.get('run_wall_s', t['wall_s']) / 60:.0f} min "
-                    f"| {m.get('cpu_count', '?')}-core {m.get('processor', '?')}, {t.get('torch_threads', '?')} "
-                    f"torch threads | {t['val_SR']:.1f}% ({t.get('val_SR_float16', float('nan')):.1f}%) |")
-    return "\n".join(rows)

@@ -45,7 +45,7 @@ class VectorObjectNavEnv:
                  seed: int | None = None, embeddings=None, cache_directory=None,
                  start_rule: str = DEFAULT_START_RULE, autoreset: bool = True):
         """`targets`: allowed target classes per room type (a dict, e.g. a class split's
-        `train`), or None for every target of DESIGN.md; a scene lacking some of them plays
+        `train`), or None for every target class (taxonomy.TARGETS); a scene lacking some of them plays
         the others (one lacking all is never drawn, but `set_episodes` may still use it).
         `max_steps`: episode length (None: the evaluation lengths, 100 or 200 by room type;
         or a dict from room type to length)."""

@@ -15,8 +15,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import platform
 import re
 import time
 from dataclasses import dataclass
@@ -25,6 +23,7 @@ from pathlib import Path
 from cirn_mj.errors import CirnError
 from cirn_mj.eval.records import append_rows, read_rows
 from cirn_mj.files import atomic_write
+from cirn_mj.provenance import machine
 
 MODES = ("cached", "online")
 BACKENDS = ("local", "ray")
@@ -34,6 +33,15 @@ SHARD = 500  # episodes per task: small enough to spread, large enough to batch
 
 @dataclass(frozen=True)
 class EvalRequest:
+    """One evaluation, as `cirn-mj eval` asks for it: an agent (a registered name,
+    `module:Class` or `path/file.py:Class`) with an optional `checkpoint` on a suite's
+    committed episodes of `groups`, the first `episodes` per room type and group, in `mode`
+    (cached or online), on `backend` (local, in `workers` processes, or Ray at `address`).
+
+    `evaluate(request, out)` runs it into `out/<suite>/<agent>/`, continuing an earlier run of
+    the same request there unless `fresh`; `batch` is how many episodes step at once.
+    """
+
     suite: str
     agent: str
     checkpoint: str | None = None
@@ -52,11 +60,6 @@ def agent_label(name: str) -> str:
     if ":" not in name:
         return name
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", name.rpartition(":")[2]) or "agent"
-
-
-def machine() -> dict:
-    return {"platform": platform.platform(), "cpu_count": os.cpu_count(),
-            "processor": platform.processor() or platform.machine(), "python": platform.python_version()}
 
 
 def _sha256(path: str | None) -> str | None:

@@ -13,9 +13,11 @@ import time
 from pathlib import Path
 
 from cirn_mj.errors import CirnError
+from cirn_mj.train_config import LEARNED_AGENTS as LEARNED, defaults
 
-LEARNED = ("cirn", "ssnet")
+TRAINING = defaults()
 EVALUATED = ("random", "ssnet", "cirn", "oracle")
+STAGES = ("scenes", "caches", "train", "eval", "report")
 
 
 def _train_one(args) -> dict:
@@ -33,15 +35,17 @@ def _train_one(args) -> dict:
     else:
         result = train(cfg, out=out, progress=True)
     if ship:
-        from cirn_mj.train import ship as ship_run
+        from cirn_mj.shipping import ship as ship_run, shipped_message
 
-        ship_run(out)
+        shipped = ship_run(out)
+        if shipped["data_folder"]:  # in a checkout it goes where the shipped ones are, silently
+            print(shipped_message(shipped))
     return {"agent": agent, "suite": suite, "out": str(out), **{k: v for k, v in result.items() if k != "out"}}
 
 
 def reproduce(out: str | Path = "reproduce", backend: str = "local", address: str | None = None,
-              episodes: int = 900_000, eval_episodes: int | None = None, suites=None,
-              threads: int = 0, ship: bool = False, stages=("scenes", "caches", "train", "eval", "report")) -> dict:
+              episodes: int = TRAINING["episodes"], eval_episodes: int | None = None, suites=None,
+              threads: int = TRAINING["threads"], ship: bool = False, stages=STAGES) -> dict:
     from cirn_mj.eval.evaluate import EvalRequest, RaySession, evaluate
     from cirn_mj.eval.report import write_report
     from cirn_mj.navcache import build_caches

@@ -1,9 +1,9 @@
 """Benchmark suites: one small TOML file each in this folder, loaded into a typed `Suite`.
 
 A suite file names a class split of `cirn_mj.taxonomy` (the one source of the class lists),
-the room types it trains and tests on, which canonical scene split plays which role, the
-episode lengths, a seed, the committed episode datasets with their sha256, and the paper's
-numbers for the same table. Everything else follows from those:
+the room types it trains and tests on, which canonical scene split plays which role, a seed, the committed episode datasets with their sha256, and the paper's
+numbers for the same table. Episode lengths are not a suite's to set: they are a rule of the
+task (`cirn_mj.rules`). Everything else follows from those:
 
 - *seen* classes (training targets): the split's `train`, per training room type;
 - *test-class* group: the split's `test` classes on the test scenes of each test room type
@@ -22,15 +22,18 @@ from pathlib import Path
 
 from cirn_mj.errors import CirnError, unknown
 from cirn_mj.navgraph import START_RULES
+from cirn_mj.paths import suites_dir
+from cirn_mj.rules import TRAIN_STEPS, eval_steps
 from cirn_mj.scenegen.canonical import SPLIT_SIZES, canonical_scenes
 from cirn_mj.taxonomy import ROOM_TYPES, ClassSplit, get_split
 
-SUITES_DIR = Path(__file__).resolve().parent
+SUITES_DIR = suites_dir()
 GROUPS = ("test_class", "train_class", "val")  # episode datasets of a suite
 EVAL_GROUPS = ("test_class", "train_class")  # what `cirn-mj eval` reports
 _KEYS = {"name", "title", "table", "split", "train_room_types", "test_room_types", "scenes",
-         "seed", "start_rule", "train_steps", "eval_steps", "episodes_per_room", "datasets",
-         "paper"}
+         "seed", "start_rule", "episodes_per_room", "datasets", "paper"}
+# Episode lengths are a rule of the task (`cirn_mj.rules`), the same in every suite.
+_RULE_KEYS = ("train_steps", "eval_steps")
 _REQUIRED = _KEYS - {"paper", "datasets", "title", "table"}
 
 
@@ -45,6 +48,15 @@ class Dataset:
 
 @dataclass(frozen=True)
 class Suite:
+    """One benchmark suite, validated from its TOML file by `load_suite` (see the module
+    docstring for what each field means and what follows from it).
+
+    Training and evaluation ask it everything they need: `seen` (the training targets),
+    `scenes(role)` and `group_scenes(group)`, `targets(group)`, `episodes(group)` (the
+    committed episodes, sha256-checked), `eval_steps` per room type, and `paper` (the paper's
+    SR and SPL for the report). `cirn-mj suites` lists them.
+    """
+
     name: str
     title: str
     table: int | None  # the paper's table this suite reproduces
@@ -54,12 +66,20 @@ class Suite:
     scene_splits: dict[str, str]  # role (train, val, test) -> canonical split name
     seed: int
     start_rule: str
-    train_steps: int
-    eval_steps: dict[str, int]  # room type -> evaluation episode length
     episodes_per_room: int
     datasets: dict[str, Dataset] = field(repr=False)
     paper: dict = field(repr=False)  # agent -> group -> bucket -> {"SR", "SPL"}
     path: Path | None = field(default=None, repr=False)
+
+    @property
+    def train_steps(self) -> int:
+        """Training episode length (`rules.TRAIN_STEPS`)."""
+        return TRAIN_STEPS
+
+    @property
+    def eval_steps(self) -> dict[str, int]:
+        """Room type -> evaluation episode length (`rules.eval_steps`)."""
+        return {room: eval_steps(room) for room in ROOM_TYPES}
 
     @property
     def paper_order(self) -> tuple:
@@ -166,6 +186,11 @@ def load_suite(name_or_path: str | Path, directory: Path | None = None) -> Suite
 
 def _suite_from_record(record: dict, path: Path) -> Suite:
     where = f"suite file {str(path)!r}"
+    lengths = [k for k in _RULE_KEYS if k in record]
+    if lengths:
+        raise CirnError(f"{where}: {lengths[0]!r} is not a suite setting; episode lengths are a "
+                        "rule of the task (cirn_mj/rules.py: 30 in training, 100 at evaluation, "
+                        "200 in living rooms), so remove it")
     extra = sorted(set(record) - _KEYS)
     if extra:
         raise CirnError(f"{where}: unknown key {extra[0]!r}; allowed: {', '.join(sorted(_KEYS))}")
@@ -198,14 +223,6 @@ def _suite_from_record(record: dict, path: Path) -> Suite:
         raise CirnError(f"{where}: the test scenes must not be the train or val scenes")
     if record["start_rule"] not in START_RULES:
         raise CirnError(f"{where}: {unknown('start rule', record['start_rule'], START_RULES)}")
-    eval_steps = record["eval_steps"]
-    if not isinstance(eval_steps, dict) or "default" not in eval_steps:
-        raise CirnError(f"{where}: eval_steps must be a table with a 'default' length")
-    for key in eval_steps:
-        if key != "default" and key not in ROOM_TYPES:
-            raise CirnError(f"{where}: eval_steps: {unknown('room type', key, ROOM_TYPES)}")
-    lengths = {r: _positive(eval_steps.get(r, eval_steps["default"]), f"eval_steps.{r}", where)
-               for r in ROOM_TYPES}
     datasets = {}
     for group, entry in (record.get("datasets") or {}).items():
         if group not in GROUPS:
@@ -219,7 +236,6 @@ def _suite_from_record(record: dict, path: Path) -> Suite:
         test_room_types=test_rooms, scene_splits=dict(scenes),
         seed=_positive(record["seed"], "seed", where, allow_zero=True),
         start_rule=record["start_rule"],
-        train_steps=_positive(record["train_steps"], "train_steps", where), eval_steps=lengths,
         episodes_per_room=_positive(record["episodes_per_room"], "episodes_per_room", where),
         datasets=datasets, paper=record.get("paper", {}), path=path)
 

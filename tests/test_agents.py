@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cirn_mj.agents import Task, is_batched, load_agent_class, make_agent, registered_agents
+from cirn_mj.agents import Agent, Task, is_batched, load_agent_class, make_agent, registered_agents
 from cirn_mj.episodes import sample_episodes
 from cirn_mj.errors import CirnError
 from cirn_mj.eval.metrics import compute_metrics
@@ -71,7 +71,7 @@ def test_module_and_file_names(tmp_path):
     ("/no/such/file.py:X", "agent file '/no/such/file.py' does not exist"),
     ("no_such_module_xyz:X", "agent module 'no_such_module_xyz' is not importable"),
     ("cirn_mj.agents.oracle:Missing", "has no attribute 'Missing'"),
-    ("cirn_mj.agents:Task", "has no reset() method"),
+    ("cirn_mj.agents:Task", "has no reset(task) method"),
 ])
 def test_bad_agent_names(name, message):
     with pytest.raises(CirnError, match=message.replace("(", r"\(").replace(")", r"\)")):
@@ -85,8 +85,22 @@ def test_plugin_that_fails_to_import_or_lacks_act(tmp_path):
         load_agent_class(f"{broken}:A")
     lazy = tmp_path / "lazy.py"
     lazy.write_text("class A:\n    def reset(self, task):\n        pass\n")
-    with pytest.raises(CirnError, match=r"has no act\(\) method"):
+    with pytest.raises(CirnError) as error:
         load_agent_class(f"{lazy}:A")
+    assert str(error.value) == (f"agent '{lazy}:A' (A) has no act(observation) method; an agent needs "
+                                "reset(task) and act(observation) (see agents/example_agent.py)")
+
+
+def test_agents_are_checked_against_the_protocol():
+    """The loader's check is the `Agent` protocol's: what it accepts is an `Agent`."""
+    from pathlib import Path
+
+    import cirn_mj.agents
+
+    example = Path(cirn_mj.agents.__file__).with_name("example_agent.py")
+    assert example.is_file(), "the error message points at it"
+    for name in ("random", "oracle", "cirn", "ssnet", f"{example}:TurnAndLookAgent"):
+        assert isinstance(make_agent(name), Agent), name
 
 
 def test_constructor_gets_only_what_it_accepts(tmp_path):

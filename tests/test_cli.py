@@ -114,3 +114,29 @@ def test_suites_lists_the_six_with_their_counts():
     assert len(lines) == 7 and lines[0].startswith("suite")
     zs = next(x for x in lines if x.startswith("zs-18-4"))
     assert zs.split()[1:6] == ["1", "4", "18", "4", "80/20/40"] and zs.endswith("1000 / 1000 / 1000")
+
+
+def test_train_flags_default_to_the_train_config():
+    from cirn_mj.cli import build_parser
+    from cirn_mj.cli.training import CONFIG_FLAGS
+    from cirn_mj.train_config import TrainConfig, defaults
+
+    parser = build_parser()
+    args = parser.parse_args(["train", "--agent", "cirn", "--suite", "zs-18-4"])
+    assert {k: getattr(args, k) for k in CONFIG_FLAGS} == {k: defaults()[k] for k in CONFIG_FLAGS}
+    assert TrainConfig(agent="cirn", suite="zs-18-4", **{k: getattr(args, k) for k in CONFIG_FLAGS}) \
+        == TrainConfig(agent="cirn", suite="zs-18-4")
+    args = parser.parse_args(["reproduce"])
+    assert (args.episodes, args.threads) == (defaults()["episodes"], defaults()["threads"])
+
+
+def test_the_parser_is_built_without_torch():
+    """`cirn-mj --help` stays fast: command groups import their heavy modules when run."""
+    code = ("import sys\nfrom cirn_mj.cli import build_parser\nbuild_parser()\n"
+            "assert 'torch' not in sys.modules, 'torch imported'\n")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    help_text = run_cli("--help").stdout
+    commands = ["generate", "render", "contact-sheet", "bench", "build-cache", "episodes", "suites", "train",
+                "curves", "checkpoints", "eval", "report", "benchmark", "reproduce", "view", "video", "bench-view"]
+    assert "{" + ",".join(commands) + "}" in help_text

@@ -1,5 +1,5 @@
 """`ObjectNavEnv`: the gymnasium contract, online and cached modes agreeing, the episode
-rules of DESIGN.md (Done, rewards, shaping, truncation, blocked moves) and bad input."""
+rules of cirn_mj.rules (Done, rewards, shaping, truncation, blocked moves) and bad input."""
 
 from __future__ import annotations
 

@@ -108,7 +108,9 @@ def test_a_tampered_episode_file_is_refused(tmp_path):
     (("split = \"18/4\"", "split = \"17/5\""), "unknown class split '17/5'"),
     (("seed = 1000", "seed = -1"), "seed must be a non-negative integer"),
     (("start_rule = \"paper\"", "start_rule = \"anywhere\""), "unknown start rule 'anywhere'"),
-    (("train_steps = 30", "train_steps = 30\ncolour = 1"), "unknown key 'colour'"),
+    (("episodes_per_room = 250", "episodes_per_room = 250\ncolour = 1"), "unknown key 'colour'"),
+    (("episodes_per_room = 250", "episodes_per_room = 250\neval_steps = { default = 50 }"),
+     "'eval_steps' is not a suite setting; episode lengths are a rule of the task"),
     (("test = \"test\"", "test = \"val\""), "must not be the train or val scenes"),
 ])
 def test_malformed_suite_files(edit, message, tmp_path):

@@ -9,12 +9,13 @@ import mujoco
 import numpy as np
 import pytest
 
-from cirn_mj.bench_render import write_synthetic_scene
 from cirn_mj.errors import CirnError
 from cirn_mj.scene import load_scene, resolve_scene
 from cirn_mj.sim import (AGENT_CAMERA, AGENT_GEOM, AGENT_GEOM_GROUP, CAMERA_FOVY,
                          compile_with_agent)
 from cirn_mj.taxonomy import CLASS_ID
+
+from synthetic_scene import write_synthetic_scene
 
 BOXES = [("Apple", (2.0, 1.5, 0.5), (0.2, 0.2, 0.2)),
          ("Mug", (3.0, 1.0, 0.1), (0.05, 0.05, 0.1))]

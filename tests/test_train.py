@@ -50,6 +50,7 @@ def caches(scene_cache):
         scene_cache(name)
 
 
+@pytest.mark.train
 def test_a_short_run_beats_random_on_its_val_episodes(caches, tmp_path):
     # One small bathroom, a high learning rate: the policy takes off within ~200 updates.
     cfg = small(episodes=20_000, num_envs=64, rollout=10, eval_every=40, val_episodes=200,
@@ -72,6 +73,7 @@ def test_a_short_run_beats_random_on_its_val_episodes(caches, tmp_path):
     assert cirn > rand + 25, (cirn, rand)
 
 
+@pytest.mark.train
 def test_sigkill_and_resume_give_the_same_weights(caches, tmp_path):
     cfg = small(episodes=3_000)
     whole = train(cfg, out=tmp_path / "whole", progress=False)
@@ -97,6 +99,7 @@ def test_sigkill_and_resume_give_the_same_weights(caches, tmp_path):
     assert untimed(a["log"]) == untimed(b["log"])
 
 
+@pytest.mark.train
 def test_checkpoints_load_weights_only_and_bad_ones_are_refused(caches, tmp_path):
     train(small(episodes=300), out=tmp_path / "run", progress=False)
     best = tmp_path / "run" / "best.pt"
@@ -136,6 +139,7 @@ def test_bad_training_input(args, message, tmp_path):
     assert not (tmp_path / "run").exists() or not any((tmp_path / "run").iterdir())
 
 
+@pytest.mark.train
 def test_a_finished_run_is_not_overwritten(caches, tmp_path):
     train(small(episodes=100, eval_every=2), out=tmp_path / "run", progress=False)
     with pytest.raises(CirnError, match="already holds a run; continue it with --resume"):
@@ -157,16 +161,3 @@ def test_shipped_checkpoints_load_weights_only_and_fit_their_suite():
         agent = make_agent(record["agent"], suite=record["suite"])  # the shipped file, by default
         assert agent.checkpoint_path == str(path)
         assert record["training"]["episodes"] <= record["training"]["run_episodes"]
-
-
-def test_the_checkpoint_table_lists_every_shipped_file_in_the_papers_order():
-    from cirn_mj.agents.learned import CHECKPOINTS_DIR
-    from cirn_mj.tasks import all_suites
-    from cirn_mj.train import checkpoint_table
-
-    rows = checkpoint_table().splitlines()[2:]
-    assert len(rows) == len(list(CHECKPOINTS_DIR.glob("*.pt"))) > 0
-    listed = [tuple(c.strip() for c in r.split("|")[1:3]) for r in rows]
-    order = [s.name for s in sorted(all_suites(), key=lambda s: s.paper_order)]
-    assert order[:2] == ["zs-18-4", "zs-14-8"]
-    assert listed == sorted(listed, key=lambda sa: (order.index(sa[0]), sa[1]))

@@ -199,14 +199,14 @@ def test_runner_on_step_sees_every_step_and_changes_nothing(suite_file):
     specs = specs_for(suite.episodes("test_class")[:4], "test_class", suite.seed)
     seen = []
     with_hook = run_episodes(make_agent("random", seed=1), specs, max_steps=suite.eval_steps,
-                             on_step=lambda r: seen.append((r.id, len(r.actions), list(r.states))))
+                             on_step=lambda r: seen.append((r.id, len(r.actions), r.states, r.end)))
     plain = run_episodes(make_agent("random", seed=1), specs, max_steps=suite.eval_steps)
     key = lambda r: r.id  # noqa: E731
     assert [r.to_json() for r in sorted(with_hook, key=key)] == [r.to_json() for r in sorted(plain, key=key)]
     for r in with_hook:
-        calls = [(n, states) for i, n, states in seen if i == r.id]
-        assert [n for n, _ in calls] == list(range(len(r.actions) + 1))
-        assert calls[-1][1] == r.states
+        calls = [(n, states, end) for i, n, states, end in seen if i == r.id]
+        assert [n for n, _, _ in calls] == list(range(len(r.actions) + 1))
+        assert calls[-1][1] == r.states and {end for _, _, end in calls} == {"running"}
 
 
 def test_live_mode_streams_steps_and_keeps_finished_episodes(suite_file):
@@ -299,6 +299,7 @@ def changed_share(a: np.ndarray, b: np.ndarray) -> float:
     return float((np.abs(a.astype(np.int16) - b.astype(np.int16)).max(axis=2) > 30).mean())
 
 
+@pytest.mark.browser
 def test_the_viewer_in_headless_chromium_shows_the_room_and_follows_the_slider(results, chromium):
     records = load_records(results / "viewer-mini" / "oracle")
     record = longest(records)
@@ -324,6 +325,7 @@ def test_the_viewer_in_headless_chromium_shows_the_room_and_follows_the_slider(r
         stop_cli(proc)
 
 
+@pytest.mark.browser
 def test_videos_play_in_a_browser_video_element(results, chromium, tmp_path, renderer):
     from cirn_mj.viewer.video import write_failure_videos, write_video
 
@@ -347,6 +349,7 @@ def test_videos_play_in_a_browser_video_element(results, chromium, tmp_path, ren
     assert [p.name for p in paths] == [f"viewer-mini_random_{failures[0].id}.mp4"]
 
 
+@pytest.mark.browser
 def test_a_viser_export_replays_in_the_static_client(results, chromium, tmp_path):
     from cirn_mj.viewer.export import RECORDING_NAME
 

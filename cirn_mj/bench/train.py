@@ -15,7 +15,8 @@ import time
 
 import torch
 
-from cirn_mj.train import TrainConfig, Trainer, a2c_loss, machine
+from cirn_mj.provenance import machine
+from cirn_mj.train import TrainConfig, Trainer, a2c_loss
 
 
 def _fwd_bwd(trainer: Trainer, states: list[torch.Tensor], updates: int) -> float:
@@ -76,8 +77,3 @@ def bench_train(agents=("cirn", "ssnet"), suite: str = "zs-18-4", updates: int =
     out.update({k: first[k] for k in ("train_env_steps_per_s", "fwd_bwd_steps_per_s", "ratio")})
     return out
 
-
-if __name__ == "__main__":
-    import json
-
-    print(json.dumps(bench_train(), indent=1))

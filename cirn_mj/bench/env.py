@@ -10,18 +10,15 @@ time and size are read from the caches (built first where missing). Medians over
 
 from __future__ import annotations
 
-import os
-import platform
-import statistics
 import time
 
-import mujoco
 import numpy as np
 
-from cirn_mj.bench_render import time_limit
+from cirn_mj.bench import gl_machine, median
+from cirn_mj.bench.render import time_limit
 from cirn_mj.env import ObjectNavEnv
 from cirn_mj.navcache import build_caches, load_scene_cache
-from cirn_mj.navgraph import DONE
+from cirn_mj.rules import DONE
 from cirn_mj.sim import Pose
 from cirn_mj.vector_env import VectorObjectNavEnv
 
@@ -94,22 +91,16 @@ def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int =
         vector.step(a)
     vector_rate = vector_steps * VECTOR_ENVS / (time.perf_counter() - start)
 
-    def median(key):
-        return float(statistics.median(s[key] for s in per_scene))
-
     return {
-        "online_steps_per_s": median("online_steps_per_s"),
-        "limit_render_per_s": median("limit_render_per_s"),
-        "online_ratio": float(statistics.median(s["online_steps_per_s"] / s["limit_render_per_s"]
-                                                for s in per_scene)),
-        "cached_steps_per_s": median("cached_steps_per_s"),
+        "online_steps_per_s": median(per_scene, "online_steps_per_s"),
+        "limit_render_per_s": median(per_scene, "limit_render_per_s"),
+        "online_ratio": median(per_scene, "online_steps_per_s", over="limit_render_per_s"),
+        "cached_steps_per_s": median(per_scene, "cached_steps_per_s"),
         "vector_steps_per_s": vector_rate,
         "vector_envs": VECTOR_ENVS,
-        "cache_build_s_per_scene": median("cache_build_s"),
-        "states_per_scene": median("states"),
+        "cache_build_s_per_scene": median(per_scene, "cache_build_s"),
+        "states_per_scene": median(per_scene, "states"),
         "scenes": len(per_scene), "steps_per_scene": steps_per_scene,
         "per_scene": per_scene,
-        "machine": {"platform": platform.platform(), "cpu_count": os.cpu_count(),
-                    "mujoco": mujoco.__version__, "gl_backend": os.environ.get("MUJOCO_GL"),
-                    "lp_num_threads": os.environ.get("LP_NUM_THREADS")},
+        "machine": gl_machine(),
     }

@@ -20,8 +20,8 @@ def bench_eval(suite: str = "zs-18-4", episodes: int = 1000) -> dict:
     from cirn_mj.agents import make_agent
     from cirn_mj.agents.learned import shipped_checkpoint
     from cirn_mj.env import ObjectNavEnv
-    from cirn_mj.eval.evaluate import machine
     from cirn_mj.navcache import build_caches
+    from cirn_mj.provenance import machine
     from cirn_mj.tasks import load_suite
 
     s = load_suite(suite)

@@ -1,0 +1,91 @@
+"""`cirn-mj bench render|env|train|eval`: the speed benchmarks of `cirn_mj.bench`."""
+
+from __future__ import annotations
+
+import json
+
+from cirn_mj.errors import CirnError
+
+
+def add_commands(sub) -> None:
+    """Register bench on the `cirn-mj` subparsers `sub`."""
+    b = sub.add_parser("bench", help="speed benchmarks")
+    b.add_argument("what", help="render, env, train or eval")
+    b.add_argument("--agents", nargs="+", default=["cirn", "ssnet"], help="train: agents to time")
+    b.add_argument("--suite", default="zs-18-4", help="train, eval: the suite to use")
+    b.add_argument("--scenes", nargs="+", help="scene names or paths (default: the canonical test scenes)")
+    b.add_argument("--views", type=int, default=200, help="views (render) or steps (env) per scene")
+    b.add_argument("--size", type=int, default=300)
+    b.add_argument("--json", action="store_true", help="print one JSON object")
+    b.set_defaults(run=_cmd_bench)
+
+
+def _test_scenes() -> list[str]:
+    from cirn_mj.scene import available_scenes
+
+    scenes = sorted(n for n in available_scenes() if "_test_" in n)
+    if not scenes:
+        raise CirnError("no canonical test scenes found; run `cirn-mj generate --canonical`")
+    return scenes
+
+
+def _keys(*keys: str):
+    """A summary that prints `keys` of the result, one a line."""
+    return lambda args, result: "\n".join(f"{key:>24}: {result[key]:,.3f}" for key in keys)
+
+
+def _render(args) -> dict:
+    from cirn_mj.bench.render import bench_render
+
+    return bench_render(args.scenes or _test_scenes(), views_per_scene=args.views, size=args.size)
+
+
+def _env(args) -> dict:
+    from cirn_mj.bench.env import bench_env
+
+    return bench_env(args.scenes or _test_scenes(), steps_per_scene=args.views)
+
+
+def _train(args) -> dict:
+    from cirn_mj.bench.train import bench_train
+
+    return bench_train(agents=tuple(args.agents), suite=args.suite)
+
+
+def _eval(args) -> dict:
+    from cirn_mj.bench.eval import bench_eval
+
+    return bench_eval(suite=args.suite)
+
+
+def _train_summary(args, result: dict) -> str:
+    lines = [f"{agent:>6}: train {result[agent]['train_env_steps_per_s']:,.0f} env-steps/s, network "
+             f"alone {result[agent]['fwd_bwd_steps_per_s']:,.0f}, ratio {result[agent]['ratio']:.2f}"
+             for agent in args.agents]
+    return "\n".join(lines + [f"torch threads: {result['torch_threads']}"])
+
+
+def _eval_summary(args, result: dict) -> str:
+    lines = [f"{agent:>8}: {rate:,.0f} env-steps/s through the runner"
+             for agent, rate in result["eval_agent_steps_per_s"].items()]
+    return "\n".join(lines + [
+        f"cached env alone: {result['cached_env_steps_per_s']:,.0f} steps/s; CIRN on all "
+        f"{result['suite_episodes']} episodes of {result['suite']}: {result['suite_seconds']:.1f} s"])
+
+
+# Each benchmark: how to run it, and what it prints without --json.
+BENCHMARKS = {
+    "render": (_render, _keys("views_per_s", "raw_views_per_s", "limit_views_per_s", "ratio")),
+    "env": (_env, _keys("online_steps_per_s", "limit_render_per_s", "online_ratio", "cached_steps_per_s",
+                        "vector_steps_per_s", "cache_build_s_per_scene", "states_per_scene")),
+    "train": (_train, _train_summary),
+    "eval": (_eval, _eval_summary),
+}
+
+
+def _cmd_bench(args) -> None:
+    if args.what not in BENCHMARKS:
+        raise CirnError(f"unknown benchmark {args.what!r}; allowed: {', '.join(BENCHMARKS)}")
+    run, summary = BENCHMARKS[args.what]
+    result = run(args)
+    print(json.dumps(result) if args.json else summary(args, result))

@@ -1,0 +1,106 @@
+"""`cirn-mj eval`, `report`, `benchmark` and `reproduce`: agents on the suites' committed
+episodes, the report beside the paper's numbers, and everything from scratch."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from cirn_mj.errors import CirnError
+
+DEFAULT_NOTES = "eval/REPORT_NOTES.md"  # the hand-written analysis the committed report carries
+
+
+def add_commands(sub) -> None:
+    """Register eval, report, benchmark and reproduce on the `cirn-mj` subparsers `sub`."""
+    from cirn_mj.train_config import defaults
+
+    v = sub.add_parser("eval", help="evaluate an agent on a suite's committed episodes")
+    v.add_argument("--suite", required=True, help="a suite name (see `cirn-mj suites`)")
+    v.add_argument("--agent", required=True,
+                   help="random, oracle, ssnet, cirn, module:Class or path/to/file.py:Class")
+    v.add_argument("--checkpoint", help="weights for cirn/ssnet (default: the suite's shipped checkpoint)")
+    v.add_argument("--group", default="both", help="test (unseen classes), train (seen) or both")
+    v.add_argument("--episodes", type=int, help="episodes per room type and group (default: all 250)")
+    v.add_argument("--mode", default="cached", help="cached (default) or online (MuJoCo renders each step)")
+    v.add_argument("--workers", type=int, default=1, help="processes (local) or CPUs (a local Ray)")
+    v.add_argument("--backend", default="local", help="local (default) or ray")
+    v.add_argument("--address", help="Ray cluster address (with --backend ray), e.g. ray://head:10001")
+    v.add_argument("--out", default="results", help="results folder (default: results)")
+    v.add_argument("--fresh", action="store_true", help="discard an earlier run in the folder instead of continuing it")
+    v.set_defaults(run=_cmd_eval)
+
+    p = sub.add_parser("report", help="tables beside the paper's, and a plot, from a results folder")
+    p.add_argument("results", nargs="?", default="results", help="results folder (default: results)")
+    p.add_argument("--out", default="eval/REPORT.md", help="markdown file; results.png goes beside it")
+    p.add_argument("--notes", help="markdown to include after the plot (default for eval/REPORT.md: "
+                   "eval/REPORT_NOTES.md)")
+    p.set_defaults(run=_cmd_report)
+
+    m = sub.add_parser("benchmark", help="the main job: random, SSNet and CIRN on every suite, tables printed")
+    m.add_argument("--agents", nargs="+", default=["random", "ssnet", "cirn"])
+    m.add_argument("--suites", nargs="+", help="suites (default: all)")
+    m.add_argument("--episodes", type=int, help="episodes per room type and group (default: all 250)")
+    m.add_argument("--out", default="results", help="results folder (default: results)")
+    m.add_argument("--report", default="results/REPORT.md", help="report written at the end")
+    m.set_defaults(run=_cmd_benchmark)
+
+    d = defaults()
+    r = sub.add_parser("reproduce", help="from scratch: scenes, caches, 12 trainings, evaluations, report")
+    r.add_argument("--out", default="reproduce", help="folder for runs, results and the report")
+    r.add_argument("--backend", default="local", help="local (default) or ray")
+    r.add_argument("--address", help="Ray cluster address (with --backend ray)")
+    r.add_argument("--episodes", type=int, default=d["episodes"], help="training episodes per model")
+    r.add_argument("--eval-episodes", type=int, help="evaluation episodes per room type and group")
+    r.add_argument("--suites", nargs="+", help="suites (default: all six)")
+    r.add_argument("--threads", type=int, default=d["threads"],
+                   help="torch threads per training (default: every core)")
+    r.add_argument("--ship", action="store_true", help="write each kept checkpoint to agents/checkpoints/ "
+                   "(outside a source checkout: to checkpoints/ in $CIRN_MJ_CACHE)")
+    r.add_argument("--stages", help="comma-separated subset of scenes,caches,train,eval,report")
+    r.set_defaults(run=_cmd_reproduce)
+
+
+def _cmd_eval(args) -> None:
+    from cirn_mj.eval.evaluate import GROUP_CHOICES, EvalRequest, evaluate
+
+    if args.group not in GROUP_CHOICES:
+        raise CirnError(f"unknown group {args.group!r}; allowed: {', '.join(GROUP_CHOICES)}")
+    request = EvalRequest(suite=args.suite, agent=args.agent, checkpoint=args.checkpoint,
+                          groups=GROUP_CHOICES[args.group], episodes=args.episodes, mode=args.mode,
+                          workers=args.workers, backend=args.backend, address=args.address,
+                          fresh=args.fresh)
+    metrics = evaluate(request, out=args.out)
+    print(metrics["table"])
+    print(f"results in {metrics['folder']}")
+
+
+def _cmd_report(args) -> None:
+    from cirn_mj.eval.report import summary_of, write_report
+
+    notes = args.notes
+    if notes is None and Path(DEFAULT_NOTES).is_file() and Path(args.out) == Path("eval/REPORT.md"):
+        notes = DEFAULT_NOTES
+    md, png = write_report(args.results, args.out, notes=notes)
+    print(summary_of(args.results))
+    print(f"wrote {md} and {png}")
+
+
+def _cmd_benchmark(args) -> None:
+    from cirn_mj.eval.benchmark import run_benchmark
+
+    run_benchmark(out=args.out, agents=args.agents, suites=args.suites, episodes=args.episodes,
+                  report=args.report)
+
+
+def _cmd_reproduce(args) -> None:
+    from cirn_mj.eval.reproduce import STAGES, reproduce
+
+    stages = tuple(args.stages.split(",")) if args.stages else None
+    for stage in stages or ():
+        if stage not in STAGES:
+            raise CirnError(f"unknown stage {stage!r}; allowed: {', '.join(STAGES)}")
+    timings = reproduce(out=args.out, backend=args.backend, address=args.address,
+                        episodes=args.episodes, eval_episodes=args.eval_episodes, suites=args.suites,
+                        threads=args.threads, ship=args.ship, **({"stages": stages} if stages else {}))
+    for key, value in timings.items():
+        print(f"{key}: {value / 60:.1f} min" if isinstance(value, float) else f"{key}: {value}")

@@ -1,0 +1,97 @@
+"""`cirn-mj generate`, `render` and `contact-sheet`: making scenes and looking at them."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from cirn_mj.errors import CirnError
+
+DEFAULT_SHEET = "contact_sheet.png"
+
+
+def add_commands(sub) -> None:
+    """Register generate, render and contact-sheet on the `cirn-mj` subparsers `sub`."""
+    g = sub.add_parser("generate", help="generate scenes (MJCF + manifest + meshes)")
+    g.add_argument("--room-type", help="kitchen, living_room, bedroom or bathroom")
+    g.add_argument("--seed", type=int, help="non-negative integer; the same seed gives the same bytes")
+    g.add_argument("--name", help="scene name (default <room_type>_seed<seed>)")
+    g.add_argument("--out", help="output directory (default: . ; scenes_xml with --canonical)")
+    g.add_argument("--canonical", action="store_true", help="regenerate the 140 canonical scenes")
+    g.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    g.set_defaults(run=_cmd_generate)
+
+    r = sub.add_parser("render", help="save RGB, segmentation and boxes of one ego view")
+    r.add_argument("scene", help="a canonical scene name (e.g. kitchen_test_00) or an .xml path")
+    r.add_argument("--pose", nargs=4, type=float, required=True, metavar=("X", "Z", "HEADING", "HORIZON"),
+                   help="floor position in metres (AI2-THOR's x, z = our x, y), heading in degrees "
+                        "counter-clockwise from +x, horizon 0 or 30 degrees down")
+    r.add_argument("--out", help="output directory (default render_<scene>)")
+    r.add_argument("--size", type=int, default=300)
+    r.set_defaults(run=_cmd_render)
+
+    c = sub.add_parser("contact-sheet", help="one image with views of scenes of every room type")
+    c.add_argument("--out", default=DEFAULT_SHEET)
+    c.add_argument("--split", default="test", help="train, val or test")
+    c.add_argument("--per-room", type=int, default=4)
+    c.add_argument("--size", type=int, default=240)
+    c.add_argument("--no-boxes", action="store_true", help="plain RGB tiles")
+    c.set_defaults(run=_cmd_contact_sheet)
+
+
+def _cmd_generate(args) -> None:
+    from cirn_mj.scenegen import generate_canonical, generate_scene, write_scene
+    from cirn_mj.taxonomy import check_room_type
+
+    if args.canonical:
+        out = Path(args.out or "scenes_xml")
+        names = generate_canonical(out, workers=args.workers)
+        print(f"wrote {len(names)} canonical scenes to {out}")
+        return
+    if args.room_type is None or args.seed is None:
+        raise CirnError("generate needs --room-type and --seed (or --canonical)")
+    check_room_type(args.room_type)
+    if args.seed < 0:
+        raise CirnError(f"seed must be a non-negative integer, got {args.seed}")
+    scene = generate_scene(args.room_type, args.seed, name=args.name)
+    path = write_scene(scene, args.out or ".")
+    m = scene.manifest
+    print(f"wrote {path} ({len(m['instances'])} instances, {len({i['class'] for i in m['instances']})} "
+          f"classes, {m['reachable_fraction']:.0%} of the floor reachable)")
+
+
+def _cmd_render(args) -> None:
+    from cirn_mj.pictures import render_views
+    from cirn_mj.scene import load_scene
+    from cirn_mj.sim import Pose
+
+    x, z, heading, horizon = args.pose
+    if horizon not in (0.0, 30.0):
+        raise CirnError(f"horizon {horizon:g} is not allowed; allowed: 0, 30 (degrees down)")
+    scene = load_scene(args.scene)
+    if not scene.contains(x, z):
+        x0, y0, x1, y1 = scene.bounds
+        raise CirnError(f"pose ({x:g}, {z:g}) is outside the room of {scene.name}; its floor spans "
+                        f"x {x0:g}..{x1:g}, z {y0:g}..{y1:g}")
+    out = Path(args.out or f"render_{scene.name}")
+    paths = render_views(scene, Pose(x, z, heading, horizon), out, size=args.size)
+    for kind, path in paths.items():
+        print(f"{kind}: {path}")
+
+
+def _cmd_contact_sheet(args) -> None:
+    from cirn_mj.pictures import contact_sheet
+    from cirn_mj.scene import available_scenes, scenes_dir
+    from cirn_mj.taxonomy import ROOM_TYPES
+
+    names = available_scenes()
+    if not names:
+        raise CirnError(f"no scenes in {scenes_dir()}; run `cirn-mj generate --canonical` first")
+    by_room = {}
+    for room in ROOM_TYPES:
+        chosen = sorted(n for n in names if n.startswith(f"{room}_{args.split}_"))[: args.per_room]
+        if chosen:
+            by_room[room] = chosen
+    if not by_room:
+        raise CirnError(f"no scenes of split {args.split!r}; allowed: train, val, test")
+    path = contact_sheet(by_room, args.out, size=args.size, boxes=not args.no_boxes)
+    print(f"wrote {path}")

@@ -1,0 +1,78 @@
+"""`cirn-mj train`, `curves` and `checkpoints`: training runs, their learning curves, and the
+shipped checkpoints. The `train` flags take their defaults from `TrainConfig`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def add_commands(sub) -> None:
+    """Register train, curves and checkpoints on the `cirn-mj` subparsers `sub`."""
+    from cirn_mj.train_config import defaults
+
+    d = defaults()
+    t = sub.add_parser("train", help="train CIRN or SSNet on a suite (batched actor-critic)")
+    t.add_argument("--agent", required=True, help="cirn or ssnet")
+    t.add_argument("--suite", required=True, help="a suite name (see `cirn-mj suites`)")
+    t.add_argument("--episodes", type=int, default=d["episodes"], help="training episodes (the paper's 900k)")
+    t.add_argument("--seed", type=int, default=d["seed"])
+    t.add_argument("--out", help="run folder (default $CIRN_MJ_CACHE/runs/<agent>-<suite>-seed<k>)")
+    t.add_argument("--resume", action="store_true", help="continue the run in --out from its last checkpoint")
+    t.add_argument("--lr", type=float, default=d["lr"], help="Adam learning rate (chosen on val)")
+    t.add_argument("--num-envs", type=int, default=d["num_envs"], help="episodes stepped at once")
+    t.add_argument("--rollout", type=int, default=d["rollout"], help="steps per update")
+    t.add_argument("--eval-every", type=int, default=d["eval_every"],
+                   help="updates between val evaluations/checkpoints")
+    t.add_argument("--threads", type=int, default=d["threads"], help="torch threads (default: every core)")
+    t.add_argument("--train-scenes", nargs="+", default=d["train_scenes"],
+                   help="train on these scenes instead of the suite's")
+    t.add_argument("--val-scenes", nargs="+", default=d["val_scenes"],
+                   help="draw val episodes (seen classes) on these scenes")
+    t.add_argument("--val-episodes", type=int, default=d["val_episodes"],
+                   help="val episodes (default: the suite's all)")
+    t.add_argument("--ship", action="store_true",
+                   help="afterwards write the kept checkpoint to agents/checkpoints/ (float16) and its curve to "
+                        "eval/curves/ (outside a source checkout: to checkpoints/ and curves/ in $CIRN_MJ_CACHE)")
+    t.set_defaults(run=_cmd_train)
+
+    c = sub.add_parser("curves", help="val SR of several training runs on one plot")
+    c.add_argument("runs", nargs="+", help="run folders")
+    c.add_argument("--out", default="curves.png")
+    c.set_defaults(run=_cmd_curves)
+
+    k = sub.add_parser("checkpoints", help="the shipped checkpoints as a table")
+    k.set_defaults(run=_cmd_checkpoints)
+
+
+# The `train` flags that are TrainConfig fields of the same name.
+CONFIG_FLAGS = ("episodes", "seed", "num_envs", "rollout", "lr", "eval_every", "threads",
+                "train_scenes", "val_scenes", "val_episodes")
+
+
+def _cmd_train(args) -> None:
+    from cirn_mj.tasks import load_suite
+    from cirn_mj.train import TrainConfig, default_run_dir, train
+
+    suite = load_suite(args.suite)  # an unknown suite fails before anything is built
+    cfg = TrainConfig(agent=args.agent, suite=suite.name, **{k: getattr(args, k) for k in CONFIG_FLAGS})
+    out = Path(args.out) if args.out else default_run_dir(cfg.agent, cfg.suite, cfg.seed)
+    result = train(cfg, out=out, resume=args.resume)
+    print(f"best val SR {result['best_val_SR']:.1f}% after {result['episodes']:,} episodes "
+          f"({result['env_steps']:,} env steps, {result['wall_s'] / 60:.1f} min); "
+          f"kept checkpoint: {out / 'best.pt'}")
+    if args.ship:
+        from cirn_mj.shipping import ship, shipped_message
+
+        print(shipped_message(ship(out)))
+
+
+def _cmd_curves(args) -> None:
+    from cirn_mj.train import compare_runs
+
+    print(f"wrote {compare_runs(args.runs, Path(args.out))}")
+
+
+def _cmd_checkpoints(args) -> None:
+    from cirn_mj.shipping import checkpoint_table
+
+    print(checkpoint_table())

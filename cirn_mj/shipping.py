@@ -1,0 +1,104 @@
+"""Shipping a training run's kept checkpoint, and the table of the shipped checkpoints.
+
+`ship(run)` writes a run's `best.pt` as the checkpoint agents load by default: float16 weights
+in `agents/checkpoints/<agent>-<suite>.pt` (its val SR measured again from exactly those
+weights) and the run's learning curve in `eval/curves/<agent>-<suite>.png`. Those are the
+folders of the source checkout when cirn-mj runs from one (`pip install -e .`: `pyproject.toml`
+beside `cirn_mj/` and `agents/checkpoints/`). An installed package has no checkout to write
+into, and its `agents/checkpoints/` lies in site-packages, so there the files go to the data
+folder instead (`$CIRN_MJ_CACHE`, by default `~/.cache/cirn-mj`: `checkpoints/` and `curves/`),
+and `shipped_message` says so.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from pathlib import Path
+
+from cirn_mj.agents.learned import CHECKPOINTS_DIR, half_weights, read_checkpoint, save_checkpoint
+from cirn_mj.paths import checkout_root
+
+
+def ship_folders() -> tuple[Path, Path, bool]:
+    """Where `ship` writes by default: (checkpoints, curves, whether that is the data folder
+    rather than the checkout)."""
+    root = checkout_root()
+    if root is not None:
+        return CHECKPOINTS_DIR, root / "eval" / "curves", False
+    from cirn_mj.navcache import cache_dir
+
+    return cache_dir() / "checkpoints", cache_dir() / "curves", True
+
+
+def _val_sr(record: dict, suite) -> float:
+    """Val SR (L>=1) of a checkpoint record, acting with exactly its (float16) weights."""
+    from cirn_mj.agents import make_agent
+    from cirn_mj.eval.metrics import compute_metrics
+    from cirn_mj.eval.runner import run_episodes, specs_for
+
+    with tempfile.TemporaryDirectory() as tmp:
+        probe = save_checkpoint(Path(tmp) / "probe.pt", record)
+        agent = make_agent(record["agent"], checkpoint=probe, suite=suite)
+        results = run_episodes(agent, specs_for(suite.episodes("val"), "val", suite.seed))
+    return compute_metrics(results)["L>=1"]["SR"]
+
+
+def ship(run_dir: str | Path, checkpoints_dir: Path | None = None, curves_dir: Path | None = None) -> dict:
+    """Write a run's kept checkpoint (`best.pt`) as the shipped one (see the module docstring);
+    returns its training record with `path`, `curve` (None without a curve.png) and
+    `data_folder` (True where the defaults fell back to the data folder)."""
+    from cirn_mj.tasks import load_suite
+    from cirn_mj.train import read_log
+
+    run_dir = Path(run_dir)
+    best = read_checkpoint(run_dir / "best.pt")
+    log = read_log(run_dir)
+    suite = load_suite(best["suite"])
+    default_checkpoints, default_curves, data_folder = ship_folders()
+    name = f"{best['agent']}-{suite.name}"
+    info = dict(best["training"])
+    info["run_episodes"] = log[-1]["episodes"]  # the whole run; the kept checkpoint is earlier
+    info["run_wall_s"] = log[-1]["wall_s"]
+    record = {"agent": best["agent"], "suite": suite.name, "network": best["network"],
+              "weights": half_weights(best["weights"]), "training": info}
+    info["val_SR_float16"] = _val_sr(record, suite)
+    path = save_checkpoint(Path(checkpoints_dir or default_checkpoints) / f"{name}.pt", record)
+    curves = Path(curves_dir or default_curves)
+    curves.mkdir(parents=True, exist_ok=True)
+    curve = None
+    if (run_dir / "curve.png").is_file():
+        curve = shutil.copyfile(run_dir / "curve.png", curves / f"{name}.png")
+    return {"path": str(path), **info, "curve": str(curve) if curve else None,
+            "data_folder": data_folder and checkpoints_dir is None}
+
+
+def shipped_message(shipped: dict) -> str:
+    """What `cirn-mj train --ship` prints about a `ship` result: where the files went."""
+    line = f"shipped {shipped['path']} (val SR {shipped['val_SR_float16']:.1f}% with float16 weights)"
+    if not shipped.get("data_folder"):
+        return line
+    curve = f", its curve {shipped['curve']}" if shipped.get("curve") else ""
+    return (f"{line}\ncirn-mj is not running from a source checkout, so nothing was written into "
+            f"the installed package: the checkpoint is in the data folder ($CIRN_MJ_CACHE), "
+            f"{shipped['path']}{curve}; agents do not load it by default, pass "
+            f"--checkpoint {shipped['path']}")
+
+
+def checkpoint_table(checkpoints_dir: Path | None = None) -> str:
+    """The shipped checkpoints as a markdown table (what the README shows)."""
+    from cirn_mj.tasks import all_suites
+
+    rows = ["| suite | agent | episodes trained (kept / run) | env steps (kept) | wall time (run) | "
+            "machine | val SR at the kept checkpoint (float16 as shipped) |",
+            "|---|---|---|---|---|---|---|"]
+    order = {s.name: k for k, s in enumerate(all_suites())}
+    records = [read_checkpoint(p) for p in Path(checkpoints_dir or CHECKPOINTS_DIR).glob("*.pt")]
+    for r in sorted(records, key=lambda r: (order.get(r["suite"], len(order)), r["suite"], r["agent"])):
+        t = r["training"]
+        m = t.get("machine", {})
+        rows.append(f"| {r['suite']} | {r['agent']} | {t['episodes']:,} / {t.get('run_episodes', t['episodes']):,} "
+                    f"| {t['env_steps'] / 1e6:.1f}M | {t.get('run_wall_s', t['wall_s']) / 60:.0f} min "
+                    f"| {m.get('cpu_count', '?')}-core {m.get('processor', '?')}, {t.get('torch_threads', '?')} "
+                    f"torch threads | {t['val_SR']:.1f}% ({t.get('val_SR_float16', float('nan')):.1f}%) |")
+    return "\n".join(rows)

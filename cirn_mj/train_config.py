@@ -1,0 +1,63 @@
+"""The settings of a training run, apart from the training loop (`cirn_mj.train`), so that the
+command line reads its defaults here without importing torch (`cirn-mj --help` stays fast)."""
+
+from __future__ import annotations
+
+from dataclasses import MISSING, dataclass, fields
+
+from cirn_mj.errors import CirnError
+
+LEARNED_AGENTS = ("cirn", "ssnet")
+
+
+@dataclass
+class TrainConfig:
+    """Everything that decides a training run's result: the agent and suite, the budget, the
+    batch (`num_envs` episodes stepped at once, `rollout` steps per update), the loss and
+    optimiser settings, and how often the run is evaluated on val and checkpointed.
+
+    `train(cfg)` runs it; it is saved as the run folder's `config.json` and inside every
+    checkpoint, and `--resume` refuses a run whose saved config differs (except `episodes`
+    and `eval_every`). The defaults are the ones the shipped checkpoints were trained with,
+    and the `cirn-mj train` flags take theirs from here (`defaults()`).
+    """
+
+    agent: str
+    suite: str
+    episodes: int = 900_000  # the paper's budget
+    seed: int = 0
+    num_envs: int = 256
+    rollout: int = 20
+    lr: float = 3e-4  # chosen on val (README, "Training"); the paper's 1e-4 was for A3C workers
+    gamma: float = 0.99
+    tau: float = 1.0
+    entropy_coef: float = 0.01
+    value_coef: float = 0.5
+    grad_clip: float = 100.0
+    eval_every: int = 100  # updates between val evaluations and checkpoints
+    val_episodes: int = 0  # 0: all of the suite's val episodes
+    threads: int = 0  # torch threads; 0: every core
+    # Other scenes than the suite's (e.g. a quick run on a few): train scenes, and scenes
+    # on which val episodes of the seen classes are drawn with the suite's seed.
+    train_scenes: list[str] | None = None
+    val_scenes: list[str] | None = None
+
+    def __post_init__(self):
+        if self.agent not in LEARNED_AGENTS:
+            raise CirnError(f"unknown agent to train {self.agent!r}; allowed: {', '.join(LEARNED_AGENTS)}")
+        for key in ("episodes", "num_envs", "rollout", "eval_every"):
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise CirnError(f"{key} must be a positive integer, got {value!r}")
+        if not self.lr > 0:
+            raise CirnError(f"learning rate must be positive, got {self.lr!r}")
+
+    @classmethod
+    def from_json(cls, record: dict) -> TrainConfig:
+        known = {f.name for f in fields(cls)}
+        return cls(**{k: v for k, v in record.items() if k in known})
+
+
+def defaults() -> dict:
+    """Each setting's default, by field name (`agent` and `suite` have none)."""
+    return {f.name: f.default for f in fields(TrainConfig) if f.default is not MISSING}
