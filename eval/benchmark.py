@@ -15,6 +15,8 @@ from cirn_mj.navcache import build_caches
 
 def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"), suites=None,
                   episodes: int | None = None, report: str | Path | None = "results/REPORT.md") -> dict:
+    """Run `agents` on `suites` (default: all six) into `out`; the report goes to `report`
+    (None: no report)."""
     from cirn_mj.agents import load_agent_class
     from cirn_mj.agents.learned import shipped_checkpoint
     from cirn_mj.eval.evaluate import EvalRequest, evaluate

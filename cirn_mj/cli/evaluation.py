@@ -41,7 +41,7 @@ def add_commands(sub) -> None:
     m.add_argument("--suites", nargs="+", help="suites (default: all)")
     m.add_argument("--episodes", type=int, help="episodes per room type and group (default: all 250)")
     m.add_argument("--out", default="results", help="results folder (default: results)")
-    m.add_argument("--report", default="results/REPORT.md", help="report written at the end")
+    m.add_argument("--report", help="report written at the end (default: REPORT.md in the --out folder)")
     m.set_defaults(run=_cmd_benchmark)
 
     d = defaults()
@@ -89,7 +89,7 @@ def _cmd_benchmark(args) -> None:
     from cirn_mj.eval.benchmark import run_benchmark
 
     run_benchmark(out=args.out, agents=args.agents, suites=args.suites, episodes=args.episodes,
-                  report=args.report)
+                  report=args.report or Path(args.out) / "REPORT.md")
 
 
 def _cmd_reproduce(args) -> None:
