@@ -130,6 +130,8 @@ def run(out: Path) -> dict:
     records = [json.loads(line) for line in (folder / "episodes.jsonl").read_text().splitlines()]
     export = out / "episode.viser"
     assert main(["view", str(folder), "--episode", records[0]["id"], "--export", str(export)]) == 0
+    room = out / "room.viser"
+    assert main(["view", "kitchen_test_00", "--export", str(room)]) == 0
     places = set()
     for name, module in list(sys.modules.items()):
         if name == "cirn_mj" or name.startswith("cirn_mj."):
@@ -143,7 +145,8 @@ def run(out: Path) -> dict:
             "scene": str(scene.xml_path), "nmesh": model.nmesh,
             "episodes": len(records), "errors": [r["error"] for r in records if r["error"]],
             "run": json.loads((folder / "run.json").read_text()),
-            "export_bytes": export.stat().st_size, "module_places": sorted(places)}
+            "export_bytes": export.stat().st_size, "room_bytes": room.stat().st_size,
+            "module_places": sorted(places)}
 
 
 if __name__ == "__main__":  # the cache builds spawn workers, which import this file again
@@ -229,5 +232,5 @@ def test_wheel_stands_on_its_own(tmp_path):
     assert Path(facts["checkpoints_dir"]) == installed / "agents" / "checkpoints"
     assert Path(facts["run"]["checkpoint"]).parent == installed / "agents" / "checkpoints", facts["run"]
     assert facts["episodes"] == 4 and not facts["errors"], facts
-    assert facts["export_bytes"] > 10_000
+    assert facts["export_bytes"] > 10_000 and facts["room_bytes"] > 10_000
     assert any((tmp_path / "cache").glob("*.npz")), "caches are built into $CIRN_MJ_CACHE"

@@ -258,7 +258,8 @@ def test_bad_input_is_one_sentence_and_exit_2(results, suite_file, tmp_path, cap
         port = taken.getsockname()[1]
         err = run_main(capsys, "view", oracle, "--port", str(port))
     assert f"port {port}" in err and "--port" in err
-    assert "no episodes" in run_main(capsys, "view", "bathroom_test_00", "--export", str(tmp_path / "x.viser"))
+    assert "no episodes" in run_main(capsys, "view", "bathroom_test_00", "--episode", "test_class-0000")
+    assert "must end in .viser" in run_main(capsys, "view", "bathroom_test_00", "--export", str(tmp_path / "x.zip"))
     assert ".mp4 or .webm" in run_main(capsys, "video", oracle, "--episode", "test_class-0000",
                                        "-o", str(tmp_path / "x.avi"))
     assert not list(tmp_path.glob("*.avi")) and not list(tmp_path.glob(".x*")), "nothing half-written"
@@ -350,6 +351,16 @@ def test_videos_play_in_a_browser_video_element(results, chromium, tmp_path, ren
 
 
 @pytest.mark.browser
+def test_a_scene_exports_as_a_room_recording(tmp_path, capsys):
+    from cirn_mj.cli import main
+
+    out = tmp_path / "room.viser"
+    assert main(["view", "bathroom_test_00", "--export", str(out)]) == 0
+    assert "wrote" in capsys.readouterr().out
+    data = out.read_bytes()
+    assert len(data) > 10_000 and not list(tmp_path.glob(".room*")), "one whole file"
+
+
 def test_a_viser_export_replays_in_the_static_client(results, chromium, tmp_path):
     from cirn_mj.viewer.export import RECORDING_NAME
 

@@ -33,7 +33,8 @@ def add_commands(sub) -> None:
                    help=f"address to listen on (default {DEFAULT_HOST}: this machine only)")
     v.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"port (default {DEFAULT_PORT})")
     v.add_argument("--export", metavar="OUT.viser",
-                   help="write the episode as a .viser recording for viser's static client and exit")
+                   help="write the episode (or, for a scene, its room) as a .viser recording for "
+                        "viser's static client and exit")
     v.add_argument("--live", action="store_true", help="run --agent on --suite and show its steps as they happen")
     v.add_argument("--agent", help="live: random, oracle, ssnet, cirn, module:Class or path/file.py:Class")
     v.add_argument("--suite", help="live: a suite name or .toml file (see `cirn-mj suites`)")
@@ -99,18 +100,18 @@ def _cmd_view(args) -> None:
     from cirn_mj.eval.records import find_episode, load_records
 
     if _is_scene(args.path):
-        if args.export or args.episode:
+        if args.episode:
             raise CirnError(f"{args.path!r} is a scene, which has no episodes; give a results folder "
-                            "for --episode and --export")
+                            "for --episode")
         scene, records, record = _load_scene(args.path), [], None
     else:
         records = load_records(args.path)
         record = find_episode(records, args.episode) if args.episode else records[0]
         scene = None
     if args.export:
-        from cirn_mj.viewer.export import export_episode
+        from cirn_mj.viewer.export import export_episode, export_room
 
-        path = export_episode(record, args.export)
+        path = export_episode(record, args.export) if record is not None else export_room(scene, args.export)
         print(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB); open it with "
               f"`cirn-mj view {path}` or viser's static client (see `cirn-mj view --help`)")
         return

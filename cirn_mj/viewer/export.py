@@ -1,6 +1,6 @@
 """Shareable replays: an episode as a `.viser` recording, and serving one without Python.
 
-`export_episode` builds the same 3D view as the live viewer (room, path, goals, agent, frustum
+`export_room` writes a scene's room alone. `export_episode` builds the same 3D view as the live viewer (room, path, goals, agent, frustum
 with each step's ego frame, a label with the step's action) on a private viser server,
 records every step with viser's scene serializer (`get_scene_serializer`, one
 `insert_sleep` per step) and writes the bytes. The side panel is not part of a recording
@@ -42,20 +42,33 @@ def static_client() -> Path:
     return index
 
 
-def export_episode(record: EpisodeRecord, out: str | Path, fps: float = 4.0) -> Path:
-    """Write `record` as a `.viser` recording at `fps` steps per second."""
+def _check_out(out: str | Path) -> Path:
     out = Path(out)
     if out.suffix != ".viser":
         raise CirnError(f"--export {str(out)!r} must end in .viser")
+    return out
+
+
+def _private_room(scene):
+    """A private viser server (only the recording is kept) showing `scene` from the opening
+    camera, as the viewer opens it (a replay has no side panel)."""
+    server = start_server(DEFAULT_HOST, free_port())
+    RoomView(server).show(scene)
+    view = opening_camera(scene, pan_right=0.0)
+    cam = server.initial_camera
+    cam.position, cam.look_at, cam.fov = view.position, view.look_at, view.fov_rad
+    return server
+
+
+def export_episode(record: EpisodeRecord, out: str | Path, fps: float = 4.0) -> Path:
+    """Write `record` as a `.viser` recording at `fps` steps per second."""
+    out = _check_out(out)
     renderer = FrameRenderer()
-    server = start_server(DEFAULT_HOST, free_port())  # private: only the recording is kept
+    server = None
     try:
         scene = renderer.scene_cache(record.scene).scene
         poses = renderer.poses(record)
-        RoomView(server).show(scene)
-        view = opening_camera(scene, pan_right=0.0)  # a replay has no side panel
-        cam = server.initial_camera
-        cam.position, cam.look_at, cam.fov = view.position, view.look_at, view.fov_rad
+        server = _private_room(scene)
         overlay = EpisodeOverlay(server)
         overlay.show_episode(record, poses, scene)
         overlay.show_step(record, 0, poses[0], renderer.frame(record, 0).rgb)
@@ -68,8 +81,23 @@ def export_episode(record: EpisodeRecord, out: str | Path, fps: float = 4.0) -> 
         recording.insert_sleep(1.0 / fps)  # the last step stays on screen before the loop
         data = recording.serialize()
     finally:
-        stop_server(server)
+        if server is not None:
+            stop_server(server)
         renderer.close()
+    return atomic_write(out, data)
+
+
+def export_room(scene, out: str | Path) -> Path:
+    """Write a scene's room (no episode) as a one-frame `.viser` recording."""
+    out = _check_out(out)
+    server = _private_room(scene)
+    try:
+        server.flush()
+        recording = server.get_scene_serializer()
+        recording.insert_sleep(1.0)
+        data = recording.serialize()
+    finally:
+        stop_server(server)
     return atomic_write(out, data)
 
 
