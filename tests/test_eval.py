@@ -186,6 +186,7 @@ def test_online_and_cached_give_the_same_results(mini, tmp_path):
     assert cached["test_class"] == online["test_class"] and cached["train_class"] == online["train_class"]
 
 
+@pytest.mark.ray
 def test_ray_backend_gives_the_local_metrics(mini, tmp_path):
     pytest.importorskip("ray", reason="the ray extra is not installed")
     kw = dict(suite=str(mini), agent="random")
@@ -234,8 +235,8 @@ def test_benchmark_runs_every_agent_and_skips_missing_checkpoints(mini, tmp_path
     (["--suite", "zs-18-4", "--agent", "nobody"], "unknown agent 'nobody'"),
     (["--suite", "zs-18-4", "--agent", "random", "--mode", "fast"], "unknown mode 'fast'"),
     (["--suite", "zs-18-4", "--agent", "cirn", "--checkpoint", "/no/such.pt"], "does not exist"),
-    (["--suite", "zs-18-4", "--agent", "random", "--backend", "ray", "--address", "127.0.0.1:1"],
-     "cannot connect to Ray at '127.0.0.1:1'"),
+    pytest.param(["--suite", "zs-18-4", "--agent", "random", "--backend", "ray", "--address", "127.0.0.1:1"],
+                 "cannot connect to Ray at '127.0.0.1:1'", marks=pytest.mark.ray),
 ])
 def test_bad_eval_input(args, message, tmp_path):
     if "ray" in args:

@@ -66,6 +66,7 @@ def test_a_simulator_mismatch_is_one_sentence(monkeypatch):
     assert provenance.simulator_mismatch("9.9.9", "x") is None
 
 
+@pytest.mark.scenegen
 @pytest.mark.parametrize("spec", CANONICAL[::7], ids=lambda c: c.name)
 def test_regenerating_gives_identical_bytes(spec, tmp_path):
     """A sample of the canonical set, regenerated from its seed, is byte-identical."""
@@ -131,6 +132,7 @@ def test_room_sizes_follow_room_type():
         assert all(w0 * d0 * 0.6 <= a <= w1 * d1 + 1e-9 for a in areas[room]), room
 
 
+@pytest.mark.scenegen
 @pytest.mark.parametrize("room", ROOM_TYPES)
 def test_settled_objects_are_at_rest_and_not_interpenetrating(room):
     for seed in (3, 11):
@@ -158,6 +160,7 @@ def test_small_objects_rest_on_their_support():
     assert on_something >= 8
 
 
+@pytest.mark.scenegen
 def test_settling_bakes_simulated_rest_poses():
     """Small objects are planned just above their surfaces; the scene holds where MuJoCo
     let them come to rest (a little lower), and objects that fell are gone."""
@@ -173,12 +176,14 @@ def test_settling_bakes_simulated_rest_poses():
             assert p == planned[p.name]
 
 
+@pytest.mark.scenegen
 def test_seed_changes_the_scene_and_same_seed_does_not():
     a, b, c = generate_scene("bedroom", 1), generate_scene("bedroom", 1), generate_scene("bedroom", 2)
     assert a.xml == b.xml and manifest_bytes(a.manifest) == manifest_bytes(b.manifest)
     assert a.xml != c.xml
 
 
+@pytest.mark.scenegen
 @pytest.mark.parametrize("room_type, seed, match", [
     ("garage", 1, "unknown room type 'garage'; allowed: kitchen"),
     ("kitchen", -3, "seed must be a non-negative integer, got -3"),
@@ -189,6 +194,7 @@ def test_bad_generation_input(room_type, seed, match, tmp_path):
         generate_scene(room_type, seed)
 
 
+@pytest.mark.scenegen
 @pytest.mark.parametrize("room", ROOM_TYPES)
 def test_every_canonical_target_is_findable(room):
     """Every target class of every canonical scene is visible by the success rule from some
@@ -201,6 +207,7 @@ def test_every_canonical_target_is_findable(room):
         assert unfindable_targets(load_scene(spec.name), TARGETS[room]) == [], spec.name
 
 
+@pytest.mark.scenegen
 def test_a_target_no_state_sees_is_reported(tmp_path):
     """The check is not vacuous: hoist a target out of the agent's reach and it is reported."""
     import shutil
