@@ -196,17 +196,20 @@ class ObjectNavEnv(gym.Env):
             raise EpisodeOver("the episode has ended; call reset() before step()")
         action = rules.check_action(action)
         self._steps += 1
-        self._state = int(rules.next_states(self.graph.next_state, self._state, action))
+        self._state = rules.next_states(self.graph.next_state, self._state, action)
         if action != rules.DONE:
             self._path.append(self._state)
         obs = self._observe()
+        # judge_steps reads whether the view sees the target only on Done, and the view's
+        # similarity only on other actions: compute just the one it reads.
+        done = action == rules.DONE
+        sees = self._sees_target(obs) if done else False
+        similarity = self._best_sim if done else self._view_similarity(obs)
         reward, success, terminated, truncated, best = rules.judge_steps(
-            [action], [self._sees_target(obs)], [self._view_similarity(obs)], [self._best_sim],
-            self._steps, self.max_steps, dtype=np.float64)
-        self._best_sim = float(best[0])
-        terminated, truncated, success = bool(terminated[0]), bool(truncated[0]), bool(success[0])
+            action, sees, similarity, self._best_sim, self._steps, self.max_steps, dtype=np.float64)
+        self._best_sim = float(best)
         self._done = terminated or truncated
-        return obs, float(reward[0]), terminated, truncated, self._info(success)
+        return obs, reward, terminated, truncated, self._info(success)
 
     def render(self):
         if self.render_mode != "rgb_array" or self._state is None:

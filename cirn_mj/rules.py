@@ -7,8 +7,10 @@ A perception or motion model that changes what the agent sees or where it goes p
 around them; the rules themselves say what counts (docs/design.md, "The task's rules").
 
 The functions work on numpy arrays so that the single env (one view, one episode) and the
-vector env (flat tables over many views, many episodes) share them; the single env passes
-arrays of one.
+vector env (flat tables over many views, many episodes) share them. Where the single env calls
+with plain scalars (one action, one view), a function takes a scalar path that computes the
+same thing without numpy's per-call overhead (a few microseconds a call, which would triple
+the cost of a cached step); `tests/test_rules.py` checks both paths agree.
 
 - **Actions** (6): MoveAhead (0.25 m on the grid), RotateLeft, RotateRight (45 degrees),
   LookUp, LookDown (horizon 0 or 30 degrees down), Done. Done never moves the agent and always
@@ -84,9 +86,16 @@ def check_actions(actions, n: int) -> np.ndarray:
     return actions.astype(np.int64, copy=False)
 
 
+def _scalar(value) -> bool:
+    """A Python or numpy scalar rather than an array or a sequence (cheaper than np.ndim)."""
+    return not hasattr(value, "__len__")
+
+
 def next_states(next_state: np.ndarray, state, action) -> np.ndarray:
     """Where `action` leads from `state` by the transition table (states x 5 moving
     actions); Done stays put."""
+    if _scalar(action):
+        return state if action == DONE else int(next_state[state, action])
     state, action = np.asarray(state), np.asarray(action)
     moved = next_state[state, np.minimum(action, DONE - 1)]
     return np.where(action == DONE, state, moved)
@@ -106,7 +115,7 @@ def within_reach(distance) -> np.ndarray:
 def sees_target(class_id, distance, target_id: int) -> bool:
     """Done would succeed in this view: a detection of `target_id` within reach. `class_id`
     and `distance` are one view's detections (already at least `MIN_PIXELS` pixels each)."""
-    return bool(np.any((np.asarray(class_id) == target_id) & within_reach(distance)))
+    return bool(((np.asarray(class_id) == target_id) & within_reach(distance)).any())
 
 
 def view_sees_target(class_id, pixels, distance, target_id: int) -> bool:
@@ -136,6 +145,11 @@ def best_similarity(similarity: np.ndarray, class_id, offsets) -> np.ndarray:
     """Per view, the highest similarity to the target among the classes in it
     (`NOTHING_IN_VIEW` for an empty view), float32. `similarity` is indexed by class id;
     detections are flat with `offsets` (views + 1) bounding each view's."""
+    if len(offsets) == 2:  # one view
+        a, b = offsets
+        if b == a:
+            return np.array([NOTHING_IN_VIEW], dtype=np.float32)
+        return similarity[class_id[a:b]].max(keepdims=True).astype(np.float32, copy=False)
     offsets = np.asarray(offsets)
     counts = np.diff(offsets)
     out = np.full(len(counts), NOTHING_IN_VIEW, dtype=np.float32)
@@ -150,9 +164,12 @@ def judge_steps(action, sees, view_best, best_so_far, steps, max_steps, dtype=np
     """The outcome of steps just taken, as arrays over episodes: `action` taken, whether the
     view now seen `sees` the target, its best similarity `view_best`, the episode's best
     before the step, the actions taken so far (this one included) and the episode's length.
-    Returns (reward, success, terminated, truncated, new best float32). Rewards are
+    Returns (reward, success, terminated, truncated, new best float32), arrays, or Python
+    scalars (the new best a float32) when `action` is a scalar. Rewards are
     computed in `dtype`: float32 for the vector env's training batches, float64 where a
     single env hands gymnasium a Python float (-0.01 exactly, not its float32 neighbour)."""
+    if _scalar(action):
+        return _judge_one_step(action, sees, view_best, best_so_far, steps, max_steps, dtype)
     done = np.asarray(action) == DONE
     view_best = np.asarray(view_best, dtype=np.float32)
     best_so_far = np.asarray(best_so_far, dtype=np.float32)
@@ -166,6 +183,21 @@ def judge_steps(action, sees, view_best, best_so_far, steps, max_steps, dtype=np
     return reward, success, done, truncated, best
 
 
+def _judge_one_step(action, sees, view_best, best_so_far, steps, max_steps, dtype):
+    """`judge_steps` for one episode given as scalars: the same outcome as Python scalars."""
+    done = action == DONE
+    view_best, best_so_far = np.float32(view_best), np.float32(best_so_far)
+    success = bool(done and sees)
+    if success:
+        reward = SUCCESS_REWARD
+    elif not done and view_best > best_so_far:
+        reward = float(dtype(SHAPING_SCALE) * dtype(view_best))
+    else:
+        reward = float(dtype(STEP_PENALTY))
+    best = best_so_far if done else max(best_so_far, view_best)
+    return reward, success, bool(done), bool(not done and steps >= max_steps), np.float32(best)
+
+
 # --- detections per view -----------------------------------------------------------------------
 MAX_DETECTIONS = 48
 
@@ -173,6 +205,8 @@ MAX_DETECTIONS = 48
 def keep_most_visible(pixels, offsets, k: int = MAX_DETECTIONS) -> np.ndarray | None:
     """Which detections to keep (a bool mask over the flat detections) when views with more
     than `k` keep the `k` with most pixels, ties to the earlier; None when no view has more."""
+    if len(offsets) == 2 and offsets[1] - offsets[0] <= k:  # one view, not too busy
+        return None
     offsets = np.asarray(offsets)
     counts = np.diff(offsets)
     if counts.max(initial=0) <= k:

@@ -188,3 +188,33 @@ def test_the_rules_are_defined_only_in_rules_py():
             if path.name != "rules.py" and pattern.search(path.read_text()):
                 offenders.append(str(path.relative_to(root)))
     assert not offenders, offenders
+
+
+def test_scalar_and_array_paths_agree():
+    """The single env calls the rules with scalars, the vector env with arrays: same outcomes."""
+    rng = np.random.default_rng(0)
+    n = 400
+    action = rng.integers(0, rules.N_ACTIONS, n)
+    sees = rng.random(n) < 0.5
+    view = rng.random(n).astype(np.float32)
+    view[::7] = rules.NOTHING_IN_VIEW
+    best = rng.random(n).astype(np.float32)
+    steps, limit = rng.integers(1, 40, n), 30
+    for dtype in (np.float32, np.float64):
+        arrays = rules.judge_steps(action, sees, view, best, steps, limit, dtype=dtype)
+        for i in range(n):
+            one = rules.judge_steps(int(action[i]), bool(sees[i]), float(view[i]), float(best[i]),
+                                    int(steps[i]), limit, dtype=dtype)
+            assert one[0] == arrays[0][i] and one[4] == arrays[4][i], i
+            assert one[1:4] == tuple(bool(a[i]) for a in arrays[1:4]), i
+    table = rng.integers(0, 50, (50, 5))
+    states = rng.integers(0, 50, n)
+    many = rules.next_states(table, states, action)
+    assert [rules.next_states(table, int(s), int(a)) for s, a in zip(states, action)] == many.tolist()
+    sim = rng.random(10).astype(np.float32)
+    cls = rng.integers(0, 10, 30)
+    offsets = np.array([0, 0, 4, 4, 30, 30])
+    flat = rules.best_similarity(sim, cls, offsets)
+    for v in range(len(offsets) - 1):
+        a, b = offsets[v], offsets[v + 1]
+        assert rules.best_similarity(sim, cls[a:b], [0, b - a])[0] == flat[v]
