@@ -74,13 +74,18 @@ def check_action(action) -> int:
     return checked
 
 
+def invalid_actions(actions: np.ndarray) -> np.ndarray:
+    """Per entry of an integer array: not one of the six actions."""
+    return (actions < 0) | (actions >= N_ACTIONS)
+
+
 def check_actions(actions, n: int) -> np.ndarray:
     """`n` actions as an int64 array, or `BadAction` naming the first bad one."""
     actions = np.asarray(actions)
     if actions.shape != (n,) or not np.issubdtype(actions.dtype, np.integer):
         raise BadAction(f"actions must be {n} integers; got shape {actions.shape} of "
                         f"{actions.dtype}; {ALLOWED_ACTIONS}")
-    bad = (actions < 0) | (actions >= N_ACTIONS)
+    bad = invalid_actions(actions)
     if bad.any():
         raise BadAction(bad_action_message(int(actions[bad][0])))
     return actions.astype(np.int64, copy=False)

@@ -25,7 +25,7 @@ import numpy as np
 from cirn_mj.agents import Task, is_batched, is_privileged
 from cirn_mj.episodes import Episode
 from cirn_mj.eval.records import ENDS, RUNNING, EpisodeRecord
-from cirn_mj.rules import ALLOWED_ACTIONS, N_ACTIONS, as_action
+from cirn_mj.rules import ALLOWED_ACTIONS, as_action, invalid_actions
 from cirn_mj.scene import load_scene
 from cirn_mj.taxonomy import CLASS_ID
 
@@ -235,7 +235,7 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
             failed = {i: ("agent_error", _error_message(error)) for i in np.flatnonzero(active)}
             actions = np.zeros(n, dtype=np.int64)
         actions = actions.astype(np.int64)
-        bad = active & ((actions < 0) | (actions >= N_ACTIONS))
+        bad = active & invalid_actions(actions)
         for i in np.flatnonzero(bad):
             failed.setdefault(int(i), ("invalid_action", _bad_action_message(int(actions[i]))))
         # Failed episodes end where they stand, before the others step; their slots idle

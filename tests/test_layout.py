@@ -22,6 +22,14 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def _python_outside_the_checkout(code: str) -> str:
+    """Run `code` in a fresh interpreter started from `/` (so the checkout is not on its
+    path); its stdout."""
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd="/")
+    assert result.returncode == 0, result.stderr
+    return result.stdout
+
+
 def test_editable_install_maps_the_top_level_folders():
     import cirn_mj.agents
     import cirn_mj.eval
@@ -38,9 +46,7 @@ def test_editable_install_maps_the_top_level_folders():
             "    spec = importlib.util.find_spec(generic)\n"
             "    found[generic] = list(spec.submodule_search_locations or []) if spec else []\n"
             "print(json.dumps(found))\n")
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd="/")
-    assert result.returncode == 0, result.stderr
-    for generic, places in json.loads(result.stdout).items():
+    for generic, places in json.loads(_python_outside_the_checkout(code)).items():
         assert ROOT / generic not in map(Path, places), f"a top-level {generic!r} package is importable"
 
 
@@ -68,9 +74,7 @@ def test_import_registers_the_env_without_torch_or_opengl():
             "assert not heavy, heavy\n"
             "env = gymnasium.make('cirn_mj/ObjectNav-v0', scenes=['bathroom_test_00'])\n"
             "print(type(env.unwrapped).__name__)\n")
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd="/")
-    assert result.returncode == 0, result.stderr
-    assert result.stdout.strip() == "ObjectNavEnv"
+    assert _python_outside_the_checkout(code).strip() == "ObjectNavEnv"
 
 
 # --- a wheel that stands on its own --------------------------------------------------------------
