@@ -3,6 +3,8 @@ one small canonical scene per room type, built once per session (about 17 s in a
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import pytest
 
 # One canonical scene per room type, the smallest ones: caches build in ~2 s (bathroom)
@@ -27,16 +29,42 @@ def navcache_dir(tmp_path_factory):
 @pytest.fixture(scope="session")
 def scene_cache(navcache_dir):
     """`scene_cache(name)`: the scene's `SceneCache`, built into `navcache_dir` on first use."""
-    from cirn_mj.navcache import load_scene_cache
+    from cirn_mj.navcache import build_caches, load_scene_cache
 
     caches = {}
 
     def get(name: str):
+        if not caches:  # the four are wanted by most test files: build them on both cores at once
+            build_caches(sorted(SCENES.values()), navcache_dir, workers=2, progress=False)
         if name not in caches:
             caches[name] = load_scene_cache(name, navcache_dir)
         return caches[name]
 
     return get
+
+
+@dataclass
+class CliResult:
+    """What a `cirn-mj` command did, as `subprocess.CompletedProcess` would say it."""
+
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+def run_cli(capsys, *args: str) -> CliResult:
+    """`cirn-mj ARGS` run in this process (`cirn_mj.cli.main`, the console script's entry
+    point): no interpreter start and torch import per call. Tests of the installed script
+    itself, and of a killed run, start a real process instead."""
+    from cirn_mj.cli import main
+
+    capsys.readouterr()  # what earlier steps of the test printed is not this command's
+    try:
+        code = main([str(a) for a in args])
+    except SystemExit as stop:  # argparse: --help, or a usage error
+        code = stop.code if isinstance(stop.code, int) else 2
+    out = capsys.readouterr()
+    return CliResult(code, out.out, out.err)
 
 
 def write_small_suite(directory, name: str, per_group: int, seed: int = 0):

@@ -13,11 +13,9 @@ import pytest
 
 from cirn_mj.cli import main
 
+from conftest import run_cli
+
 SCENES = Path(__file__).resolve().parents[1] / "scenes_xml"
-
-
-def run_cli(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "cirn_mj.cli", *args], capture_output=True, text=True)
 
 
 def test_generate_writes_a_loadable_scene(tmp_path):
@@ -38,9 +36,9 @@ def test_generate_writes_a_loadable_scene(tmp_path):
     (["render", "kitchen_test_00", "--pose", "-5", "1", "0", "0"], "outside the room"),
     (["bench", "physics"], "unknown benchmark 'physics'; allowed: render"),
 ])
-def test_bad_input_is_one_sentence_and_exit_2(args, message, tmp_path):
+def test_bad_input_is_one_sentence_and_exit_2(args, message, tmp_path, capsys):
     out = tmp_path / "out"
-    result = run_cli(*args, "--out", str(out)) if args[0] != "bench" else run_cli(*args)
+    result = run_cli(capsys, *args, "--out", str(out)) if args[0] != "bench" else run_cli(capsys, *args)
     assert result.returncode == 2, result.stderr
     lines = [line for line in result.stderr.splitlines() if line.startswith("cirn-mj: error:")]
     assert len(lines) == 1 and message in lines[0], result.stderr
@@ -48,18 +46,18 @@ def test_bad_input_is_one_sentence_and_exit_2(args, message, tmp_path):
     assert not out.exists() or not any(out.iterdir()), "nothing half-written"
 
 
-def test_render_of_a_malformed_scene_names_the_file(tmp_path):
+def test_render_of_a_malformed_scene_names_the_file(tmp_path, capsys):
     bad = tmp_path / "broken.xml"
     bad.write_text("<mujoco><worldbody><geom type='box'/></worldbody")  # not even XML
     shutil.copy(SCENES / "kitchen_test_00.json", tmp_path / "broken.json")
-    result = run_cli("render", str(bad), "--pose", "1", "1", "0", "0", "--out", str(tmp_path / "o"))
+    result = run_cli(capsys, "render", str(bad), "--pose", "1", "1", "0", "0", "--out", str(tmp_path / "o"))
     assert result.returncode == 2 and "broken.xml" in result.stderr
     assert not (tmp_path / "o").exists()
 
 
-def test_render_without_manifest(tmp_path):
+def test_render_without_manifest(tmp_path, capsys):
     shutil.copy(SCENES / "kitchen_test_00.xml", tmp_path / "lonely.xml")
-    result = run_cli("render", str(tmp_path / "lonely.xml"), "--pose", "1", "1", "0", "0")
+    result = run_cli(capsys, "render", str(tmp_path / "lonely.xml"), "--pose", "1", "1", "0", "0")
     assert result.returncode == 2 and "lonely.json" in result.stderr
 
 
@@ -87,28 +85,28 @@ def test_contact_sheet_has_a_row_per_room_type(tmp_path):
     (["episodes", "show", "--file", "missing.json.gz"], "does not exist"),
     (["bench", "physics"], "allowed: render, env"),
 ])
-def test_navigation_commands_bad_input(args, message, tmp_path, monkeypatch):
+def test_navigation_commands_bad_input(args, message, tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("CIRN_MJ_CACHE", str(tmp_path / "cache"))
-    result = run_cli(*args)
+    result = run_cli(capsys, *args)
     assert result.returncode == 2 and message in result.stderr, result.stderr
     assert "Traceback" not in result.stderr
 
 
-def test_episodes_sample_and_show(tmp_path, monkeypatch):
+def test_episodes_sample_and_show(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("CIRN_MJ_CACHE", str(tmp_path / "cache"))
     out = tmp_path / "eps.json.gz"
-    result = run_cli("episodes", "sample", "--scenes", "bathroom_test_02", "--count", "7",
+    result = run_cli(capsys, "episodes", "sample", "--scenes", "bathroom_test_02", "--count", "7",
                      "--seed", "3", "--out", str(out))
     assert result.returncode == 0, result.stderr
     from cirn_mj.episodes import load_episodes
     episodes = load_episodes(out)
     assert len(episodes) == 7 and {e.scene for e in episodes} == {"bathroom_test_02"}
-    shown = run_cli("episodes", "show", "--file", str(out), "--count", "3")
+    shown = run_cli(capsys, "episodes", "show", "--file", str(out), "--count", "3")
     assert shown.returncode == 0 and len(shown.stdout.strip().splitlines()) == 3
 
 
-def test_suites_lists_the_six_with_their_counts():
-    result = run_cli("suites")
+def test_suites_lists_the_six_with_their_counts(capsys):
+    result = run_cli(capsys, "suites")
     assert result.returncode == 0, result.stderr
     lines = result.stdout.splitlines()
     assert len(lines) == 7 and lines[0].startswith("suite")
@@ -136,7 +134,9 @@ def test_the_parser_is_built_without_torch():
             "assert 'torch' not in sys.modules, 'torch imported'\n")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
-    help_text = run_cli("--help").stdout
+    # The console script's own process, as a user starts it.
+    help_text = subprocess.run([sys.executable, "-m", "cirn_mj.cli", "--help"], capture_output=True,
+                               text=True).stdout
     commands = ["generate", "render", "contact-sheet", "bench", "build-cache", "episodes", "suites", "train",
                 "curves", "checkpoints", "eval", "report", "benchmark", "reproduce", "view", "video", "bench-view"]
     assert "{" + ",".join(commands) + "}" in help_text

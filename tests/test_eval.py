@@ -20,7 +20,7 @@ from cirn_mj.tasks import GROUPS, all_suites, load_suite
 from cirn_mj.tasks.suite import SUITES_DIR
 from cirn_mj.taxonomy import SPLITS, TARGETS
 
-from conftest import SCENES, write_small_suite
+from conftest import SCENES, run_cli, write_small_suite
 
 SCENE_LIST = sorted(SCENES.values())
 SLOW_AGENT = '''
@@ -130,7 +130,8 @@ def mini(tmp_path_factory, scene_cache):
     return write_small_suite(tmp_path_factory.mktemp("suite"), "mini", per_group=12)
 
 
-def run_cli(*args: str, **kw) -> subprocess.CompletedProcess:
+def cli_process(*args: str, **kw) -> subprocess.CompletedProcess:
+    """`cirn-mj ARGS` in a process of its own (for runs that are killed and resumed)."""
     return subprocess.run([sys.executable, "-m", "cirn_mj.cli", *args], capture_output=True, text=True, **kw)
 
 
@@ -157,7 +158,7 @@ def test_eval_resumes_after_sigkill_without_losing_or_repeating(mini, tmp_path):
     agent = tmp_path / "slow.py"
     agent.write_text(SLOW_AGENT)
     args = ["eval", "--suite", str(mini), "--agent", f"{agent}:Slow", "--out", str(tmp_path / "r")]
-    whole = run_cli(*args[:-1], str(tmp_path / "whole"))
+    whole = cli_process(*args[:-1], str(tmp_path / "whole"))
     assert whole.returncode == 0, whole.stderr
     proc = subprocess.Popen([sys.executable, "-m", "cirn_mj.cli", *args],
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -171,7 +172,7 @@ def test_eval_resumes_after_sigkill_without_losing_or_repeating(mini, tmp_path):
     assert 4 <= partial < 24
     with open(out, "ab") as f:  # a torn last line, as a kill mid-write leaves
         f.write(b'{"id": "test_cl')
-    again = run_cli(*args)
+    again = cli_process(*args)
     assert again.returncode == 0, again.stderr
     assert records(tmp_path / "r" / "mini" / "Slow") == records(tmp_path / "whole" / "mini" / "Slow")
 
@@ -238,12 +239,14 @@ def test_benchmark_runs_every_agent_and_skips_missing_checkpoints(mini, tmp_path
     pytest.param(["--suite", "zs-18-4", "--agent", "random", "--backend", "ray", "--address", "127.0.0.1:1"],
                  "cannot connect to Ray at '127.0.0.1:1'", marks=pytest.mark.ray),
 ])
-def test_bad_eval_input(args, message, tmp_path):
-    if "ray" in args:
+def test_bad_eval_input(args, message, tmp_path, capsys):
+    args = ["eval", *args, "--episodes" if "--episodes" not in args else "--group",
+            "1" if "--episodes" not in args else "both", "--out", str(tmp_path / "r")]
+    if "ray" in args:  # Ray's client leaves state behind in a process: give it one of its own
         pytest.importorskip("ray", reason="the ray extra is not installed")
-    result = run_cli("eval", *args, "--episodes" if "--episodes" not in args else "--group",
-                     "1" if "--episodes" not in args else "both", "--out", str(tmp_path / "r"),
-                     timeout=300)
+        result = cli_process(*args, timeout=300)
+    else:
+        result = run_cli(capsys, *args)
     assert result.returncode == 2, result.stderr[-2000:]
     lines = [x for x in result.stderr.splitlines() if x.startswith("cirn-mj: error:")]
     assert len(lines) == 1 and message in lines[0], result.stderr[-2000:]

@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import json
-import os
 import signal
 import subprocess
 import sys
@@ -20,7 +19,7 @@ from cirn_mj.eval.metrics import compute_metrics
 from cirn_mj.eval.runner import run_episodes, specs_for
 from cirn_mj.train import TrainConfig, train
 
-from conftest import SCENES
+from conftest import SCENES, run_cli
 
 FEW = [SCENES["bathroom"], SCENES["bedroom"]]
 
@@ -30,11 +29,6 @@ def small(**kw) -> TrainConfig:
                 eval_every=4, train_scenes=FEW, val_scenes=FEW, val_episodes=20, threads=1)
     base.update(kw)
     return TrainConfig(**base)
-
-
-def run_cli(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "cirn_mj.cli", *args], capture_output=True, text=True,
-                          env=dict(os.environ))
 
 
 def cli_args(cfg: TrainConfig, out) -> list[str]:
@@ -74,7 +68,7 @@ def test_a_short_run_beats_random_on_its_val_episodes(caches, tmp_path):
 
 
 @pytest.mark.train
-def test_sigkill_and_resume_give_the_same_weights(caches, tmp_path):
+def test_sigkill_and_resume_give_the_same_weights(caches, tmp_path, capsys):
     cfg = small(episodes=3_000)
     whole = train(cfg, out=tmp_path / "whole", progress=False)
     out = tmp_path / "killed"
@@ -87,7 +81,7 @@ def test_sigkill_and_resume_give_the_same_weights(caches, tmp_path):
     proc.wait()
     killed_at = read_checkpoint(out / "last.pt")["stats"]["updates"]
     assert killed_at < whole["updates"], "killed before the end"
-    result = run_cli(*cli_args(cfg, out), "--resume")
+    result = run_cli(capsys, *cli_args(cfg, out), "--resume")
     assert result.returncode == 0, result.stderr
     a = read_checkpoint(tmp_path / "whole" / "last.pt")
     b = read_checkpoint(out / "last.pt")
@@ -131,8 +125,8 @@ def test_checkpoints_load_weights_only_and_bad_ones_are_refused(caches, tmp_path
     (["--agent", "cirn", "--suite", "zs-18-4", "--resume"], "nothing to resume in"),
     (["--agent", "cirn", "--suite", "zs-18-4", "--episodes", "0"], "episodes must be a positive integer"),
 ])
-def test_bad_training_input(args, message, tmp_path):
-    result = run_cli("train", *args, "--out", str(tmp_path / "run"))
+def test_bad_training_input(args, message, tmp_path, capsys):
+    result = run_cli(capsys, "train", *args, "--out", str(tmp_path / "run"))
     assert result.returncode == 2, result.stderr
     lines = [x for x in result.stderr.splitlines() if x.startswith("cirn-mj: error:")]
     assert len(lines) == 1 and message in lines[0], result.stderr

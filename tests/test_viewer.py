@@ -30,7 +30,7 @@ from cirn_mj.viewer.live import LiveRun, live_specs
 from cirn_mj.viewer.room import opening_camera, room_model
 from cirn_mj.viewer.server import EpisodeViewer, free_port, start_server, stop_server
 
-from conftest import SCENES, write_small_suite
+from conftest import SCENES, run_cli, write_small_suite
 
 SCENE_LIST = sorted(SCENES.values())
 EPISODES_PER_GROUP = 8
@@ -237,9 +237,9 @@ def test_live_mode_streams_steps_and_keeps_finished_episodes(suite_file):
 # --- bad input: one sentence, exit 2 --------------------------------------------------------------
 
 def run_main(capsys, *args) -> str:
-    assert main(list(args)) == 2
-    err = capsys.readouterr().err.strip()
-    assert err.startswith("cirn-mj: error: ") and "\n" not in err, err
+    result = run_cli(capsys, *args)
+    err = result.stderr.strip()
+    assert result.returncode == 2 and err.startswith("cirn-mj: error: ") and "\n" not in err, err
     return err
 
 
@@ -350,10 +350,7 @@ def test_videos_play_in_a_browser_video_element(results, chromium, tmp_path, ren
     assert [p.name for p in paths] == [f"viewer-mini_random_{failures[0].id}.mp4"]
 
 
-@pytest.mark.browser
 def test_a_scene_exports_as_a_room_recording(tmp_path, capsys):
-    from cirn_mj.cli import main
-
     out = tmp_path / "room.viser"
     assert main(["view", "bathroom_test_00", "--export", str(out)]) == 0
     assert "wrote" in capsys.readouterr().out
@@ -361,6 +358,7 @@ def test_a_scene_exports_as_a_room_recording(tmp_path, capsys):
     assert len(data) > 10_000 and not list(tmp_path.glob(".room*")), "one whole file"
 
 
+@pytest.mark.browser
 def test_a_viser_export_replays_in_the_static_client(results, chromium, tmp_path):
     from cirn_mj.viewer.export import RECORDING_NAME
 
