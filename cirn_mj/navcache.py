@@ -41,9 +41,15 @@ def cache_dir() -> Path:
 
 
 def scene_key(scene: Scene, size: int = IMAGE_SIZE) -> str:
+    xml_path = Path(scene.xml_path)
+    return key_of(xml_path.read_bytes(), xml_path.with_suffix(".json").read_bytes(), size)
+
+
+def key_of(xml: bytes, manifest: bytes, size: int = IMAGE_SIZE) -> str:
+    """The cache key of a scene's MJCF and manifest bytes at render size `size`."""
     h = hashlib.sha256()
-    h.update(Path(scene.xml_path).read_bytes())
-    h.update(Path(scene.xml_path).with_suffix(".json").read_bytes())
+    h.update(xml)
+    h.update(manifest)
     # The simulator renders the detections: another MuJoCo makes another cache.
     h.update(f"v{CACHE_VERSION}:size{size}:min{MIN_PIXELS}:dist{SUCCESS_DISTANCE}:"
              f"mujoco{mujoco_version()}".encode())
@@ -71,7 +77,11 @@ class SceneCache:
 
 
 def _cache_path(scene: Scene, key: str, directory: Path) -> Path:
-    return directory / f"{scene.name}-{key}.npz"
+    return directory / cache_file_name(scene.name, key)
+
+
+def cache_file_name(name: str, key: str) -> str:
+    return f"{name}-{key}.npz"
 
 
 def visible_instances(offsets, det_instance, det_pixels, det_distance, n_instances: int) -> np.ndarray:
@@ -112,8 +122,8 @@ def build_scene_cache(scene: Scene | str, size: int = IMAGE_SIZE) -> SceneCache:
                       det_pixels, det_distance, time.perf_counter() - start)
 
 
-def save_scene_cache(cache: SceneCache, directory: Path | None = None) -> Path:
-    directory = directory or cache_dir()
+def cache_bytes(cache: SceneCache) -> bytes:
+    """The `.npz` file of a cache, as bytes (so that a Ray task can hand a cache back)."""
     meta = {"version": CACHE_VERSION, "scene": cache.scene.name, "key": cache.key,
             "build_seconds": cache.build_seconds, "mujoco": mujoco_version()}
     buffer = io.BytesIO()
@@ -124,13 +134,23 @@ def save_scene_cache(cache: SceneCache, directory: Path | None = None) -> Path:
                         det_offsets=cache.det_offsets, det_instance=cache.det_instance,
                         det_boxes=cache.det_boxes, det_pixels=cache.det_pixels,
                         det_distance=cache.det_distance)
-    path = atomic_write(_cache_path(cache.scene, cache.key, directory), buffer.getvalue())
+    return buffer.getvalue()
+
+
+def store_cache(name: str, key: str, data: bytes, directory: Path | None = None) -> Path:
+    """Write a cache file (atomically) and remove the scene's stale ones."""
+    directory = directory or cache_dir()
+    path = atomic_write(directory / cache_file_name(name, key), data)
     # Stale keys of this scene only: "room-<key>" must not match scene "room-2"'s files.
-    for old in directory.glob(f"{glob.escape(cache.scene.name)}-*.npz"):
-        stale_key = old.stem[len(cache.scene.name) + 1:]
+    for old in directory.glob(f"{glob.escape(name)}-*.npz"):
+        stale_key = old.stem[len(name) + 1:]
         if old != path and re.fullmatch(r"[0-9a-f]{16}", stale_key):
             old.unlink(missing_ok=True)
     return path
+
+
+def save_scene_cache(cache: SceneCache, directory: Path | None = None) -> Path:
+    return store_cache(cache.scene.name, cache.key, cache_bytes(cache), directory)
 
 
 def load_scene_cache(scene: Scene | str, directory: Path | None = None, build: bool = True,
@@ -214,8 +234,13 @@ def build_caches(scenes: list[str], directory: Path | None = None, workers: int 
                  size: int = IMAGE_SIZE, progress: bool = True) -> list[tuple[str, float, int]]:
     """Build the missing or stale caches of `scenes` in parallel; (name, seconds, states)
     per scene (seconds 0 and states -1 where the cache was already up to date)."""
+    from cirn_mj.set_generation import ensure_rooms
+
     directory = directory or cache_dir()
     directory.mkdir(parents=True, exist_ok=True)
+    # Rooms of a generated scene set: made (with their caches) on first use, in parallel.
+    if directory == cache_dir():
+        ensure_rooms(scenes, build_cache=True, workers=workers, progress=progress)
     for name in scenes:  # bad names fail here, before any worker starts
         load_scene(name)
     jobs = [(name, str(directory), size) for name in scenes]

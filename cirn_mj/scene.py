@@ -24,6 +24,7 @@ import numpy as np
 from cirn_mj.errors import CirnError, unknown
 from cirn_mj.geometry import point_in_polygon
 from cirn_mj.paths import scenes_dir
+from cirn_mj.scene_sets import room_location
 from cirn_mj.taxonomy import CLASS_ID, VOCABULARY, check_room_type
 
 MANIFEST_FORMAT = 1
@@ -58,6 +59,13 @@ def resolve_scene(name_or_path: str | os.PathLike) -> Path:
         candidate = scenes_dir() / f"{path.name}.xml"
         if candidate.is_file():
             return candidate
+        in_set = room_location(path.name)  # a room of a generated scene set
+        if in_set is not None:
+            if not in_set.is_file():  # first use: generate it (a pure function of its seed)
+                from cirn_mj.set_generation import ensure_rooms
+
+                ensure_rooms([path.name], progress=False)
+            return in_set
     names = available_scenes()
     shown = ", ".join(names[:8]) + (" …" if len(names) > 8 else "") if names else "none"
     where = "" if looks_like_path else f" in {scenes_dir()}"

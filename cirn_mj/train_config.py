@@ -51,6 +51,8 @@ class TrainConfig:
                 raise CirnError(f"{key} must be a positive integer, got {value!r}")
         if not self.lr > 0:
             raise CirnError(f"learning rate must be positive, got {self.lr!r}")
+        if not self.entropy_coef >= 0:
+            raise CirnError(f"entropy weight must be zero or positive, got {self.entropy_coef!r}")
 
     @classmethod
     def from_json(cls, record: dict) -> TrainConfig:

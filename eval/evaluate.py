@@ -23,10 +23,11 @@ from pathlib import Path
 from cirn_mj.errors import CirnError
 from cirn_mj.eval.records import append_rows, read_rows
 from cirn_mj.files import atomic_write
+from cirn_mj.parallel import BACKENDS, RaySession
 from cirn_mj.provenance import machine
+from cirn_mj.scene_sets import CANONICAL
 
 MODES = ("cached", "online")
-BACKENDS = ("local", "ray")
 GROUP_CHOICES = {"test": ("test_class",), "train": ("train_class",), "both": ("test_class", "train_class")}
 SHARD = 500  # episodes per task: small enough to spread, large enough to batch
 
@@ -38,8 +39,9 @@ class EvalRequest:
     committed episodes of `groups`, the first `episodes` per room type and group, in `mode`
     (cached or online), on `backend` (local, in `workers` processes, or Ray at `address`).
 
-    `evaluate(request, out)` runs it into `out/<suite>/<agent>/`, continuing an earlier run of
-    the same request there unless `fresh`; `batch` is how many episodes step at once.
+    `evaluate(request, out)` runs it into `out/<suite>/<agent>/` (on another `test_set`:
+    `out/<test_set>/<suite>/<agent>/`), continuing an earlier run of the same request there
+    unless `fresh`; `batch` is how many episodes step at once.
     """
 
     suite: str
@@ -53,6 +55,7 @@ class EvalRequest:
     address: str | None = None
     batch: int = 256
     fresh: bool = False
+    test_set: str | None = None  # a scene set's test rooms instead of the suite's own
 
 
 def agent_label(name: str) -> str:
@@ -128,15 +131,17 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
                         f"got {request.episodes}")
     if request.workers < 1:
         raise CirnError(f"--workers must be at least 1, got {request.workers}")
-    suite = load_suite(request.suite)
+    suite = load_suite(request.suite).for_test_set(request.test_set)
     agent_cls = load_agent_class(request.agent)
     # Construct once here: a bad checkpoint or agent fails now, with one sentence.
     agent = make_agent(request.agent, checkpoint=request.checkpoint, suite=suite, seed=suite.seed)
     checkpoint = request.checkpoint or getattr(agent, "checkpoint_path", None)
     privileged = is_privileged(agent)
     specs = select_specs(suite, request.groups, request.episodes)
-    folder = Path(out) / suite.name / agent_label(request.agent)
-    run = {"suite": suite.name, "agent": request.agent, "agent_class": agent_cls.__name__,
+    test_set_folder = "" if suite.test_set == CANONICAL else suite.test_set
+    folder = Path(out) / test_set_folder / suite.name / agent_label(request.agent)
+    run = {"suite": suite.name, "test_set": suite.test_set, "agent": request.agent,
+           "agent_class": agent_cls.__name__,
            "checkpoint": str(checkpoint) if checkpoint else None,
            "checkpoint_sha256": _sha256(checkpoint), "mode": request.mode,
            "groups": list(request.groups), "episodes_per_room": request.episodes}
@@ -171,8 +176,9 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
                 ray_session.close()
     elapsed = time.perf_counter() - started
     by_id = {r["id"]: r for r in records}
-    metrics = {"suite": suite.name, "agent": request.agent, "checkpoint": run["checkpoint"],
-               "checkpoint_sha256": run["checkpoint_sha256"], "mode": request.mode,
+    metrics = {"suite": suite.name, "test_set": suite.test_set, "agent": request.agent,
+               "checkpoint": run["checkpoint"], "checkpoint_sha256": run["checkpoint_sha256"],
+               "training_seed": _training_seed(agent), "mode": request.mode,
                "privileged": privileged, "machine": machine(),
                "command": command_line(request, out)}
     for group in request.groups:
@@ -186,6 +192,12 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
     return metrics
 
 
+def _training_seed(agent) -> int | None:
+    """The seed of the training run a learned agent's checkpoint comes from (None otherwise)."""
+    training = getattr(agent, "training_info", None) or {}
+    return (training.get("config") or {}).get("seed")
+
+
 def command_line(request: EvalRequest, out) -> str:
     parts = ["cirn-mj eval", f"--suite {request.suite}", f"--agent {request.agent}"]
     if request.checkpoint:
@@ -197,6 +209,8 @@ def command_line(request: EvalRequest, out) -> str:
         parts.append(f"--episodes {request.episodes}")
     if request.mode != "cached":
         parts.append(f"--mode {request.mode}")
+    if request.test_set and request.test_set != CANONICAL:
+        parts.append(f"--test-set {request.test_set}")
     if request.backend != "local":
         parts.append(f"--backend {request.backend}")
     parts.append(f"--out {out}")
@@ -237,7 +251,7 @@ def _dispatch(request: EvalRequest, suite, agent, checkpoint, todo, keep, ray_se
     jobs = [(str(suite.path), request.agent, checkpoint, shard, request.mode, request.batch, threads)
             for shard in shards]
     if request.backend == "ray":
-        ray_session.run(jobs, keep)
+        ray_session.run(_run_shard, jobs, keep)
     elif request.workers == 1:
         import cirn_mj.eval.runner as runner
 
@@ -251,55 +265,3 @@ def _dispatch(request: EvalRequest, suite, agent, checkpoint, todo, keep, ray_se
         with ProcessPoolExecutor(request.workers, mp_context=multiprocessing.get_context("spawn")) as pool:
             for future in as_completed([pool.submit(_run_shard, job) for job in jobs]):
                 keep(future.result())
-
-
-def _check_reachable(address: str, timeout: float = 3.0) -> None:
-    """Fail fast on an address nothing listens at (ray.init would retry for minutes)."""
-    import socket
-
-    if address == "auto":
-        return
-    hostport = address.split("://", 1)[-1]
-    host, _, port = hostport.rpartition(":")
-    try:
-        with socket.create_connection((host or "127.0.0.1", int(port)), timeout=timeout):
-            pass
-    except (OSError, ValueError) as error:
-        raise CirnError(f"cannot connect to Ray at {address!r} ({error}); start a cluster with "
-                        "`ray start --head` or check --address") from None
-
-
-class RaySession:
-    """A Ray connection for one evaluation: to `address`, or a local instance started here."""
-
-    def __init__(self, address: str | None, workers: int):
-        try:
-            import ray
-        except ImportError:
-            raise CirnError("--backend ray needs Ray; install cirn-mj[ray] (or pip install ray)") from None
-        self.ray, self.started = ray, False
-        if ray.is_initialized():
-            return
-        if address:
-            _check_reachable(address)
-        try:
-            if address:
-                ray.init(address=address, log_to_driver=False)
-            else:
-                ray.init(num_cpus=workers if workers > 1 else None, include_dashboard=False,
-                         log_to_driver=False)
-        except Exception as error:
-            raise CirnError(f"cannot connect to Ray at {address or 'a local instance'!r}: "
-                            f"{str(error).splitlines()[0][:200]}") from None
-        self.started = True
-
-    def run(self, jobs, keep) -> None:
-        task = self.ray.remote(num_cpus=1)(_run_shard)
-        pending = [task.remote(job) for job in jobs]
-        while pending:
-            ready, pending = self.ray.wait(pending, num_returns=1)
-            keep(self.ray.get(ready[0]))
-
-    def close(self) -> None:
-        if self.started:
-            self.ray.shutdown()

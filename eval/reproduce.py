@@ -46,7 +46,8 @@ def _train_one(args) -> dict:
 def reproduce(out: str | Path = "reproduce", backend: str = "local", address: str | None = None,
               episodes: int = TRAINING["episodes"], eval_episodes: int | None = None, suites=None,
               threads: int = TRAINING["threads"], ship: bool = False, stages=STAGES) -> dict:
-    from cirn_mj.eval.evaluate import EvalRequest, RaySession, evaluate
+    from cirn_mj.eval.evaluate import EvalRequest, evaluate
+    from cirn_mj.parallel import RaySession
     from cirn_mj.eval.report import write_report
     from cirn_mj.navcache import build_caches
     from cirn_mj.scene import scenes_dir

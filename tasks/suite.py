@@ -17,24 +17,25 @@ from __future__ import annotations
 
 import hashlib
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from cirn_mj.errors import CirnError, unknown
 from cirn_mj.navgraph import START_RULES
 from cirn_mj.paths import suites_dir
 from cirn_mj.rules import TRAIN_STEPS, eval_steps
-from cirn_mj.scenegen.canonical import SPLIT_SIZES, canonical_scenes
+from cirn_mj.scenegen.canonical import canonical_scenes
+from cirn_mj.scene_sets import CANONICAL, SPLITS, load_scene_set
 from cirn_mj.taxonomy import ROOM_TYPES, ClassSplit, get_split
 
 SUITES_DIR = suites_dir()
 GROUPS = ("test_class", "train_class", "val")  # episode datasets of a suite
 EVAL_GROUPS = ("test_class", "train_class")  # what `cirn-mj eval` reports
 _KEYS = {"name", "title", "table", "split", "train_room_types", "test_room_types", "scenes",
-         "seed", "start_rule", "episodes_per_room", "datasets", "paper"}
+         "seed", "start_rule", "episodes_per_room", "datasets", "test_sets", "paper"}
 # Episode lengths are a rule of the task (`cirn_mj.rules`), the same in every suite.
 _RULE_KEYS = ("train_steps", "eval_steps")
-_REQUIRED = _KEYS - {"paper", "datasets", "title", "table"}
+_REQUIRED = _KEYS - {"paper", "datasets", "test_sets", "title", "table"}
 
 
 @dataclass(frozen=True)
@@ -70,6 +71,34 @@ class Suite:
     datasets: dict[str, Dataset] = field(repr=False)
     paper: dict = field(repr=False)  # agent -> group -> bucket -> {"SR", "SPL"}
     path: Path | None = field(default=None, repr=False)
+    # The test rooms of the evaluation groups: the canonical ones (the suite's own, beside
+    # the paper) or another scene set's test split (`for_test_set`), with its own datasets.
+    test_set: str = CANONICAL
+    test_datasets: dict[str, dict[str, Dataset]] = field(default_factory=dict, repr=False)
+
+    def for_test_set(self, name: str | None) -> Suite:
+        """This suite evaluated on scene set `name`'s test rooms (None or "canonical": itself)."""
+        if name is None or name == self.test_set:
+            return self
+        scene_set = load_scene_set(name)
+        for room in self.room_types:
+            if not scene_set.count("test", room):
+                raise CirnError(f"scene set {name!r} has no test rooms of type {room!r}, which "
+                                f"suite {self.name!r} evaluates on; choose a set with test rooms "
+                                "of every room type")
+        return replace(self, test_set=name)
+
+    def datasets_groups(self) -> tuple[str, ...]:
+        """The episode groups this suite draws on its test rooms' set: all three on its own
+        rooms, the evaluation groups on another test set."""
+        return GROUPS if self.test_set == CANONICAL else EVAL_GROUPS
+
+    @property
+    def test_episodes_per_room(self) -> int:
+        """Episodes per room type and evaluation group on the test rooms."""
+        if self.test_set == CANONICAL:
+            return self.episodes_per_room
+        return load_scene_set(self.test_set).test_episodes_per_room or self.episodes_per_room
 
     @property
     def train_steps(self) -> int:
@@ -113,6 +142,8 @@ class Suite:
             raise unknown("scene role", role, tuple(self.scene_splits))
         if room_types is None:
             room_types = self.train_room_types if role != "test" else self.room_types
+        if role == "test" and self.test_set != CANONICAL:
+            return load_scene_set(self.test_set).names("test", room_types)
         split = self.scene_splits[role]
         return [c.name for r in room_types for c in canonical_scenes(split, r)]
 
@@ -137,6 +168,15 @@ class Suite:
     def dataset(self, group: str) -> Dataset:
         if group not in GROUPS:
             raise unknown("episode group", group, GROUPS)
+        if self.test_set != CANONICAL:
+            if group not in EVAL_GROUPS:
+                raise CirnError(f"the {group} episodes are drawn on the suite's own rooms, not on "
+                                f"test set {self.test_set!r}")
+            if group not in self.test_datasets.get(self.test_set, {}):
+                raise CirnError(f"suite {self.name!r} has no {group} episodes on test set "
+                                f"{self.test_set!r} yet; run `cirn-mj suites make-episodes "
+                                f"{self.name} --test-set {self.test_set}`")
+            return self.test_datasets[self.test_set][group]
         if group not in self.datasets:
             raise CirnError(f"suite {self.name!r} has no {group} episodes yet; run "
                             f"`cirn-mj suites make-episodes {self.name}`")
@@ -216,20 +256,19 @@ def _suite_from_record(record: dict, path: Path) -> Suite:
     if not isinstance(scenes, dict) or set(scenes) != {"train", "val", "test"}:
         raise CirnError(f"{where}: scenes must map train, val and test to canonical splits")
     for role, sp in scenes.items():
-        if sp not in SPLIT_SIZES:
+        if sp not in SPLITS:
             raise CirnError(f"{where}: scenes.{role} {sp!r} is not a canonical split; allowed: "
-                            f"{', '.join(SPLIT_SIZES)}")
+                            f"{', '.join(SPLITS)}")
     if scenes["test"] in (scenes["train"], scenes["val"]):
         raise CirnError(f"{where}: the test scenes must not be the train or val scenes")
     if record["start_rule"] not in START_RULES:
         raise CirnError(f"{where}: {unknown('start rule', record['start_rule'], START_RULES)}")
-    datasets = {}
-    for group, entry in (record.get("datasets") or {}).items():
-        if group not in GROUPS:
-            raise CirnError(f"{where}: datasets: {unknown('episode group', group, GROUPS)}")
-        if not isinstance(entry, dict) or set(entry) != {"file", "sha256"}:
-            raise CirnError(f"{where}: datasets.{group} must have exactly 'file' and 'sha256'")
-        datasets[group] = Dataset(group, path.parent / entry["file"], str(entry["sha256"]))
+    datasets = _datasets(record.get("datasets") or {}, GROUPS, "datasets", path)
+    test_datasets = {}
+    for set_name, entries in (record.get("test_sets") or {}).items():
+        if not isinstance(entries, dict):
+            raise CirnError(f"{where}: test_sets.{set_name} must be a table of episode groups")
+        test_datasets[set_name] = _datasets(entries, EVAL_GROUPS, f"test_sets.{set_name}", path)
     return Suite(
         name=record["name"], title=str(record.get("title", record["name"])),
         table=record.get("table"), split=split, train_room_types=train_rooms,
@@ -237,7 +276,19 @@ def _suite_from_record(record: dict, path: Path) -> Suite:
         seed=_positive(record["seed"], "seed", where, allow_zero=True),
         start_rule=record["start_rule"],
         episodes_per_room=_positive(record["episodes_per_room"], "episodes_per_room", where),
-        datasets=datasets, paper=record.get("paper", {}), path=path)
+        datasets=datasets, paper=record.get("paper", {}), path=path, test_datasets=test_datasets)
+
+
+def _datasets(entries: dict, groups, key: str, path: Path) -> dict[str, Dataset]:
+    where = f"suite file {str(path)!r}"
+    out = {}
+    for group, entry in entries.items():
+        if group not in groups:
+            raise CirnError(f"{where}: {key}: {unknown('episode group', group, groups)}")
+        if not isinstance(entry, dict) or set(entry) != {"file", "sha256"}:
+            raise CirnError(f"{where}: {key}.{group} must have exactly 'file' and 'sha256'")
+        out[group] = Dataset(group, path.parent / entry["file"], str(entry["sha256"]))
+    return out
 
 
 def _room_types(value, key: str, where: str) -> tuple[str, ...]:
@@ -269,33 +320,55 @@ _DATASETS_MARKER = "# Episode datasets, written by `cirn-mj suites make-episodes
 def make_episodes(suite: Suite, cache_directory=None) -> dict[str, Dataset]:
     """Sample the suite's episode datasets (`episodes_per_room` per room type and group, from
     the suite's seed), write them under `tasks/episodes/<suite>/` and record their sha256 in
-    the suite file. Deterministic: the same suite and scenes give the same bytes."""
+    the suite file. Deterministic: the same suite and scenes give the same bytes.
+
+    For a suite on another test set (`suite.for_test_set(name)`), only the evaluation groups
+    are drawn, on that set's test rooms (`test_episodes_per_room` per room type and group),
+    under `tasks/episodes/<suite>/<set>/`, and recorded in the suite file's `test_sets`."""
     from cirn_mj.episodes import sample_episodes, save_episodes
-    from cirn_mj.files import atomic_write
 
     if suite.path is None:
         raise CirnError(f"suite {suite.name!r} has no file to record its datasets in")
-    datasets = {}
-    for g, group in enumerate(GROUPS):
+    own = suite.test_set == CANONICAL
+    groups = suite.datasets_groups()
+    per_room = suite.test_episodes_per_room if not own else suite.episodes_per_room
+    folder = Path("episodes") / suite.name / ("" if own else suite.test_set)
+    made = {}
+    for group in groups:
+        g = GROUPS.index(group)  # the same sampling seed as the suite's own group
         rooms = suite.test_room_types if group == "test_class" else suite.train_room_types
         episodes = []
         for r in rooms:
             scenes = [n for n in suite.group_scenes(group) if n.startswith(f"{r}_")]
             targets = {r: suite.targets(group)[r]}
-            episodes += sample_episodes(scenes, suite.episodes_per_room, seed=suite.seed * 100 + g * 10
+            episodes += sample_episodes(scenes, per_room, seed=suite.seed * 100 + g * 10
                                         + ROOM_TYPES.index(r), targets=targets,
                                         cache_directory=cache_directory, start_rule=suite.start_rule)
-        relative = Path("episodes") / suite.name / f"{group}.json.gz"
-        path = save_episodes(suite.path.parent / relative, episodes,
-                             meta={"suite": suite.name, "group": group, "seed": suite.seed,
-                                   "start_rule": suite.start_rule})
-        datasets[group] = Dataset(group, path, sha256_of(path))
-    text = suite.path.read_text()
+        meta = {"suite": suite.name, "group": group, "seed": suite.seed, "start_rule": suite.start_rule}
+        if not own:
+            meta["test_set"] = suite.test_set
+        path = save_episodes(suite.path.parent / folder / f"{group}.json.gz", episodes, meta=meta)
+        made[group] = Dataset(group, path, sha256_of(path))
+    datasets = made if own else suite.datasets
+    test_datasets = dict(suite.test_datasets)
+    if not own:
+        test_datasets[suite.test_set] = made
+    _write_datasets(suite.path, datasets, test_datasets)
+    return made
+
+
+def _write_datasets(path: Path, datasets: dict, test_datasets: dict) -> None:
+    """Rewrite the generated block at the end of a suite file."""
+    from cirn_mj.files import atomic_write
+
+    def lines(entries: dict) -> list[str]:
+        return [f'{group} = {{ file = "{data.path.relative_to(path.parent).as_posix()}", '
+                f'sha256 = "{data.sha256}" }}' for group, data in entries.items()]
+
+    text = path.read_text()
     if _DATASETS_MARKER in text:
         text = text[:text.index(_DATASETS_MARKER)]
-    block = [_DATASETS_MARKER, "[datasets]"]
-    for group, data in datasets.items():
-        rel = data.path.relative_to(suite.path.parent).as_posix()
-        block.append(f'{group} = {{ file = "{rel}", sha256 = "{data.sha256}" }}')
-    atomic_write(suite.path, (text.rstrip("\n") + "\n\n" + "\n".join(block) + "\n").encode())
-    return datasets
+    block = [_DATASETS_MARKER, "[datasets]", *lines(datasets)]
+    for set_name in sorted(test_datasets):
+        block += ["", f'[test_sets."{set_name}"]', *lines(test_datasets[set_name])]
+    atomic_write(path, (text.rstrip("\n") + "\n\n" + "\n".join(block) + "\n").encode())

@@ -25,6 +25,8 @@ def add_commands(sub) -> None:
     v.add_argument("--workers", type=int, default=1, help="processes (local) or CPUs (a local Ray)")
     v.add_argument("--backend", default="local", help="local (default) or ray")
     v.add_argument("--address", help="Ray cluster address (with --backend ray), e.g. ray://head:10001")
+    v.add_argument("--test-set", help="evaluate on this scene set's test rooms (e.g. test-400; default: "
+                   "the suite's own); results go to OUT/<test-set>/<suite>/<agent>/")
     v.add_argument("--out", default="results", help="results folder (default: results)")
     v.add_argument("--fresh", action="store_true", help="discard an earlier run in the folder instead of continuing it")
     v.set_defaults(run=_cmd_eval)
@@ -68,7 +70,7 @@ def _cmd_eval(args) -> None:
     request = EvalRequest(suite=args.suite, agent=args.agent, checkpoint=args.checkpoint,
                           groups=GROUP_CHOICES[args.group], episodes=args.episodes, mode=args.mode,
                           workers=args.workers, backend=args.backend, address=args.address,
-                          fresh=args.fresh)
+                          fresh=args.fresh, test_set=args.test_set)
     metrics = evaluate(request, out=args.out)
     print(metrics["table"])
     print(f"results in {metrics['folder']}")

@@ -34,6 +34,8 @@ def add_commands(sub) -> None:
     s = sub.add_parser("suites", help="list the benchmark suites, or (re)make their episode datasets")
     s.add_argument("action", nargs="?", default="list", help="list (default) or make-episodes")
     s.add_argument("names", nargs="*", help="suites (default: all)")
+    s.add_argument("--test-set", help="make-episodes: draw the evaluation groups on this scene set's "
+                   "test rooms (see `cirn-mj scene-sets`)")
     s.set_defaults(run=_cmd_suites)
 
 
@@ -116,7 +118,11 @@ def _cmd_episodes(args) -> None:
 def _suites_make_episodes(suites) -> None:
     from cirn_mj.tasks.suite import make_episodes
 
+    from cirn_mj.navcache import build_caches
+
     for suite in suites:
+        # A test set's rooms are generated and cached on first use, in parallel, with a bar.
+        build_caches(sorted({n for g in suite.datasets_groups() for n in suite.group_scenes(g)}))
         datasets = make_episodes(suite)
         print(f"{suite.name}: " + ", ".join(f"{g} {d.path.name} ({d.sha256[:12]})"
                                              for g, d in datasets.items()))
@@ -145,4 +151,8 @@ def _cmd_suites(args) -> None:
     if args.action not in SUITE_ACTIONS:
         raise CirnError(f"unknown suites action {args.action!r}; allowed: {', '.join(SUITE_ACTIONS)}")
     suites = [load_suite(n) for n in args.names] if args.names else all_suites()
+    if args.test_set:
+        if args.action != "make-episodes":
+            raise CirnError("--test-set goes with `cirn-mj suites make-episodes`")
+        suites = [s.for_test_set(args.test_set) for s in suites]
     SUITE_ACTIONS[args.action](suites)

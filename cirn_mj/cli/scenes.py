@@ -17,8 +17,17 @@ def add_commands(sub) -> None:
     g.add_argument("--name", help="scene name (default <room_type>_seed<seed>)")
     g.add_argument("--out", help="output directory (default: . ; scenes_xml with --canonical)")
     g.add_argument("--canonical", action="store_true", help="regenerate the 140 canonical scenes")
+    g.add_argument("--set", dest="scene_set",
+                   help="generate and cache a scene set (see `cirn-mj scene-sets`), resumable")
+    g.add_argument("--backend", default="local", help="local or ray (with --set)")
+    g.add_argument("--address", help="Ray cluster address (default: a local instance)")
+    g.add_argument("--no-cache", action="store_true", help="with --set: rooms only, no navigation caches")
     g.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
     g.set_defaults(run=_cmd_generate)
+
+    s = sub.add_parser("scene-sets", help="the scene sets, their sizes and what is on disk")
+    s.add_argument("--json", action="store_true")
+    s.set_defaults(run=_cmd_scene_sets)
 
     r = sub.add_parser("render", help="save RGB, segmentation and boxes of one ego view")
     r.add_argument("scene", help="a canonical scene name (e.g. kitchen_test_00) or an .xml path")
@@ -42,6 +51,9 @@ def _cmd_generate(args) -> None:
     from cirn_mj.scenegen import generate_canonical, generate_scene, write_scene
     from cirn_mj.taxonomy import check_room_type
 
+    if args.scene_set:
+        _generate_set(args)
+        return
     if args.canonical:
         out = Path(args.out or "scenes_xml")
         names = generate_canonical(out, workers=args.workers)
@@ -57,6 +69,46 @@ def _cmd_generate(args) -> None:
     m = scene.manifest
     print(f"wrote {path} ({len(m['instances'])} instances, {len({i['class'] for i in m['instances']})} "
           f"classes, {m['reachable_fraction']:.0%} of the floor reachable)")
+
+
+def _generate_set(args) -> None:
+    from cirn_mj.scene_sets import load_scene_set
+    from cirn_mj.set_generation import generate_set
+
+    if args.room_type or args.seed is not None or args.canonical or args.out:
+        raise CirnError("--set generates a whole scene set into the data folder; it takes "
+                        "--backend, --workers and --address, not --room-type, --seed, --out or --canonical")
+    scene_set = load_scene_set(args.scene_set)
+    result = generate_set(scene_set, backend=args.backend, workers=args.workers, address=args.address,
+                          build_cache=not args.no_cache)
+    made = f"{result['generated']} generated" + (
+        f" ({result['generate_s_per_room']:.2f} s to generate and {result['cache_s_per_room'] or 0:.2f} s "
+        "to cache per room, one worker's time)" if result["generated"] else "")
+    print(f"scene set {scene_set.name}: {result['rooms']} rooms in {scene_set.folder}, {made}, "
+          f"{result['seconds'] / 60:.1f} min")
+
+
+def _cmd_scene_sets(args) -> None:
+    import json
+
+    from cirn_mj.scene_sets import SPLITS, scene_sets
+    from cirn_mj.set_generation import set_status
+
+    rows = []
+    for scene_set in scene_sets().values():
+        sizes = {split: scene_set.count(split) for split in SPLITS}
+        rows.append({"name": scene_set.name, "title": scene_set.title, **sizes,
+                     "seeds": [[r.first_seed, r.last_seed] for r in scene_set.ranges],
+                     "folder": str(scene_set.folder), **set_status(scene_set)})
+    if args.json:
+        print(json.dumps(rows, indent=1))
+        return
+    print("| set | train | val | test | on disk | cached | seeds | folder |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        seeds = f"{min(a for a, _ in r['seeds'])}-{max(b for _, b in r['seeds'])}"
+        print(f"| {r['name']} | {r['train']:,} | {r['val']:,} | {r['test']:,} | {r['present']:,} / "
+              f"{r['rooms']:,} | {r['cached']:,} | {seeds} | {r['folder']} |")
 
 
 def _cmd_render(args) -> None:

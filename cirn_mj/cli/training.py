@@ -19,6 +19,8 @@ def add_commands(sub) -> None:
     t.add_argument("--out", help="run folder (default $CIRN_MJ_CACHE/runs/<agent>-<suite>-seed<k>)")
     t.add_argument("--resume", action="store_true", help="continue the run in --out from its last checkpoint")
     t.add_argument("--lr", type=float, default=d["lr"], help="Adam learning rate (chosen on val)")
+    t.add_argument("--entropy-coef", type=float, default=d["entropy_coef"],
+                   help="weight of the entropy bonus in the loss (chosen on val)")
     t.add_argument("--num-envs", type=int, default=d["num_envs"], help="episodes stepped at once")
     t.add_argument("--rollout", type=int, default=d["rollout"], help="steps per update")
     t.add_argument("--eval-every", type=int, default=d["eval_every"],
@@ -45,7 +47,7 @@ def add_commands(sub) -> None:
 
 
 # The `train` flags that are TrainConfig fields of the same name.
-CONFIG_FLAGS = ("episodes", "seed", "num_envs", "rollout", "lr", "eval_every", "threads",
+CONFIG_FLAGS = ("episodes", "seed", "num_envs", "rollout", "lr", "entropy_coef", "eval_every", "threads",
                 "train_scenes", "val_scenes", "val_episodes")
 
 

@@ -1,41 +1,24 @@
 """The canonical scene set in `scenes_xml/`: per room type 20 train, 5 val and 10 test scenes.
 
-Names are `<room_type>_<split>_<index>` and seeds follow from them, so the whole set is a
-pure function of this table and the generator: `cirn-mj generate --canonical` rebuilds it,
+Names are `<room_type>_<split>_<index>` and seeds follow from the scene set file
+`tasks/scene_sets/canonical.toml`, so the whole set is a pure function of that file and the
+generator: `cirn-mj generate --canonical` rebuilds it,
 and a test checks that the files do not change.
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
 from pathlib import Path
 
 from cirn_mj.parallel import map_with_progress
-
-from cirn_mj.taxonomy import ROOM_TYPES
-
-SPLIT_SIZES = {"train": 20, "val": 5, "test": 10}
-_SPLIT_SEED_OFFSET = {"train": 0, "val": 100, "test": 200}
+from cirn_mj.scene_sets import CANONICAL, Room, load_scene_set
 
 
-@dataclass(frozen=True)
-class CanonicalScene:
-    name: str
-    room_type: str
-    split: str
-    seed: int
-
-
-def canonical_scenes(split: str | None = None, room_type: str | None = None) -> list[CanonicalScene]:
-    out = []
-    for r, room in enumerate(ROOM_TYPES):
-        for sp, n in SPLIT_SIZES.items():
-            for i in range(n):
-                seed = 1000 * (r + 1) + _SPLIT_SEED_OFFSET[sp] + i
-                out.append(CanonicalScene(f"{room}_{sp}_{i:02d}", room, sp, seed))
-    return [c for c in out if (split is None or c.split == split)
-            and (room_type is None or c.room_type == room_type)]
+def canonical_scenes(split: str | None = None, room_type: str | None = None) -> list[Room]:
+    """The canonical rooms (`tasks/scene_sets/canonical.toml`), optionally of one split and
+    room type."""
+    return load_scene_set(CANONICAL).rooms(split, room_type)
 
 
 def _generate_one(args) -> str:
@@ -46,7 +29,7 @@ def _generate_one(args) -> str:
     return spec.name
 
 
-def generate_canonical(out_dir: str | Path, specs: list[CanonicalScene] | None = None,
+def generate_canonical(out_dir: str | Path, specs: list[Room] | None = None,
                        workers: int | None = None, progress: bool = True) -> list[str]:
     """Generate `specs` (all canonical scenes by default) into `out_dir`, in parallel."""
     specs = canonical_scenes() if specs is None else specs

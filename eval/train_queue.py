@@ -1,0 +1,70 @@
+"""Run a queue of training runs one after another, each resumable, so that work longer than a
+session (extra seeds, hyper-parameter choices, the scaling curve) survives being killed.
+
+    python -m cirn_mj.eval.train_queue eval/queues/seeds.toml [--runs-dir runs] [--threads N]
+
+A queue file lists runs as `[[run]]` tables whose keys are `TrainConfig` fields (`agent`,
+`suite`, `seed`, `lr`, `entropy_coef`, `episodes`, `train_scenes`, ...) plus `name`, the run
+folder's name under `--runs-dir`. A run whose folder holds `done.json` is skipped, one with a
+`last.pt` is resumed (`cirn-mj train --resume`: the same weights as an uninterrupted run), any
+other is started. `done.json` records the result and the wall time. Kill the queue at any
+moment and start it again with the same command.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tomllib
+from pathlib import Path
+
+from cirn_mj.errors import CirnError
+from cirn_mj.files import atomic_write
+
+
+def read_queue(path: Path) -> list[dict]:
+    """The runs of a queue file, each a dict of TrainConfig fields and `name`."""
+    from cirn_mj.train_config import TrainConfig
+
+    if not path.is_file():
+        raise CirnError(f"queue file {str(path)!r} does not exist")
+    runs = tomllib.loads(path.read_text()).get("run", [])
+    if not runs:
+        raise CirnError(f"queue file {str(path)!r} lists no [[run]] tables")
+    names = [r.get("name") for r in runs]
+    if None in names or len(set(names)) != len(names):
+        raise CirnError(f"every run in {str(path)!r} needs a unique name; got {names}")
+    for run in runs:  # a bad setting fails before any run starts
+        TrainConfig(**{k: v for k, v in run.items() if k != "name"})
+    return runs
+
+
+def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
+    from cirn_mj.train import TrainConfig, train
+
+    runs = read_queue(path)
+    for i, run in enumerate(runs, 1):
+        out = runs_dir / run["name"]
+        if (out / "done.json").is_file():
+            print(f"[{i}/{len(runs)}] {run['name']}: done")
+            continue
+        settings = {k: v for k, v in run.items() if k != "name"}
+        settings.setdefault("threads", threads)
+        cfg = TrainConfig(**settings)
+        resume = (out / "last.pt").is_file()
+        print(f"[{i}/{len(runs)}] {run['name']}: {'resuming' if resume else 'starting'}", flush=True)
+        result = train(cfg, out=out, resume=resume)
+        atomic_write(out / "done.json", (json.dumps(result, indent=1) + "\n").encode())
+
+
+def main(argv=None) -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("queue", type=Path)
+    p.add_argument("--runs-dir", type=Path, default=Path("runs"))
+    p.add_argument("--threads", type=int, default=0, help="torch threads per run (0: every core)")
+    args = p.parse_args(argv)
+    run_queue(args.queue, args.runs_dir, args.threads)
+
+
+if __name__ == "__main__":
+    main()
