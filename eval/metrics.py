@@ -9,8 +9,15 @@ and `get_bucketed_metrics`, reused by SSNet and CIRN):
 - Buckets: every episode (L >= 1) and those with L >= 5.
 
 Also the mean episode length (P), the mean remaining distance to a goal at the end (in
-actions), and bootstrap 95% intervals for SR and SPL from a seeded generator, so that the
-same results always print the same interval. SR and SPL are reported in percent.
+actions), bootstrap 95% intervals for SR and SPL from a seeded generator, so that the
+same results always print the same interval, and SR and SPL per target class. SR and SPL
+are reported in percent.
+
+Two intervals: `SR_ci` resamples episodes, as if every episode were an independent draw;
+`SR_ci_rooms` resamples rooms (the record's scene), then episodes within each drawn room.
+Episodes in one room share its layout and succeed or fail together more often than
+episodes of different rooms, so the room-level interval is the honest one for a claim
+about rooms in general; it is the wider one whenever rooms differ.
 """
 
 from __future__ import annotations
@@ -22,6 +29,7 @@ import numpy as np
 BUCKETS = {"L>=1": 1, "L>=5": 5}
 BOOTSTRAP_SAMPLES = 2000
 BOOTSTRAP_SEED = 0
+_DRAWS_PER_CHUNK = 4_000_000  # episode draws held in memory at once by the room bootstrap
 
 
 def episode_spl(success: bool, L: int, P: int) -> float:
@@ -41,26 +49,99 @@ def bootstrap_ci(values: np.ndarray, samples: int = BOOTSTRAP_SAMPLES, seed: int
     return [float(lo), float(hi)]
 
 
-def bucket_metrics(success: np.ndarray, spl: np.ndarray) -> dict:
-    """SR, SPL (percent), their intervals and n, for one bucket of episodes."""
-    pct = lambda v: round(100.0 * float(v), 2)  # noqa: E731
+def room_bootstrap_cis(columns: list[np.ndarray], rooms, samples: int = BOOTSTRAP_SAMPLES,
+                       seed: int = BOOTSTRAP_SEED) -> list[list[float]]:
+    """Two-level bootstrap 95% percentile intervals of the mean of each of `columns` (arrays
+    of one value per episode) whose episodes lie in `rooms` (one name per episode).
+
+    Each sample draws as many rooms as there are, with replacement, then in each drawn room
+    as many of its episodes as it has, with replacement, and takes the mean over all drawn
+    episodes. The columns share the draws (one interval each, as if computed alone: the
+    generator is seeded the same way for every call)."""
+    columns = [np.asarray(c, dtype=np.float64) for c in columns]
+    n = len(rooms)
+    if n == 0:
+        return [[0.0, 0.0] for _ in columns]
+    _, room_of = np.unique(np.asarray(rooms, dtype=str), return_inverse=True)
+    order = np.argsort(room_of, kind="stable")  # each room's episodes side by side
+    grouped = np.stack([c[order] for c in columns])
+    sizes = np.bincount(room_of)
+    offsets = np.concatenate(([0], np.cumsum(sizes)[:-1]))
+    rng = np.random.default_rng(seed)
+    means = np.empty((len(columns), samples))
+    chunk = max(1, _DRAWS_PER_CHUNK // n)  # samples per chunk: memory stays bounded
+    for start in range(0, samples, chunk):
+        k = min(chunk, samples - start)
+        drawn = rng.integers(0, len(sizes), size=(k, len(sizes)))  # rooms of each sample
+        per_room = sizes[drawn]
+        flat = np.repeat(drawn.ravel(), per_room.ravel())  # one entry per episode to draw
+        picks = offsets[flat] + rng.integers(0, sizes[flat])  # an episode of that room
+        totals = per_room.sum(axis=1)
+        ends = np.cumsum(totals)
+        for j, values in enumerate(grouped):
+            sums = np.add.reduceat(values[picks], ends - totals)
+            means[j, start:start + k] = sums / totals
+    return [[float(v) for v in np.percentile(m, [2.5, 97.5])] for m in means]
+
+
+def room_bootstrap_ci(values: np.ndarray, rooms, samples: int = BOOTSTRAP_SAMPLES,
+                      seed: int = BOOTSTRAP_SEED) -> list[float]:
+    """95% two-level (rooms, then episodes within them) interval of the mean of `values`."""
+    return room_bootstrap_cis([values], rooms, samples, seed)[0]
+
+
+def _pct(value) -> float:
+    return round(100.0 * float(value), 2)
+
+
+def bucket_metrics(success: np.ndarray, spl: np.ndarray, rooms=None) -> dict:
+    """SR, SPL (percent), their intervals and n, for one bucket of episodes; with `rooms`
+    (each episode's scene) also the room-level intervals and the number of rooms."""
     if len(success) == 0:
-        return {"SR": 0.0, "SPL": 0.0, "SR_ci": [0.0, 0.0], "SPL_ci": [0.0, 0.0], "n": 0}
-    return {"SR": pct(success.mean()), "SPL": pct(spl.mean()),
-            "SR_ci": [pct(v) for v in bootstrap_ci(success)],
-            "SPL_ci": [pct(v) for v in bootstrap_ci(spl)], "n": int(len(success))}
+        out = {"SR": 0.0, "SPL": 0.0, "SR_ci": [0.0, 0.0], "SPL_ci": [0.0, 0.0], "n": 0}
+    else:
+        out = {"SR": _pct(success.mean()), "SPL": _pct(spl.mean()),
+               "SR_ci": [_pct(v) for v in bootstrap_ci(success)],
+               "SPL_ci": [_pct(v) for v in bootstrap_ci(spl)], "n": int(len(success))}
+    if rooms is not None:
+        sr_ci, spl_ci = room_bootstrap_cis([success, spl], rooms)
+        out["SR_ci_rooms"] = [_pct(v) for v in sr_ci]
+        out["SPL_ci_rooms"] = [_pct(v) for v in spl_ci]
+        out["rooms"] = len(set(rooms))
+    return out
+
+
+def per_class_metrics(results: Iterable) -> dict[str, dict]:
+    """SR, SPL (percent, L >= 1) and n per target class, classes in name order. Records
+    without a `target` are left out."""
+    rows = [r if isinstance(r, dict) else r.to_json() for r in results]
+    by_class: dict[str, list[dict]] = {}
+    for r in rows:
+        if r.get("target") is not None:
+            by_class.setdefault(str(r["target"]), []).append(r)
+    out = {}
+    for target in sorted(by_class):
+        group = by_class[target]
+        success = np.array([bool(r["success"]) for r in group], dtype=np.float64)
+        spl = np.array([episode_spl(bool(r["success"]), int(r["L"]), int(r["P"])) for r in group])
+        out[target] = {"SR": _pct(success.mean()), "SPL": _pct(spl.mean()), "n": len(group)}
+    return out
 
 
 def compute_metrics(results: Iterable) -> dict:
     """Metrics of episode results (objects or dicts with `success`, `L`, `P`,
-    `distance_to_goal`); SPL is recomputed from S, L and P."""
+    `distance_to_goal`, `scene` and `target`); SPL is recomputed from S, L and P. (Records
+    without a `scene` count as one room between them, without a `target` as no class.)"""
     rows = [r if isinstance(r, dict) else r.to_json() for r in results]
     success = np.array([bool(r["success"]) for r in rows], dtype=np.float64)
     L = np.array([int(r["L"]) for r in rows])
     P = np.array([int(r["P"]) for r in rows])
+    rooms = np.array([str(r.get("scene", "")) for r in rows], dtype=str)
     spl = np.array([episode_spl(s, l_, p) for s, l_, p in zip(success, L, P)])
-    out = {name: bucket_metrics(success[L >= low], spl[L >= low]) for name, low in BUCKETS.items()}
+    out = {name: bucket_metrics(success[L >= low], spl[L >= low], rooms[L >= low])
+           for name, low in BUCKETS.items()}
     out["mean_length"] = round(float(P.mean()), 2) if len(P) else 0.0
     dist = np.array([int(r["distance_to_goal"]) for r in rows])
     out["mean_distance_to_goal"] = round(float(dist[dist >= 0].mean()), 2) if (dist >= 0).any() else 0.0
+    out["per_class"] = per_class_metrics(rows)
     return out

@@ -1,23 +1,41 @@
 """Tables in the layout of the paper's Tables 1-5, our numbers beside the paper's, and a plot.
 
 `suite_table` is one suite's table (markdown): per agent a row of ours (SR and SPL at L>=1
-and L>=5, for the test classes and the train classes, with bootstrap 95% intervals for SR)
-and, where the paper reports that agent, a row of the paper's. `write_report` gathers every
-`metrics.json` under a results folder into `REPORT.md` and `results.png`.
+and L>=5, for the test classes and the train classes, with bootstrap 95% intervals for SR,
+over episodes and, where the metrics hold one, over rooms) and, where the paper reports that
+agent, a row of the paper's. `write_report` gathers every `metrics.json` under a results
+folder into `REPORT.md` and `results.png`.
+
+A results folder holds runs of the canonical test rooms (`DIR/<suite>/<agent>/`), of other
+test sets (`DIR/<test_set>/<suite>/<agent>/`) and of extra training seeds (say
+`DIR/seeds/seed1/[<test_set>/]<suite>/<agent>/`). Which test set and seed a run is of comes
+from its `metrics.json` (`test_set`, missing = canonical; `training_seed`), not from the
+folders; of the runs of one test set, suite and agent the one nearest the top of DIR is the
+shipped one, whose numbers the main tables show. The report adds, where such runs exist, a
+table per suite of the other test set beside the canonical rooms, SR and SPL per target
+class, and the spread over training seeds.
 """
 
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass
 from pathlib import Path
 
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
 
-AGENT_ORDER = ("random", "ssnet", "cirn", "oracle")
-DISPLAY = {"random": "random", "ssnet": "SSNet", "cirn": "CIRN", "oracle": "oracle (privileged)"}
+AGENT_ORDER = ("random", "spin", "approach", "ssnet", "cirn", "oracle")
+DISPLAY = {"random": "random", "spin": "spin (heuristic)", "approach": "approach (heuristic)",
+           "ssnet": "SSNet", "cirn": "CIRN", "oracle": "oracle (privileged)"}
 GROUP_TITLES = {"test_class": "test class", "train_class": "train class"}
 BUCKETS = ("L>=1", "L>=5")
+CANONICAL = "canonical"  # the test set of a metrics.json that names none
+PER_CLASS_TEST_SET = "test-400"  # the per-class tables use it where a suite has results on it
+
+
+def _interval(ci) -> str:
+    return f"{ci[0]:.0f}–{ci[1]:.0f}"
 
 
 def _cell(metrics: dict | None, group: str, bucket: str, ci: bool) -> list[str]:
@@ -26,7 +44,8 @@ def _cell(metrics: dict | None, group: str, bucket: str, ci: bool) -> list[str]:
     m = metrics[group][bucket]
     sr = f"{m['SR']:.1f}"
     if ci:
-        sr += f" ({m['SR_ci'][0]:.0f}–{m['SR_ci'][1]:.0f})"
+        rooms = f"; rooms {_interval(m['SR_ci_rooms'])}" if "SR_ci_rooms" in m else ""
+        sr += f" ({_interval(m['SR_ci'])}{rooms})"
     return [sr, f"{m['SPL']:.1f}"]
 
 
@@ -48,32 +67,34 @@ def _order(labels) -> list[str]:
     return known + sorted(a for a in labels if a not in AGENT_ORDER)
 
 
+def _table(head: list[str], rows: list[list[str]]) -> str:
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    return "\n".join(lines + ["| " + " | ".join(row) + " |" for row in rows])
+
+
 def suite_table(suite, results: dict[str, dict], ci: bool = True) -> str:
     """Markdown table of one suite: `results` maps agent labels to their metrics records."""
     groups = [g for g in GROUP_TITLES if any(g in m for m in results.values())] or list(GROUP_TITLES)
     head = ["model", "source"]
-    sub = ["", ""]
     for g in groups:
         for b in BUCKETS:
             head += [f"{GROUP_TITLES[g]} {b.replace('>=', '≥')} SR", "SPL"]
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    del sub
-    labels = _order(set(results) | set(suite.paper))
-    for label in labels:
+    rows = []
+    for label in _order(set(results) | set(suite.paper)):
         name = DISPLAY.get(label, label)
         if label in results:
             row = [name, "ours"]
             for g in groups:
                 for b in BUCKETS:
                     row += _cell(results[label], g, b, ci)
-            lines.append("| " + " | ".join(row) + " |")
+            rows.append(row)
         if label in suite.paper:
             row = [name if label not in results else "", "paper"]
             for g in groups:
                 for b in BUCKETS:
                     row += _paper_cell(suite.paper[label], g, b)
-            lines.append("| " + " | ".join(row) + " |")
-    return "\n".join(lines)
+            rows.append(row)
+    return _table(head, rows)
 
 
 def summary_table(results: dict[str, dict[str, dict]], suites: dict) -> str:
@@ -93,14 +114,14 @@ def summary_table(results: dict[str, dict[str, dict]], suites: dict) -> str:
     with_train = "cirn" in agents
     if with_train:
         head.append("CIRN, train classes")
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    rows = []
     for name in names:
         suite = suites[name]
         row = [f"`{name}`", str(suite.table or "–")] + [cell(suite, a, "test_class") for a in agents]
         if with_train:
             row.append(cell(suite, "cirn", "train_class"))
-        lines.append("| " + " | ".join(row) + " |")
-    return "\n".join(lines)
+        rows.append(row)
+    return _table(head, rows)
 
 
 def summary_of(results_dir: str | Path) -> str:
@@ -109,25 +130,82 @@ def summary_of(results_dir: str | Path) -> str:
     return summary_table(results, suites_of(results))
 
 
-def load_results(results_dir: str | Path) -> dict[str, dict[str, dict]]:
-    """suite -> agent label -> metrics, from `<dir>/<suite>/<agent>/metrics.json`."""
+# --- reading a results folder ------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Run:
+    """One `metrics.json`: its suite and agent (the two folders above it, as `cirn-mj eval`
+    names them), the test set and training seed it says it is of, and how deep under the
+    results folder it lies (of several runs of one test set, suite and agent the shallowest
+    is the shipped one)."""
+
+    suite: str
+    agent: str
+    test_set: str
+    training_seed: int | None
+    depth: int
+    metrics: dict
+
+    @property
+    def key(self) -> tuple:
+        return (self.test_set, self.suite, self.agent, self.training_seed)
+
+
+def _read_run(path: Path, root: Path) -> Run:
+    try:
+        metrics = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as error:
+        raise CirnError(f"cannot read {str(path)!r}: {error}") from None
+    if not isinstance(metrics, dict):
+        raise CirnError(f"{str(path)!r} holds a JSON {type(metrics).__name__}, not a metrics record object")
+    seed = metrics.get("training_seed")
+    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int)):
+        raise CirnError(f"{str(path)!r} has training_seed {seed!r}; expected an integer or null")
+    return Run(suite=path.parent.parent.name, agent=path.parent.name,
+               test_set=str(metrics.get("test_set") or CANONICAL), training_seed=seed,
+               depth=len(path.relative_to(root).parts), metrics=metrics)
+
+
+def load_runs(results_dir: str | Path) -> list[Run]:
+    """Every `metrics.json` under a folder, at `<suite>/<agent>/metrics.json` or deeper,
+    shallowest first; of two runs of the same test set, suite, agent and seed the shallower
+    is kept."""
     root = Path(results_dir)
     if not root.is_dir():
         raise CirnError(f"results folder {str(root)!r} does not exist; run `cirn-mj eval` or "
                         "`cirn-mj benchmark` first")
-    out: dict[str, dict[str, dict]] = {}
-    for path in sorted(root.glob("*/*/metrics.json")):
-        try:
-            metrics = json.loads(path.read_text())
-        except (OSError, json.JSONDecodeError) as error:
-            raise CirnError(f"cannot read {str(path)!r}: {error}") from None
-        out.setdefault(path.parent.parent.name, {})[path.parent.name] = metrics
-    if not out:
+    paths = [p for p in root.rglob("metrics.json") if len(p.relative_to(root).parts) >= 3]
+    runs: dict[tuple, Run] = {}
+    for path in sorted(paths, key=lambda p: (len(p.parts), str(p))):
+        run = _read_run(path, root)
+        runs.setdefault(run.key, run)
+    if not runs:
         raise CirnError(f"no results (*/*/metrics.json) in {str(root)!r}")
+    return list(runs.values())
+
+
+def shipped_results(runs: list[Run], test_set: str = CANONICAL) -> dict[str, dict[str, dict]]:
+    """suite -> agent label -> metrics of the shipped run (the shallowest) on `test_set`."""
+    out: dict[str, dict[str, dict]] = {}
+    for run in sorted(runs, key=lambda r: r.depth):
+        if run.test_set == test_set:
+            out.setdefault(run.suite, {}).setdefault(run.agent, run.metrics)
     return out
 
 
-def suites_of(results: dict[str, dict[str, dict]]) -> dict:
+def set_names(runs: list[Run]) -> list[str]:
+    """The test sets of the runs: canonical first, then the others by name."""
+    names = {r.test_set for r in runs}
+    return [n for n in (CANONICAL,) if n in names] + sorted(names - {CANONICAL})
+
+
+def load_results(results_dir: str | Path, test_set: str = CANONICAL) -> dict[str, dict[str, dict]]:
+    """suite -> agent label -> metrics of the shipped runs of `test_set` under a folder (the
+    canonical rooms' are `<dir>/<suite>/<agent>/metrics.json`)."""
+    return shipped_results(load_runs(results_dir), test_set)
+
+
+def suites_of(results) -> dict:
     """The suite records of a results folder's suite names (folders of no suite are skipped)."""
     from cirn_mj.tasks import load_suite
 
@@ -140,6 +218,159 @@ def suites_of(results: dict[str, dict[str, dict]]) -> dict:
     return suites
 
 
+def _suite_order(names, suites: dict) -> list[str]:
+    """The registered suites among `names`, in the paper's order."""
+    return sorted((n for n in names if n in suites), key=lambda n: suites[n].paper_order)
+
+
+# --- room-level intervals -------------------------------------------------------------------------------
+
+def interval_ratios(results: dict[str, dict[str, dict]], group: str = "test_class",
+                    bucket: str = "L>=1") -> list[float]:
+    """Width of the room-level SR interval over that of the episode-level one, per suite and
+    agent that has both; an episode interval of zero width (an agent that always or never
+    succeeds) gives no ratio."""
+    ratios = []
+    for agents in results.values():
+        for metrics in agents.values():
+            m = metrics.get(group, {}).get(bucket, {})
+            if "SR_ci_rooms" not in m or "SR_ci" not in m:
+                continue
+            episode = m["SR_ci"][1] - m["SR_ci"][0]
+            if episode > 0:
+                ratios.append((m["SR_ci_rooms"][1] - m["SR_ci_rooms"][0]) / episode)
+    return ratios
+
+
+def widening_sentence(results: dict[str, dict[str, dict]]) -> str:
+    """How much wider the room-level intervals are (test-class SR, L>=1); "" without any."""
+    import numpy as np
+
+    ratios = interval_ratios(results)
+    if not ratios:
+        return ""
+    rows = f"{len(ratios)} suite/agent row{'s' if len(ratios) != 1 else ''}"
+    return (f"For test-class SR at L≥1 the room-level interval is a median "
+            f"{float(np.median(ratios)):.1f}× as wide as the episode-level one "
+            f"({min(ratios):.1f}–{max(ratios):.1f}× over {rows} whose episode interval is not "
+            "of zero width).")
+
+
+def widening_paragraph(results: dict[str, dict[str, dict]]) -> str:
+    """Why there are two intervals and how far apart they are; "" without room intervals."""
+    sentence = widening_sentence(results)
+    if not sentence:
+        return ""
+    return ("**Two intervals.** The episode-level interval resamples episodes as if each were "
+            "an independent draw; the `rooms` one resamples the test rooms, then episodes within "
+            "each drawn room. Episodes in one room share its layout and succeed or fail together, "
+            "so the room-level interval is the one to read for a claim about rooms in general. "
+            + sentence)
+
+
+# --- other test sets, target classes, seeds ---------------------------------------------------------------
+
+def _value_ci(m: dict | None, key: str) -> str:
+    """A value with its room-level interval (the value alone where the metrics hold none)."""
+    if not m:
+        return "–"
+    ci = m.get(f"{key}_ci_rooms")
+    return f"{m[key]:.1f}" + (f" ({_interval(ci)})" if ci else "")
+
+
+def other_set_table(canonical: dict[str, dict], other: dict[str, dict], test_set: str) -> str:
+    """One suite's agents on `test_set` beside the canonical rooms: per agent and class group
+    SR and SPL at L>=1 and L>=5, each with its room-level interval."""
+    head = ["model", "classes"]
+    for b in BUCKETS:
+        b = b.replace(">=", "≥")
+        head += [f"{b} SR, canonical", f"{b} SR, {test_set}", f"{b} SPL, canonical", f"{b} SPL, {test_set}"]
+    rows = []
+    for agent in _order(other):
+        groups = [g for g in GROUP_TITLES if g in other[agent]]
+        for k, group in enumerate(groups):
+            row = [DISPLAY.get(agent, agent) if k == 0 else "", GROUP_TITLES[group]]
+            for b in BUCKETS:
+                here = canonical.get(agent, {}).get(group, {}).get(b)
+                there = other[agent][group][b]
+                row += [_value_ci(here, "SR"), _value_ci(there, "SR"),
+                        _value_ci(here, "SPL"), _value_ci(there, "SPL")]
+            rows.append(row)
+    return _table(head, rows)
+
+
+def _size(agents: dict[str, dict], group: str = "test_class") -> str:
+    """'40 rooms and 1000 episodes' of a suite's test-class group (from its first agent)."""
+    for agent in _order(agents):
+        m = agents[agent].get(group, {}).get("L>=1")
+        if m:
+            rooms = f"{m['rooms']} rooms and " if "rooms" in m else ""
+            return f"{rooms}{m['n']} episodes"
+    return "no episodes"
+
+
+def per_class_table(results: dict[str, dict], group: str = "test_class") -> str:
+    """SR / SPL (L>=1) per target class (rows) and agent (columns) of one suite; "" when no
+    agent's metrics hold per-class numbers."""
+    agents = _order([a for a in results if results[a].get(group, {}).get("per_class")])
+    if not agents:
+        return ""
+    tables = {a: results[a][group]["per_class"] for a in agents}
+    classes = sorted({c for t in tables.values() for c in t})
+    rows = []
+    for c in classes:
+        n = next(t[c]["n"] for t in tables.values() if c in t)
+        rows.append([c, str(n)] + [f"{tables[a][c]['SR']:.1f} / {tables[a][c]['SPL']:.1f}"
+                                   if c in tables[a] else "–" for a in agents])
+    return _table(["target class", "episodes"] + [DISPLAY.get(a, a) for a in agents], rows)
+
+
+def seed_groups(runs: list[Run]) -> list[list[Run]]:
+    """Runs of one test set, suite and agent from more than one training seed, the shipped
+    (shallowest) run first."""
+    groups: dict[tuple, list[Run]] = {}
+    for run in sorted(runs, key=lambda r: r.depth):
+        groups.setdefault((run.test_set, run.suite, run.agent), []).append(run)
+    return [g for g in groups.values() if len({r.training_seed for r in g}) > 1]
+
+
+def _spread(group: list[Run], metrics_group: str, key: str) -> str:
+    """'mean ± std (shipped x)' over the seeds' L>=1 values (std with n - 1)."""
+    import numpy as np
+
+    values = [r.metrics[metrics_group]["L>=1"][key] for r in group if metrics_group in r.metrics]
+    if not values:
+        return "–"
+    text = f"{np.mean(values):.1f}" + (f" ± {np.std(values, ddof=1):.1f}" if len(values) > 1 else "")
+    shipped = group[0].metrics.get(metrics_group, {}).get("L>=1")
+    return text + (f" (shipped {shipped[key]:.1f})" if shipped else "")
+
+
+def seeds_table(runs: list[Run], suites: dict) -> str:
+    """Per test set, suite and agent evaluated from several training seeds: mean ± std over
+    the seeds of SR and SPL (L>=1, test and train classes) beside the shipped seed's; "" when
+    no agent has more than one seed."""
+    order = {name: k for k, name in enumerate(set_names(runs))}
+    suite_rank = {name: k for k, name in enumerate(_suite_order({r.suite for r in runs}, suites))}
+    groups = [g for g in seed_groups(runs) if g[0].suite in suite_rank]
+    if not groups:
+        return ""
+    agent_rank = {a: k for k, a in enumerate(_order({g[0].agent for g in groups}))}
+    groups.sort(key=lambda g: (order[g[0].test_set], suite_rank[g[0].suite], agent_rank[g[0].agent]))
+    head = ["test set", "suite", "model", "seeds"]
+    head += [f"{GROUP_TITLES[g]} {k}" for g in GROUP_TITLES for k in ("SR", "SPL")]
+    rows = []
+    for group in groups:
+        first = group[0]
+        seeds = ", ".join(("?" if r.training_seed is None else str(r.training_seed))
+                          + (" (shipped)" if r is first else "") for r in group)
+        rows.append([first.test_set, f"`{first.suite}`", DISPLAY.get(first.agent, first.agent), seeds]
+                    + [_spread(group, g, k) for g in GROUP_TITLES for k in ("SR", "SPL")])
+    return _table(head, rows)
+
+
+# --- the plot and the report ------------------------------------------------------------------------------
+
 def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) -> Path:
     """SR (L>=1, test classes) with 95% intervals per suite and agent, the paper's beside."""
     import numpy as np
@@ -148,7 +379,8 @@ def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) 
 
     names = [s for s in suites if s in results]
     agents = _order({a for s in names for a in results[s]})
-    colours = {"random": "#9aa5b1", "ssnet": "#e3a008", "cirn": "#1f6feb", "oracle": "#2da44e"}
+    colours = {"random": "#9aa5b1", "spin": "#c9b79c", "approach": "#bf8700", "ssnet": "#e3a008",
+               "cirn": "#1f6feb", "oracle": "#2da44e"}
     fig, ax = figure(max(7.0, 1.7 * len(names)), 4.2)
     width = 0.8 / max(1, len(agents))
     x = np.arange(len(names))
@@ -178,20 +410,77 @@ def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) 
     return save_png(fig, path)
 
 
+def provenance_table(results: dict[str, dict]) -> str:
+    """Per agent of one suite: its episodes per group, the command and the machine."""
+    rows = []
+    for label in _order(results):
+        m = results[label]
+        n = " + ".join(str(m[g]["L>=1"]["n"]) for g in GROUP_TITLES if g in m)
+        mach = m.get("machine", {})
+        where = f"{mach.get('processor', '?')}, {mach.get('cpu_count', '?')} cores"
+        rows.append([DISPLAY.get(label, label), n, f"`{m.get('command', '?')}`", where])
+    return _table(["row", "episodes", "command", "machine"], rows)
+
+
+def other_set_sections(runs: list[Run], suites: dict) -> list[str]:
+    """A section per test set other than the canonical one: per suite its table beside the
+    canonical rooms and the commands of its rows."""
+    canonical = shipped_results(runs)
+    parts = []
+    for test_set in set_names(runs):
+        if test_set == CANONICAL:
+            continue
+        results = shipped_results(runs, test_set)
+        names = _suite_order(results, suites)
+        if not names:
+            continue
+        parts += [f"## Test set `{test_set}`", "",
+                  f"The shipped agents on the `{test_set}` rooms beside the canonical test rooms: "
+                  "SR and SPL in percent, each with its room-level bootstrap 95% interval (rooms "
+                  "resampled, then episodes within them). " + widening_sentence(results), ""]
+        for name in names:
+            here = canonical.get(name, {})
+            parts += [f"### {name} — {suites[name].title}", "",
+                      (f"Test-class group: {_size(results[name])} on `{test_set}`, "
+                       f"{_size(here) if here else 'none'} on the canonical rooms."), "",
+                      other_set_table(here, results[name], test_set), "",
+                      provenance_table(results[name]), ""]
+    return parts
+
+
+def per_class_sections(runs: list[Run], suites: dict) -> list[str]:
+    """SR / SPL per test-class target and agent, per suite, on `PER_CLASS_TEST_SET` where the
+    suite has results there, else on the canonical rooms; [] without per-class numbers."""
+    by_set = {t: shipped_results(runs, t) for t in (CANONICAL, PER_CLASS_TEST_SET)}
+    parts = []
+    for name in _suite_order({r.suite for r in runs}, suites):
+        test_set = PER_CLASS_TEST_SET if name in by_set[PER_CLASS_TEST_SET] else CANONICAL
+        table = per_class_table(by_set[test_set].get(name, {}))
+        if table:
+            parts += [f"### {name} (`{test_set}` rooms)", "", table, ""]
+    if not parts:
+        return []
+    return ["## Per target class", "",
+            ("SR / SPL in percent (L≥1) of each test-class target, per agent; the episodes "
+             "column counts that target's episodes."), ""] + parts
+
+
 def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
                  notes: str | Path | None = None) -> tuple[Path, Path]:
     """`REPORT.md` (every suite's table, the command and machine of each row, then the
-    notes file's text: where and why the numbers differ from the paper's) and, beside it,
-    `results.png`."""
+    notes file's text: where and why the numbers differ from the paper's; then, where the
+    results hold them, other test sets, per-class numbers and the spread over training
+    seeds) and, beside it, `results.png`."""
     preface = ""
     if notes is not None:
         if not Path(notes).is_file():
             raise CirnError(f"notes file {str(notes)!r} does not exist")
         preface = Path(notes).read_text()
 
-    results = load_results(results_dir)
-    suites = suites_of(results)
-    ordered = sorted(suites, key=lambda n: suites[n].paper_order)
+    runs = load_runs(results_dir)
+    results = shipped_results(runs)
+    suites = suites_of({r.suite for r in runs})
+    ordered = _suite_order(results, suites)
     out = Path(out)
     png = out.with_name("results.png")
     parts = ["# cirn-mj results", "",
@@ -200,23 +489,31 @@ def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
     parts += ["Test-class SR (%) at L≥1, the paper's in parentheses; the last column is CIRN on "
               "the training classes of the same test scenes.", "",
               summary_table(results, suites), ""]
+    widening = widening_paragraph({n: results[n] for n in ordered})
+    if widening:
+        parts += [widening, ""]
     if preface:
         parts += [preface.strip(), ""]
     for name in ordered:
         suite = suites[name]
         table = f"Table {suite.table}" if suite.table else "no paper table"
+        rooms = any("SR_ci_rooms" in m.get(g, {}).get("L>=1", {})
+                    for m in results[name].values() for g in GROUP_TITLES)
         parts += [f"## {name} — {suite.title} (the paper's {table})", "",
-                  "SR and SPL in percent; SR with its bootstrap 95% interval. `ours` rows come "
-                  "from the committed episodes of this suite.", "",
-                  suite_table(suite, results[name]), ""]
-        parts += ["| row | episodes | command | machine |", "|---|---|---|---|"]
-        for label in _order(results[name]):
-            m = results[name][label]
-            n = " + ".join(str(m[g]["L>=1"]["n"]) for g in GROUP_TITLES if g in m)
-            mach = m.get("machine", {})
-            where = f"{mach.get('processor', '?')}, {mach.get('cpu_count', '?')} cores"
-            parts.append(f"| {DISPLAY.get(label, label)} | {n} | `{m.get('command', '?')}` | {where} |")
-        parts.append("")
+                  "SR and SPL in percent; SR with its bootstrap 95% interval"
+                  + (" over episodes and, after `rooms`, over rooms" if rooms else "")
+                  + ". `ours` rows come from the committed episodes of this suite.", "",
+                  suite_table(suite, results[name]), "",
+                  provenance_table(results[name]), ""]
+    parts += other_set_sections(runs, suites)
+    parts += per_class_sections(runs, suites)
+    seeds = seeds_table(runs, suites)
+    if seeds:
+        parts += ["## Training seeds", "",
+                  ("Learned agents evaluated from checkpoints of several training runs: mean ± "
+                   "standard deviation (n − 1) over the seeds of SR and SPL in percent at L≥1, "
+                   "the shipped seed's figure (the run the tables above show) in parentheses."), "",
+                  seeds, ""]
     atomic_write(out, ("\n".join(parts).rstrip() + "\n").encode())
     results_plot({n: results[n] for n in ordered}, {n: suites[n] for n in ordered}, png)
     return out, png
