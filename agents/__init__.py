@@ -23,9 +23,10 @@ filled in: `checkpoint` (a path, when the user gives one or a shipped one exists
 `privileged = True` gets `task.shortest_path` (actions of a shortest path, ending in Done);
 its results are marked privileged. Everyone else gets None there.
 
-Names (`load_agent_class`): a registered name (`random`, `oracle`, `ssnet`, `cirn`: entry
-points in the group `cirn_mj.agents`, where third-party packages register theirs the same
-way), `module:Class`, or `path/to/file.py:Class`.
+Names (`load_agent_class`): a registered name (`random`, `oracle`, `ssnet`, `cirn`, and the
+heuristic references `spin` and `approach` of `heuristics.py`: entry points in the group
+`cirn_mj.agents`, where third-party packages register theirs the same way), `module:Class`,
+or `path/to/file.py:Class`.
 """
 
 from __future__ import annotations

@@ -100,15 +100,19 @@ class Trainer:
         self.net.train()
         self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.lr, amsgrad=True)
         self.generator = torch.Generator().manual_seed(cfg.seed)
-        scenes = cfg.train_scenes or self.suite.scenes("train")
+        scenes, val_scenes, val_count = self._scenes()
+        if cfg.scene_set:  # a set's rooms: generated and cached first, on every core
+            from cirn_mj.navcache import build_caches
+
+            build_caches(sorted(set(scenes) | set(val_scenes or ())), cache_directory, progress=progress)
         self.env = VectorObjectNavEnv(scenes, cfg.num_envs, max_steps=self.suite.train_steps,
                                       targets=self.suite.seen, seed=cfg.seed,
                                       start_rule=self.suite.start_rule,
                                       cache_directory=cache_directory)
-        if cfg.val_scenes:
+        if val_scenes:
             from cirn_mj.episodes import sample_episodes
 
-            episodes = sample_episodes(cfg.val_scenes, cfg.val_episodes or 200, seed=self.suite.seed,
+            episodes = sample_episodes(val_scenes, cfg.val_episodes or val_count, seed=self.suite.seed,
                                        targets=self.suite.seen, cache_directory=cache_directory,
                                        start_rule=self.suite.start_rule)
         else:
@@ -123,6 +127,23 @@ class Trainer:
         self.best_val = -1.0
         self.log: list[dict] = []
         self._returns = np.zeros(cfg.num_envs, dtype=np.float64)
+
+    def _scenes(self) -> tuple[list[str], list[str] | None, int]:
+        """Train scenes, val scenes (None: the suite's committed val episodes) and how many val
+        episodes to draw on them."""
+        cfg, suite = self.cfg, self.suite
+        if cfg.scene_set:
+            from cirn_mj.scene_sets import load_scene_set
+
+            scene_set = load_scene_set(cfg.scene_set)
+            train = scene_set.names("train", suite.train_room_types)
+            val = scene_set.names("val", suite.train_room_types)
+            if not train or not val:
+                raise CirnError(f"scene set {cfg.scene_set!r} has no train or no val rooms of "
+                                f"{', '.join(suite.train_room_types)}")
+            return (cfg.train_scenes or train, cfg.val_scenes or val,
+                    suite.episodes_per_room * len(suite.train_room_types))
+        return cfg.train_scenes or suite.scenes("train"), cfg.val_scenes, 200
 
     # --- state of a run --------------------------------------------------------------------------
     def _snapshot(self) -> dict:

@@ -41,6 +41,9 @@ class TrainConfig:
     # on which val episodes of the seen classes are drawn with the suite's seed.
     train_scenes: list[str] | None = None
     val_scenes: list[str] | None = None
+    # Or a scene set's rooms (`cirn-mj scene-sets`): its train split for training, its val split
+    # for selection (the suite's number of val episodes, drawn with the suite's seed).
+    scene_set: str | None = None
 
     def __post_init__(self):
         if self.agent not in LEARNED_AGENTS:
@@ -51,6 +54,10 @@ class TrainConfig:
                 raise CirnError(f"{key} must be a positive integer, got {value!r}")
         if not self.lr > 0:
             raise CirnError(f"learning rate must be positive, got {self.lr!r}")
+        if self.scene_set is not None:
+            from cirn_mj.scene_sets import load_scene_set
+
+            load_scene_set(self.scene_set)  # an unknown set fails here, naming the known ones
         if not self.entropy_coef >= 0:
             raise CirnError(f"entropy weight must be zero or positive, got {self.entropy_coef!r}")
 

@@ -17,7 +17,7 @@ def add_commands(sub) -> None:
     v = sub.add_parser("eval", help="evaluate an agent on a suite's committed episodes")
     v.add_argument("--suite", required=True, help="a suite name (see `cirn-mj suites`)")
     v.add_argument("--agent", required=True,
-                   help="random, oracle, ssnet, cirn, module:Class or path/to/file.py:Class")
+                   help="random, spin, approach, oracle, ssnet, cirn, module:Class or path/to/file.py:Class")
     v.add_argument("--checkpoint", help="weights for cirn/ssnet (default: the suite's shipped checkpoint)")
     v.add_argument("--group", default="both", help="test (unseen classes), train (seen) or both")
     v.add_argument("--episodes", type=int, help="episodes per room type and group (default: all 250)")

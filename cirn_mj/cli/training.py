@@ -30,6 +30,8 @@ def add_commands(sub) -> None:
                    help="train on these scenes instead of the suite's")
     t.add_argument("--val-scenes", nargs="+", default=d["val_scenes"],
                    help="draw val episodes (seen classes) on these scenes")
+    t.add_argument("--scene-set", default=d["scene_set"],
+                   help="train on this scene set's train rooms, select on its val rooms (e.g. procedural-1k)")
     t.add_argument("--val-episodes", type=int, default=d["val_episodes"],
                    help="val episodes (default: the suite's all)")
     t.add_argument("--ship", action="store_true",
@@ -48,7 +50,7 @@ def add_commands(sub) -> None:
 
 # The `train` flags that are TrainConfig fields of the same name.
 CONFIG_FLAGS = ("episodes", "seed", "num_envs", "rollout", "lr", "entropy_coef", "eval_every", "threads",
-                "train_scenes", "val_scenes", "val_episodes")
+                "train_scenes", "val_scenes", "val_episodes", "scene_set")
 
 
 def _cmd_train(args) -> None:

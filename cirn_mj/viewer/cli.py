@@ -36,7 +36,7 @@ def add_commands(sub) -> None:
                    help="write the episode (or, for a scene, its room) as a .viser recording for "
                         "viser's static client and exit")
     v.add_argument("--live", action="store_true", help="run --agent on --suite and show its steps as they happen")
-    v.add_argument("--agent", help="live: random, oracle, ssnet, cirn, module:Class or path/file.py:Class")
+    v.add_argument("--agent", help="live: random, spin, approach, oracle, ssnet, cirn, module:Class or path/file.py:Class")
     v.add_argument("--suite", help="live: a suite name or .toml file (see `cirn-mj suites`)")
     v.add_argument("--checkpoint", help="live: weights for cirn/ssnet (default: the suite's shipped one)")
     v.add_argument("--episodes", type=int, default=8, help="live: episodes to run (default 8)")
