@@ -14,9 +14,11 @@ from cirn_mj.navcache import build_caches
 
 
 def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"), suites=None,
-                  episodes: int | None = None, report: str | Path | None = "results/REPORT.md") -> dict:
+                  episodes: int | None = None, report: str | Path | None = "results/REPORT.md",
+                  test_set: str | None = None) -> dict:
     """Run `agents` on `suites` (default: all six) into `out`; the report goes to `report`
-    (None: no report)."""
+    (None: no report). With `test_set` (e.g. test-400) the suites are evaluated on that scene
+    set's test rooms, generated and cached first if they are not yet."""
     from cirn_mj.agents import load_agent_class
     from cirn_mj.agents.learned import shipped_checkpoint
     from cirn_mj.eval.evaluate import EvalRequest, evaluate
@@ -26,13 +28,14 @@ def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"
     started = time.perf_counter()
     # A suite is named as the user named it (a registered name or a suite file's path).
     names = [str(s) for s in suites] if suites else [s.name for s in all_suites()]
-    chosen = [load_suite(s) for s in names]
+    chosen = [load_suite(s).for_test_set(test_set) for s in names]
     for agent in agents:  # bad agent names fail before any work
         load_agent_class(agent)
     # The caches of the scenes the episodes lie on (loading them also checks their hashes).
     scenes = sorted({e.scene for s in chosen for g in ("test_class", "train_class") for e in s.episodes(g)})
-    print(f"cirn-mj benchmark: {len(agents)} agents x {len(chosen)} suites; navigation caches of "
-          f"{len(scenes)} test scenes first")
+    where = f" on test set {test_set}" if test_set else ""
+    print(f"cirn-mj benchmark: {len(agents)} agents x {len(chosen)} suites{where}; navigation caches "
+          f"of {len(scenes)} test scenes first")
     build_caches(scenes)
     results, skipped = {}, []
     for given, suite in zip(names, chosen):
@@ -40,15 +43,16 @@ def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"
             if agent in ("cirn", "ssnet") and not shipped_checkpoint(agent, suite.name).is_file():
                 skipped.append(f"{agent} on {suite.name}")
                 continue
-            metrics = evaluate(EvalRequest(suite=given, agent=agent, episodes=episodes), out=out)
+            metrics = evaluate(EvalRequest(suite=given, agent=agent, episodes=episodes,
+                                           test_set=test_set), out=out)
             results[(suite.name, agent)] = metrics
-        print(f"\n## {suite.name}: {suite.title}\n")
-        print(suite_table(suite, load_results(out)[suite.name]))
+        print(f"\n## {suite.name}: {suite.title}{where}\n")
+        print(suite_table(suite, load_results(out, suite.test_set)[suite.name]))
     if skipped:
         print(f"\nnot run, no shipped checkpoint yet (train with `cirn-mj train ... --ship`): "
               f"{', '.join(skipped)}")
-    print("\n## Test-class SR (%) at L>=1, the paper's in parentheses\n")
-    print(summary_of(out))
+    print(f"\n## Test-class SR (%) at L>=1{where}, the paper's in parentheses\n")
+    print(summary_of(out, test_set or "canonical"))
     if report:
         md, png = write_report(out, report)
         print(f"\nwrote {md} and {png}")

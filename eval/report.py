@@ -124,9 +124,9 @@ def summary_table(results: dict[str, dict[str, dict]], suites: dict) -> str:
     return _table(head, rows)
 
 
-def summary_of(results_dir: str | Path) -> str:
-    """`summary_table` of the results under a folder."""
-    results = load_results(results_dir)
+def summary_of(results_dir: str | Path, test_set: str = CANONICAL) -> str:
+    """`summary_table` of the results under a folder (on the canonical rooms or `test_set`)."""
+    results = load_results(results_dir, test_set)
     return summary_table(results, suites_of(results))
 
 

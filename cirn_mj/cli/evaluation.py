@@ -44,6 +44,8 @@ def add_commands(sub) -> None:
     m.add_argument("--episodes", type=int, help="episodes per room type and group (default: all 250)")
     m.add_argument("--out", default="results", help="results folder (default: results)")
     m.add_argument("--report", help="report written at the end (default: REPORT.md in the --out folder)")
+    m.add_argument("--test-set", help="evaluate on this scene set's test rooms instead (e.g. test-400: "
+                   "generated and cached first, about 15 min on two cores)")
     m.set_defaults(run=_cmd_benchmark)
 
     d = defaults()
@@ -91,7 +93,7 @@ def _cmd_benchmark(args) -> None:
     from cirn_mj.eval.benchmark import run_benchmark
 
     run_benchmark(out=args.out, agents=args.agents, suites=args.suites, episodes=args.episodes,
-                  report=args.report or Path(args.out) / "REPORT.md")
+                  report=args.report or Path(args.out) / "REPORT.md", test_set=args.test_set)
 
 
 def _cmd_reproduce(args) -> None:
