@@ -9,6 +9,7 @@ import multiprocessing
 import os
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
 
 from tqdm import tqdm
 
@@ -76,7 +77,12 @@ def _pool_imap(fn: Callable, jobs: Sequence, workers: int) -> Iterator:
         futures = [pool.submit(fn, job) for job in jobs]
         try:
             for future in as_completed(futures):
-                yield future.result()
+                try:
+                    yield future.result()
+                except BrokenProcessPool:
+                    raise CirnError("a worker process died (killed, out of memory or crashed); "
+                                    "what finished is kept, so run the same command again to "
+                                    "continue") from None
         finally:  # a consumer that stops (or is interrupted) must not wait for the rest
             for future in futures:
                 future.cancel()

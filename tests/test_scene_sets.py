@@ -17,7 +17,7 @@ from cirn_mj.errors import CirnError
 from cirn_mj.scene_sets import (CANONICAL, check_disjoint, find_room, load_scene_set,
                                 parse_scene_set, room_location, scene_sets)
 from cirn_mj.taxonomy import ROOM_TYPES
-from tests.conftest import run_cli
+from conftest import run_cli
 
 TINY = """
 name = "tiny"

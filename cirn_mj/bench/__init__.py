@@ -1,9 +1,11 @@
-"""Speed benchmarks (`cirn-mj bench render|env|train|eval`), one module each.
+"""Speed benchmarks (`cirn-mj bench render|env|train|eval|scenes`), one module each.
 
 - `render`: views rendered into detections, against plain MuJoCo and the GL limit;
 - `env`: the environment stepping online, cached and vectorised;
 - `train`: whole training updates, against the network alone;
-- `eval`: agents through the evaluation runner, and a whole suite.
+- `eval`: agents through the evaluation runner, and a whole suite;
+- `scenes`: generating and caching scene sets (one worker, two, Ray), and training over
+  thousands of rooms against the 80 canonical ones.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""`cirn-mj bench render|env|train|eval`: the speed benchmarks of `cirn_mj.bench`."""
+"""`cirn-mj bench render|env|train|eval|scenes`: the speed benchmarks of `cirn_mj.bench`."""
 
 from __future__ import annotations
 
@@ -10,12 +10,16 @@ from cirn_mj.errors import CirnError
 def add_commands(sub) -> None:
     """Register bench on the `cirn-mj` subparsers `sub`."""
     b = sub.add_parser("bench", help="speed benchmarks")
-    b.add_argument("what", help="render, env, train or eval")
+    b.add_argument("what", help="render, env, train, eval or scenes")
     b.add_argument("--agents", nargs="+", default=["cirn", "ssnet"], help="train: agents to time")
-    b.add_argument("--suite", default="zs-18-4", help="train, eval: the suite to use")
+    b.add_argument("--suite", default="zs-18-4", help="train, eval, scenes: the suite to use")
     b.add_argument("--scenes", nargs="+", help="scene names or paths (default: the canonical test scenes)")
     b.add_argument("--views", type=int, default=200, help="views (render) or steps (env) per scene")
     b.add_argument("--size", type=int, default=300)
+    b.add_argument("--rooms", type=int, default=4,
+                   help="scenes: rooms generated on one worker (2x that on 2 workers, local and Ray)")
+    b.add_argument("--train-set", default="procedural-10k",
+                   help="scenes: the big set whose train rooms are trained on (must be generated)")
     b.add_argument("--json", action="store_true", help="print one JSON object")
     b.set_defaults(run=_cmd_bench)
 
@@ -58,6 +62,23 @@ def _eval(args) -> dict:
     return bench_eval(suite=args.suite)
 
 
+def _scenes(args) -> dict:
+    from cirn_mj.bench.scenes import bench_scenes
+    from cirn_mj.scene_sets import load_scene_set
+    from cirn_mj.tasks import load_suite
+
+    if args.rooms < 1:
+        raise CirnError(f"--rooms must be at least 1, got {args.rooms}")
+    load_scene_set(args.train_set), load_suite(args.suite)  # unknown names fail before the run
+    return bench_scenes(rooms=args.rooms, train_set=args.train_set, suite=args.suite)
+
+
+def _scenes_summary(args, result: dict) -> str:
+    from cirn_mj.bench.scenes import summary
+
+    return summary(result)
+
+
 def _train_summary(args, result: dict) -> str:
     lines = [f"{agent:>6}: train {result[agent]['train_env_steps_per_s']:,.0f} env-steps/s, network "
              f"alone {result[agent]['fwd_bwd_steps_per_s']:,.0f}, ratio {result[agent]['ratio']:.2f}"
@@ -80,6 +101,7 @@ BENCHMARKS = {
                         "vector_steps_per_s", "cache_build_s_per_scene", "states_per_scene")),
     "train": (_train, _train_summary),
     "eval": (_eval, _eval_summary),
+    "scenes": (_scenes, _scenes_summary),
 }
 
 
