@@ -115,6 +115,37 @@ def room_status(room: Room, folder: Path, record: dict, size: int) -> tuple[str,
     return "ok", (xml, manifest)
 
 
+def digest_path(scene_set: SceneSet) -> Path:
+    """`<set>.sha256` beside the set's file: the committed hashes of its rooms, when the set's
+    rooms are part of published numbers (test-400), so that rooms generated anywhere are
+    checked against the ones the numbers were measured on."""
+    from cirn_mj.scene_sets import scene_sets_dir
+
+    return scene_set.path.with_suffix(".sha256") if scene_set.path else scene_sets_dir() / f"{scene_set.name}.sha256"
+
+
+def read_digest(scene_set: SceneSet) -> dict[str, tuple[str, str]]:
+    """Room name -> (xml sha256, manifest sha256) from the committed digest (empty if none)."""
+    path = digest_path(scene_set)
+    if not path.is_file():
+        return {}
+    rows = (line.split() for line in path.read_text().splitlines() if line and not line.startswith("#"))
+    return {name: (xml, manifest) for name, xml, manifest in rows}
+
+
+def write_digest(scene_set: SceneSet) -> Path:
+    """Write the digest of a fully generated set from its record."""
+    record = read_record(scene_set.folder)
+    missing = [r.name for r in scene_set.rooms() if r.name not in record]
+    if missing:
+        raise CirnError(f"scene set {scene_set.name!r} is not fully generated ({len(missing)} rooms "
+                        f"missing, e.g. {missing[0]!r}); run `cirn-mj generate --set {scene_set.name}`")
+    lines = [f"# sha256 of every room of scene set {scene_set.name}: name, MJCF, manifest"]
+    lines += [f"{r.name} {record[r.name]['xml_sha256']} {record[r.name]['json_sha256']}"
+              for r in scene_set.rooms()]
+    return atomic_write(digest_path(scene_set), ("\n".join(lines) + "\n").encode())
+
+
 def check_generator(scene_set: SceneSet) -> None:
     from cirn_mj.scenegen.pipeline import GENERATOR_VERSION
 
@@ -161,11 +192,19 @@ def generate_set(scene_set: SceneSet | str, rooms: list[Room] | None = None, bac
     start = time.perf_counter()
     generate_s = cache_s = 0.0
     generated = 0
+    expected = read_digest(scene_set)
     with open(folder / RECORD, "a") as sink:
         for result in run_jobs(make_room, jobs, f"generating {scene_set.name}", unit="room",
                                backend=backend, workers=workers, address=address,
-                               progress=progress, total=len(rooms), initial=done):
+                               progress=progress and bool(jobs), total=len(rooms), initial=done):
             name = result.room.name
+            if name in expected and expected[name] != (sha256(result.xml), sha256(result.manifest)):
+                from cirn_mj.provenance import PINNED, mujoco_version
+
+                raise CirnError(f"room {name!r} generated here differs from the one recorded in "
+                                f"{digest_path(scene_set).name}, on which scene set "
+                                f"{scene_set.name!r}'s numbers were measured; install the pinned "
+                                f"MuJoCo {PINNED['mujoco']} (installed: {mujoco_version()})")
             atomic_write(folder / f"{name}.json", result.manifest)
             atomic_write(folder / f"{name}.xml", result.xml)
             if result.cache is not None:

@@ -223,3 +223,23 @@ def test_killed_generation_resumes_with_no_room_lost_or_half_written(tmp_path):
             xml, manifest = _expected_bytes(room)
             expected[f"{room.name}.xml"], expected[f"{room.name}.json"] = xml, manifest
     assert _files(folder) == expected
+
+
+@pytest.mark.scenegen
+def test_a_room_that_differs_from_the_committed_digest_is_refused(tmp_path, monkeypatch):
+    from dataclasses import replace
+
+    from cirn_mj.set_generation import generate_set, write_digest
+
+    monkeypatch.setenv("CIRN_MJ_CACHE", str(tmp_path))
+    s = replace(tiny(), path=tmp_path / "tiny.toml")
+    generate_set(s, workers=1, build_cache=False, progress=False)
+    digest = write_digest(s)
+    assert len(digest.read_text().splitlines()) == 1 + s.count()
+    generate_set(s, workers=1, build_cache=False, progress=False)  # the same bytes: accepted
+    first = s.rooms()[0].name
+    digest.write_text(digest.read_text().replace(f"{first} ", f"{first} 00", 1))
+    (s.folder / f"{first}.xml").unlink()
+    with pytest.raises(CirnError, match=f"room '{first}' generated here differs from the one recorded in tiny.sha256"):
+        generate_set(s, workers=1, build_cache=False, progress=False)
+    assert not (s.folder / f"{first}.xml").exists()  # nothing written for it

@@ -22,6 +22,8 @@ def add_commands(sub) -> None:
     g.add_argument("--backend", default="local", help="local or ray (with --set)")
     g.add_argument("--address", help="Ray cluster address (default: a local instance)")
     g.add_argument("--no-cache", action="store_true", help="with --set: rooms only, no navigation caches")
+    g.add_argument("--write-digest", action="store_true",
+                   help="with --set: afterwards write tasks/scene_sets/<set>.sha256 (rooms' hashes, to commit)")
     g.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
     g.set_defaults(run=_cmd_generate)
 
@@ -86,6 +88,10 @@ def _generate_set(args) -> None:
         "to cache per room, one worker's time)" if result["generated"] else "")
     print(f"scene set {scene_set.name}: {result['rooms']} rooms in {scene_set.folder}, {made}, "
           f"{result['seconds'] / 60:.1f} min")
+    if args.write_digest:
+        from cirn_mj.set_generation import write_digest
+
+        print(f"wrote {write_digest(scene_set)}")
 
 
 def _cmd_scene_sets(args) -> None:
