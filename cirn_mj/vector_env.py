@@ -58,7 +58,6 @@ class VectorObjectNavEnv:
         targets = dict(TARGETS if targets is None else targets)
         embeddings = embeddings or load_embeddings()
         self.rng = np.random.default_rng(seed)
-        caches = [load_scene_cache(name, cache_directory) for name in self.scenes]
         # The target classes in play, and each class's similarity to each of them.
         self.target_classes = sorted({CLASS_ID[c] for cs in targets.values() for c in cs})
         if not self.target_classes:
@@ -69,18 +68,20 @@ class VectorObjectNavEnv:
         n_t = len(self.target_classes)
 
         offsets, nxt, det_parts, view_sim, goal, dist = [0], [], [], [], [], []
-        scene_targets, start_lists = [], []
-        self.scene_max_steps = np.empty(len(caches), dtype=np.int32)
-        for k, cache in enumerate(caches):
+        scene_targets, start_lists, self.graphs = [], [], []
+        self.scene_max_steps = np.empty(len(self.scenes), dtype=np.int32)
+        # One cache at a time, kept only as the compact rows below: thousands of rooms fit.
+        for k, name in enumerate(self.scenes):
+            cache = load_scene_cache(name, cache_directory)
             g = cache.graph
+            self.graphs.append(g)  # per scene, in `scenes` order
             base = offsets[-1]
-            nxt.append(g.next_state + base)
+            nxt.append((g.next_state + base).astype(self._state_dtype(base + g.n_states)))
             offsets.append(base + g.n_states)
-            det_parts.append(self._truncated_detections(cache))
-            inst, _, _, distance = (det_parts[-1][i] for i in range(4))
-            counts = np.diff(det_parts[-1][4])
+            inst, boxes, pixels, distance, det_offsets = self._truncated_detections(cache)
+            counts = np.diff(det_offsets)
             cls = g.instance_class[inst]
-            det_offsets = det_parts[-1][4]
+            det_parts.append((self._detection_rows(cls, inst, boxes, pixels, distance), counts))
             # Best similarity in view, per state and target (-inf: nothing in view).
             vs = np.stack([rules.best_similarity(sim[ti], cls, det_offsets) for ti in range(n_t)],
                           axis=1) if n_t else np.zeros((g.n_states, 0), np.float32)
@@ -94,7 +95,7 @@ class VectorObjectNavEnv:
                 gl[:, ti] = rules.views_seeing(cls, distance, rows, g.n_states, CLASS_ID[c])
                 dd[:, ti] = g.distances_to(gl[:, ti])
             goal.append(gl)
-            dist.append(dd)
+            dist.append(dd.astype(np.int16) if dd.max(initial=0) < np.iinfo(np.int16).max else dd)
             valid = [(t_index[CLASS_ID[c]],
                       g.start_states(dd[:, t_index[CLASS_ID[c]]], self.start_rule) + base)
                      for c in allowed]
@@ -104,22 +105,21 @@ class VectorObjectNavEnv:
             self.scene_max_steps[k] = episode_length(max_steps, cache.scene.room_type)
 
         self.state_offsets = np.array(offsets, dtype=np.int64)
-        self.next_state = np.concatenate(nxt).astype(np.int64)
-        self.view_sim = np.concatenate(view_sim)
-        self.goal = np.concatenate(goal)
-        self.dist = np.concatenate(dist)
-        self.graphs = [c.graph for c in caches]  # per scene, in `scenes` order
-        self._flatten_detections(det_parts, caches)
+        self.next_state = _concatenate(nxt)
+        self.view_sim = _concatenate(view_sim)
+        self.goal = _concatenate(goal)
+        self.dist = _concatenate(dist)
+        self._flatten_detections(det_parts)
         # Episode draws: per scene its targets; per (scene, target) its starts, flat.
         self._n_targets = np.array([len(t) for t in scene_targets], dtype=np.int64)
         self._drawable = np.flatnonzero(self._n_targets > 0)
         if not len(self._drawable):
-            raise CirnError(f"none of the {len(caches)} scenes holds a findable target among "
+            raise CirnError(f"none of the {len(self.scenes)} scenes holds a findable target among "
                             f"{targets}")
         width = int(self._n_targets.max())
-        self._targets_of = np.zeros((len(caches), width), dtype=np.int64)
-        self._start_off = np.zeros((len(caches), width), dtype=np.int64)
-        self._start_cnt = np.zeros((len(caches), width), dtype=np.int64)
+        self._targets_of = np.zeros((len(self.scenes), width), dtype=np.int64)
+        self._start_off = np.zeros((len(self.scenes), width), dtype=np.int64)
+        self._start_cnt = np.zeros((len(self.scenes), width), dtype=np.int64)
         flat, pos = [], 0
         for k, (ts, ss) in enumerate(zip(scene_targets, start_lists)):
             for j, (ti, s) in enumerate(zip(ts, ss)):
@@ -127,7 +127,7 @@ class VectorObjectNavEnv:
                 self._start_off[k, j], self._start_cnt[k, j] = pos, len(s)
                 flat.append(s)
                 pos += len(s)
-        self._starts = np.concatenate(flat)
+        self._starts = _concatenate(flat)
         self._target_ids = np.array(self.target_classes, dtype=np.int32)
         self._target_names = np.array([VOCABULARY[c] for c in self.target_classes])
 
@@ -153,30 +153,34 @@ class VectorObjectNavEnv:
         new_counts = np.add.reduceat(keep.astype(np.int64), off[:-1]) * (counts > 0)
         return (*(x[keep] for x in arrays), np.concatenate([[0], np.cumsum(new_counts)]))
 
-    def _flatten_detections(self, parts, caches) -> None:
-        shift = 0
-        inst, cls, boxes, pixels, distance, offs = [], [], [], [], [], []
-        for (i, b, p, d, off), cache in zip(parts, caches):
-            inst.append(i.astype(np.int32))
-            cls.append(cache.graph.instance_class[i].astype(np.int32))
-            boxes.append(b.astype(np.int32))
-            pixels.append(p.astype(np.int32))
-            distance.append(d.astype(np.float32))
-            offs.append(off[:-1] + shift)
-            shift += int(off[-1])
-        self.det_offset = np.concatenate(offs).astype(np.int64)
-        self.det_count = np.diff(np.concatenate([self.det_offset, [shift]]))
-        # One record per detection, so that a step gathers each slot with one row copy:
-        # class, instance, x1, y1, x2, y2, pixels, distance (float32 bits). A last
-        # all-padding row is what every empty slot reads.
-        records = np.zeros((shift + 1, 8), dtype=np.int32)
-        records[:shift, 0] = np.concatenate(cls)
-        records[:shift, 1] = np.concatenate(inst)
-        records[:shift, 2:6] = np.concatenate(boxes)
-        records[:shift, 6] = np.concatenate(pixels)
-        records[:shift, 7] = np.concatenate(distance).view(np.int32)
-        records[shift, :2] = -1
-        self._records = records
+    # A detection's row: class, instance, x1, y1, x2, y2 as int16, then its pixel count
+    # (int32) and distance (float32) each as two int16 halves. 20 bytes instead of 32 with
+    # every value exact; a step gathers each slot with one row copy and splits the row.
+    ROW = 10
+
+    @staticmethod
+    def _state_dtype(n_states: int):
+        return np.int32 if n_states < np.iinfo(np.int32).max else np.int64
+
+    @classmethod
+    def _detection_rows(cls_, classes, inst, boxes, pixels, distance) -> np.ndarray:
+        rows = np.empty((len(inst), cls_.ROW), dtype=np.int16)
+        rows[:, 0] = classes
+        rows[:, 1] = inst
+        rows[:, 2:6] = boxes
+        rows[:, 6:8] = np.ascontiguousarray(pixels, dtype=np.int32).view(np.int16).reshape(-1, 2)
+        rows[:, 8:10] = np.ascontiguousarray(distance, dtype=np.float32).view(np.int16).reshape(-1, 2)
+        return rows
+
+    def _flatten_detections(self, parts) -> None:
+        counts = [c for _, c in parts]
+        shift = int(sum(int(c.sum()) for c in counts))
+        self.det_count = _concatenate(counts).astype(np.int32)
+        self.det_offset = np.concatenate([[0], np.cumsum(self.det_count[:-1], dtype=np.int64)])
+        # A last all-padding row (class and instance -1) is what every empty slot reads.
+        pad = self._detection_rows(np.array([-1]), np.array([-1]), np.zeros((1, 4)), np.zeros(1), np.zeros(1))
+        self._records = _concatenate([rows for rows, _ in parts] + [pad])
+        parts.clear()
         self._pad_row = shift
         # Observations are as wide as the busiest view of these scenes (at most
         # MAX_DETECTIONS, as in ObjectNavEnv); slots past `count` are padding in both.
@@ -193,7 +197,7 @@ class VectorObjectNavEnv:
     def step(self, actions):
         actions = rules.check_actions(actions, self.num_envs)
         self.steps += 1
-        self.state = rules.next_states(self.next_state, self.state, actions)
+        self.state[:] = rules.next_states(self.next_state, self.state, actions)
         here = (self.state, self.target)
         reward, success, terminated, truncated, self.best_sim = rules.judge_steps(
             actions, self.goal[here], self.view_sim[here], self.best_sim, self.steps,
@@ -243,18 +247,37 @@ class VectorObjectNavEnv:
         count = np.minimum(self.det_count[self.state], self.max_detections)
         slot = self.det_offset[self.state][:, None] + self._arange_k
         slot[self._arange_k >= count[:, None]] = self._pad_row
-        rec = np.take(self._records, slot, axis=0)  # (N, K, 8)
-        return {"count": count, "class_id": rec[..., 0], "instance": rec[..., 1],
-                "boxes": rec[..., 2:6], "pixels": rec[..., 6], "distance": rec[..., 7].view(np.float32),
+        rec = np.take(self._records, slot, axis=0)  # (N, K, ROW) int16
+        return {"count": count.astype(np.int64), "class_id": rec[..., 0].astype(np.int32),
+                "instance": rec[..., 1].astype(np.int32), "boxes": rec[..., 2:6].astype(np.int32),
+                "pixels": np.ascontiguousarray(rec[..., 6:8]).view(np.int32)[..., 0],
+                "distance": np.ascontiguousarray(rec[..., 8:10]).view(np.float32)[..., 0],
                 "target": self._target_ids[self.target],
                 "target_name": self._target_names[self.target]}
 
     def _info(self, success: np.ndarray) -> dict:
         return {"success": success, "scene": self.scene.copy(), "state": self.state.copy(),
                 "steps": self.steps.copy(), "optimal_length": self.optimal.copy(),
-                "distance_to_goal": self.dist[self.state, self.target]}
+                "distance_to_goal": self.dist[self.state, self.target].astype(np.int32)}
 
     def local_state(self, global_state: int) -> tuple[int, int]:
         """(scene index, the scene's own state id) of a global state id."""
         k = int(np.searchsorted(self.state_offsets, global_state, side="right") - 1)
         return k, int(global_state - self.state_offsets[k])
+
+
+def _concatenate(parts: list) -> np.ndarray:
+    """`np.concatenate(parts)`, emptying `parts` as it copies, so that the pieces and the
+    whole are not held at once (over thousands of rooms the tables take gigabytes)."""
+    if not parts:
+        return np.zeros(0)
+    first = parts[0]
+    out = np.empty((sum(len(p) for p in parts), *first.shape[1:]), dtype=np.result_type(*parts))
+    at = 0
+    for i in range(len(parts)):
+        piece, parts[i] = parts[i], None
+        out[at:at + len(piece)] = piece
+        at += len(piece)
+        del piece
+    parts.clear()
+    return out

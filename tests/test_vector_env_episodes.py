@@ -127,3 +127,31 @@ def test_vector_env_accepts_scenes_lacking_requested_targets(cache_dir):
     assert {vec.target_classes[t] for t in vec.target} == {CLASS_ID["Mirror"]}
     with pytest.raises(CirnError, match="none of the 1 scenes holds a findable target"):
         VectorObjectNavEnv([bed], 4, cache_directory=cache_dir, targets={"bathroom": ("Mirror",)})
+
+
+def test_vector_env_tables_are_compact_and_exact(cache_dir):
+    """Thousands of rooms must fit in memory: the tables are narrow integers and a 20-byte
+    detection row, under three quarters of the wide layout, with every value exact."""
+    from cirn_mj.navcache import load_scene_cache
+
+    vec = VectorObjectNavEnv(SCENES, 4, seed=0, cache_directory=cache_dir)
+    states, n_t = int(vec.state_offsets[-1]), len(vec.target_classes)
+    wide = states * (5 * 8 + n_t * (4 + 1 + 4) + 8 + 8) + len(vec._records) * 32
+    tables = sum(v.nbytes for v in vars(vec).values() if isinstance(v, np.ndarray))
+    assert tables < 0.75 * wide
+    assert vec.next_state.dtype == np.int32 and vec.dist.dtype == np.int16
+    cache = load_scene_cache(SCENES[1], cache_dir)
+    base = int(vec.state_offsets[1])
+    for local in range(0, cache.graph.n_states, 97):
+        vec.set_episodes(np.array([1]), np.array([vec.target_classes[0]]), np.array([base + local]), slots=[0])
+        obs = vec.observe()
+        inst, boxes, pixels, distance = cache.detections(local)
+        k = int(obs["count"][0])
+        order = np.argsort(-pixels, kind="stable")[:k] if len(inst) > k else np.arange(len(inst))
+        keep = np.sort(order)
+        assert np.array_equal(obs["instance"][0, :k], inst[keep])
+        assert np.array_equal(obs["boxes"][0, :k], boxes[keep])
+        assert np.array_equal(obs["pixels"][0, :k], pixels[keep])
+        assert np.array_equal(obs["distance"][0, :k], distance[keep])
+        assert obs["distance"].dtype == np.float32 and obs["pixels"].dtype == np.int32
+        assert np.array_equal(vec.next_state[base + local], cache.graph.next_state[local] + base)
