@@ -8,14 +8,14 @@ from pathlib import Path
 from cirn_mj.files import atomic_write
 
 
-def figure(width: float = 6.4, height: float = 3.6):
-    """A (figure, axes) pair on the non-interactive backend."""
+def figure(width: float = 6.4, height: float = 3.6, ncols: int = 1):
+    """A (figure, axes) pair on the non-interactive backend (`ncols` > 1: a row of axes)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    return plt.subplots(figsize=(width, height), dpi=110)
+    return plt.subplots(1, ncols, figsize=(width, height), dpi=110)
 
 
 def success_axes(ax, title: str, ylabel: str = "success rate (%)", xlabel: str = "training episodes") -> None:

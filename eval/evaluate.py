@@ -178,7 +178,8 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
     by_id = {r["id"]: r for r in records}
     metrics = {"suite": suite.name, "test_set": suite.test_set, "agent": request.agent,
                "checkpoint": run["checkpoint"], "checkpoint_sha256": run["checkpoint_sha256"],
-               "training_seed": _training_seed(agent), "mode": request.mode,
+               "training_seed": _training(agent, "seed"),
+               "training_scene_set": _training(agent, "scene_set"), "mode": request.mode,
                "privileged": privileged, "machine": machine(),
                "command": command_line(request, out)}
     for group in request.groups:
@@ -192,10 +193,11 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
     return metrics
 
 
-def _training_seed(agent) -> int | None:
-    """The seed of the training run a learned agent's checkpoint comes from (None otherwise)."""
+def _training(agent, key: str):
+    """A setting of the training run a learned agent's checkpoint comes from (its `seed`, its
+    `scene_set`: None for the canonical rooms); None for agents that were not trained."""
     training = getattr(agent, "training_info", None) or {}
-    return (training.get("config") or {}).get("seed")
+    return (training.get("config") or {}).get(key)
 
 
 def command_line(request: EvalRequest, out) -> str:

@@ -29,6 +29,8 @@ AGENT_ORDER = ("random", "spin", "approach", "ssnet", "cirn", "oracle")
 DISPLAY = {"random": "random", "spin": "spin (heuristic)", "approach": "approach (heuristic)",
            "ssnet": "SSNet", "cirn": "CIRN", "oracle": "oracle (privileged)"}
 GROUP_TITLES = {"test_class": "test class", "train_class": "train class"}
+COLORS = {"random": "#9aa5b1", "spin": "#c9b79c", "approach": "#bf8700", "ssnet": "#e3a008",
+          "cirn": "#1f6feb", "oracle": "#2da44e"}  # one colour per agent in every plot
 BUCKETS = ("L>=1", "L>=5")
 CANONICAL = "canonical"  # the test set of a metrics.json that names none
 PER_CLASS_TEST_SET = "test-400"  # the per-class tables use it where a suite has results on it
@@ -145,10 +147,11 @@ class Run:
     training_seed: int | None
     depth: int
     metrics: dict
+    training_scene_set: str | None = None  # the rooms it was trained on (None: canonical)
 
     @property
     def key(self) -> tuple:
-        return (self.test_set, self.suite, self.agent, self.training_seed)
+        return (self.test_set, self.suite, self.agent, self.training_seed, self.training_scene_set)
 
 
 def _read_run(path: Path, root: Path) -> Run:
@@ -163,7 +166,8 @@ def _read_run(path: Path, root: Path) -> Run:
         raise CirnError(f"{str(path)!r} has training_seed {seed!r}; expected an integer or null")
     return Run(suite=path.parent.parent.name, agent=path.parent.name,
                test_set=str(metrics.get("test_set") or CANONICAL), training_seed=seed,
-               depth=len(path.relative_to(root).parts), metrics=metrics)
+               depth=len(path.relative_to(root).parts), metrics=metrics,
+               training_scene_set=metrics.get("training_scene_set"))
 
 
 def load_runs(results_dir: str | Path) -> list[Run]:
@@ -188,7 +192,7 @@ def shipped_results(runs: list[Run], test_set: str = CANONICAL) -> dict[str, dic
     """suite -> agent label -> metrics of the shipped run (the shallowest) on `test_set`."""
     out: dict[str, dict[str, dict]] = {}
     for run in sorted(runs, key=lambda r: r.depth):
-        if run.test_set == test_set:
+        if run.test_set == test_set and run.training_scene_set is None:
             out.setdefault(run.suite, {}).setdefault(run.agent, run.metrics)
     return out
 
@@ -330,7 +334,8 @@ def seed_groups(runs: list[Run]) -> list[list[Run]]:
     (shallowest) run first."""
     groups: dict[tuple, list[Run]] = {}
     for run in sorted(runs, key=lambda r: r.depth):
-        groups.setdefault((run.test_set, run.suite, run.agent), []).append(run)
+        if run.training_scene_set is None:  # models trained on other rooms are the scaling curve's
+            groups.setdefault((run.test_set, run.suite, run.agent), []).append(run)
     return [g for g in groups.values() if len({r.training_seed for r in g}) > 1]
 
 
@@ -379,8 +384,6 @@ def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) 
 
     names = [s for s in suites if s in results]
     agents = _order({a for s in names for a in results[s]})
-    colours = {"random": "#9aa5b1", "spin": "#c9b79c", "approach": "#bf8700", "ssnet": "#e3a008",
-               "cirn": "#1f6feb", "oracle": "#2da44e"}
     fig, ax = figure(max(7.0, 1.7 * len(names)), 4.2)
     width = 0.8 / max(1, len(agents))
     x = np.arange(len(names))
@@ -394,7 +397,7 @@ def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) 
             p = suites[s].paper.get(agent, {}).get("test_class", {}).get("L>=1")
             paper.append(p["SR"] if p else np.nan)
         pos = x - 0.4 + width * (k + 0.5)
-        colour = colours.get(agent, "#8250df")
+        colour = COLORS.get(agent, "#8250df")
         ax.bar(pos, sr, width * 0.92, yerr=[lo, hi], capsize=2, color=colour,
                label=DISPLAY.get(agent, agent), error_kw={"elinewidth": 0.8})
         ax.scatter(pos, paper, marker="_", s=260, color="black", linewidths=2, zorder=3,
@@ -465,6 +468,101 @@ def per_class_sections(runs: list[Run], suites: dict) -> list[str]:
              "column counts that target's episodes."), ""] + parts
 
 
+# --- the scaling curve -------------------------------------------------------------------------------
+
+SCALING_SUITE = "zs-18-4"
+REFERENCE_AGENTS = ("spin", "approach")  # drawn as flat lines: they are trained on nothing
+
+
+def train_rooms_per_type(scene_set: str | None) -> int:
+    """Training rooms per room type of a scene set's train split (None: the canonical 20)."""
+    from cirn_mj.scene_sets import load_scene_set
+    from cirn_mj.taxonomy import ROOM_TYPES
+
+    return load_scene_set(scene_set or CANONICAL).count("train", ROOM_TYPES[0])
+
+
+def scaling_points(runs: list[Run], suite: str = SCALING_SUITE) -> dict[str, dict[int, list[dict]]]:
+    """agent -> training rooms per room type -> the metrics of each seed, on the largest test
+    set the runs were evaluated on (`test-400` when there)."""
+    sets = set_names([r for r in runs if r.suite == suite])
+    test_set = next((n for n in sets if n != CANONICAL), CANONICAL)
+    points: dict[str, dict[int, list[dict]]] = {}
+    for run in runs:
+        if run.suite == suite and run.test_set == test_set and run.agent not in REFERENCE_AGENTS:
+            if run.training_seed is None:
+                continue
+            rooms = train_rooms_per_type(run.training_scene_set)
+            points.setdefault(run.agent, {}).setdefault(rooms, []).append(run.metrics)
+    return points
+
+
+def has_scaling(runs: list[Run]) -> bool:
+    """Whether any learned agent was trained on more than one number of rooms."""
+    return any(len(by_rooms) > 1 for by_rooms in scaling_points(runs).values())
+
+
+def scaling_table(runs: list[Run]) -> str:
+    points = scaling_points(runs)
+    head = ["model", "train rooms per room type", "seeds"]
+    head += [f"{GROUP_TITLES[g]} {k}" for g in GROUP_TITLES for k in ("SR", "SPL")]
+    rows = []
+    for agent in _order(points):
+        for rooms in sorted(points[agent]):
+            ms = points[agent][rooms]
+            cells = []
+            for g in GROUP_TITLES:
+                for k in ("SR", "SPL"):
+                    values = [m[g]["L>=1"][k] for m in ms if g in m]
+                    cells.append(_mean_std(values))
+            rows.append([DISPLAY.get(agent, agent), f"{rooms:,}", str(len(ms))] + cells)
+    return _table(head, rows)
+
+
+def _mean_std(values) -> str:
+    import numpy as np
+
+    if not values:
+        return "–"
+    return f"{np.mean(values):.1f}" + (f" ± {np.std(values, ddof=1):.1f}" if len(values) > 1 else "")
+
+
+def scaling_plot(runs: list[Run], path: Path) -> Path:
+    """SR and SPL (test and train classes, L>=1) against training rooms per room type, log
+    axis, the seeds' mean with their min-max; the heuristic agents as flat references."""
+    import numpy as np
+
+    from cirn_mj.plots import figure, save_png, success_axes
+
+    points = scaling_points(runs)
+    fig, axes = figure(11, 4, ncols=2)
+    xs_all = sorted({x for by in points.values() for x in by})
+    for ax, key in zip(axes, ("SR", "SPL")):
+        for agent in _order(points):
+            for group, style in (("test_class", "-"), ("train_class", "--")):
+                xs = sorted(points[agent])
+                vals = [[m[group]["L>=1"][key] for m in points[agent][x] if group in m] for x in xs]
+                mean = [np.mean(v) for v in vals]
+                ax.plot(xs, mean, style, marker="o", color=COLORS.get(agent),
+                        label=f"{DISPLAY.get(agent, agent)}, {GROUP_TITLES[group]}")
+                ax.fill_between(xs, [min(v) for v in vals], [max(v) for v in vals],
+                                color=COLORS.get(agent), alpha=0.15, linewidth=0)
+        for agent in REFERENCE_AGENTS:
+            m = next((r.metrics for r in runs if r.agent == agent and r.suite == SCALING_SUITE
+                      and r.test_set == next((n for n in set_names(runs) if n != CANONICAL), CANONICAL)),
+                     None)
+            if m is not None:
+                ax.axhline(m["test_class"]["L>=1"][key], color=COLORS.get(agent), linestyle=":",
+                           label=f"{DISPLAY.get(agent, agent)}, test class")
+        ax.set_xscale("log")
+        ax.set_xticks(xs_all, [f"{x:,}" for x in xs_all])
+        ax.minorticks_off()
+        success_axes(ax, f"{SCALING_SUITE}, {key} (seeds' mean; band: min–max)", f"{key} at L≥1 (%)",
+                     "training rooms per room type")
+    axes[0].legend(fontsize=7, loc="lower right")
+    return save_png(fig, path)
+
+
 def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
                  notes: str | Path | None = None) -> tuple[Path, Path]:
     """`REPORT.md` (every suite's table, the command and machine of each row, then the
@@ -514,6 +612,14 @@ def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
                    "standard deviation (n − 1) over the seeds of SR and SPL in percent at L≥1, "
                    "the shipped seed's figure (the run the tables above show) in parentheses."), "",
                   seeds, ""]
+    if has_scaling(runs):
+        scaling = scaling_plot(runs, out.with_name("scaling.png"))
+        parts += ["## Scaling: more training rooms", "",
+                  (f"CIRN and SSNet trained on {SCALING_SUITE} with more training rooms per room type "
+                   "(the canonical 20 and the train splits of `procedural-1k` and `procedural-10k`, "
+                   "selection on each set's val rooms, the same 900k-episode budget), evaluated on "
+                   "the same test rooms: mean ± std over seeds at L≥1."), "",
+                  scaling_table(runs), "", f"![SR and SPL against training rooms]({scaling.name})", ""]
     atomic_write(out, ("\n".join(parts).rstrip() + "\n").encode())
     results_plot({n: results[n] for n in ordered}, {n: suites[n] for n in ordered}, png)
     return out, png

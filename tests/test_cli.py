@@ -137,6 +137,7 @@ def test_the_parser_is_built_without_torch():
     # The console script's own process, as a user starts it.
     help_text = subprocess.run([sys.executable, "-m", "cirn_mj.cli", "--help"], capture_output=True,
                                text=True).stdout
-    commands = ["generate", "render", "contact-sheet", "bench", "build-cache", "episodes", "suites", "train",
-                "curves", "checkpoints", "eval", "report", "benchmark", "reproduce", "view", "video", "bench-view"]
+    commands = ["generate", "scene-sets", "render", "contact-sheet", "bench", "build-cache", "episodes", "suites",
+                "train", "curves", "checkpoints", "eval", "eval-runs", "report", "benchmark", "reproduce", "view",
+                "video", "bench-view"]
     assert "{" + ",".join(commands) + "}" in help_text

@@ -267,3 +267,22 @@ def test_heuristic_agents_are_labelled_and_ordered_after_random(tmp_path):
     text = write_report(res, tmp_path / "REPORT.md")[0].read_text()
     assert "| suite | paper table | random | spin (heuristic) | approach (heuristic) |" in text
     assert text.index("| spin (heuristic) | ours |") < text.index("| approach (heuristic) | ours |")
+
+
+def test_report_draws_the_scaling_curve_and_keeps_scaled_runs_out_of_the_seeds(tmp_path):
+    root = tmp_path / "res"
+    write(root, "zs-18-4/cirn", fake_metrics([10] * 8, [12] * 8, "cirn", training_seed=0))
+    write(root, "test-400/zs-18-4/cirn", fake_metrics([10] * 8, [12] * 8, "cirn", "test-400", training_seed=0))
+    write(root, "test-400/zs-18-4/spin", fake_metrics([6] * 8, [8] * 8, "spin", "test-400"))
+    for seed, rate in ((0, 14), (1, 16)):
+        m = fake_metrics([rate] * 8, [rate + 1] * 8, "cirn", "test-400", training_seed=seed)
+        m["training_scene_set"] = "procedural-1k"
+        write(root, f"runs/p1k-{seed}/test-400/zs-18-4/cirn", m)
+    md, _ = write_report(root, tmp_path / "REPORT.md")
+    text = md.read_text()
+    assert "## Scaling: more training rooms" in text and (tmp_path / "scaling.png").stat().st_size > 10_000
+    row = next(line for line in text.splitlines() if line.startswith("| CIRN | 200 |"))
+    assert "| 2 |" in row and "75.0 ± 7.1" in row  # 14 and 16 of 20 per room: 70% and 80%
+    assert "| CIRN | 20 | 1 |" in text
+    assert "## Training seeds" not in text  # the procedural-1k seeds are not the shipped model's
+    assert "| CIRN | ours | 50.0" in text  # and the shipped canonical figure stays the tables'

@@ -65,3 +65,16 @@ def test_queue_files_are_checked_before_any_run(tmp_path):
     bad.write_text('[[run]]\nagent = "cirn"\nsuite = "zs-18-4"\n')
     with pytest.raises(CirnError, match="unique name"):
         read_queue(bad)
+
+
+def test_eval_runs_refuses_a_run_that_has_not_finished(tmp_path, capsys):
+    from conftest import run_cli
+
+    run = tmp_path / "cirn-zs-18-4-seed1"
+    run.mkdir()
+    result = run_cli(capsys, "eval-runs", str(run))
+    assert result.returncode == 2 and "is not a training run folder (no config.json)" in result.stderr
+    (run / "config.json").write_text('{"agent": "cirn", "suite": "zs-18-4"}')
+    (run / "last.pt").write_bytes(b"")
+    result = run_cli(capsys, "eval-runs", str(run))
+    assert result.returncode == 2 and "has not finished (no done.json or best.pt)" in result.stderr

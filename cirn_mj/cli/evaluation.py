@@ -31,6 +31,12 @@ def add_commands(sub) -> None:
     v.add_argument("--fresh", action="store_true", help="discard an earlier run in the folder instead of continuing it")
     v.set_defaults(run=_cmd_eval)
 
+    w = sub.add_parser("eval-runs", help="evaluate finished training runs (extra seeds, scaling) for the report")
+    w.add_argument("runs", nargs="+", help="training run folders (with done.json and best.pt)")
+    w.add_argument("--out", default="results", help="results folder; runs go to OUT/runs/<run>/")
+    w.add_argument("--test-sets", nargs="+", default=["canonical", "test-400"])
+    w.set_defaults(run=_cmd_eval_runs)
+
     p = sub.add_parser("report", help="tables beside the paper's, and a plot, from a results folder")
     p.add_argument("results", nargs="?", default="results", help="results folder (default: results)")
     p.add_argument("--out", default="eval/REPORT.md", help="markdown file; results.png goes beside it")
@@ -76,6 +82,14 @@ def _cmd_eval(args) -> None:
     metrics = evaluate(request, out=args.out)
     print(metrics["table"])
     print(f"results in {metrics['folder']}")
+
+
+def _cmd_eval_runs(args) -> None:
+    from cirn_mj.eval.runs import evaluate_runs
+
+    for metrics in evaluate_runs(args.runs, out=args.out, test_sets=args.test_sets):
+        m = metrics["test_class"]["L>=1"]
+        print(f"{metrics['folder']}: test-class SR {m['SR']:.1f} SPL {m['SPL']:.1f}")
 
 
 def _cmd_report(args) -> None:
