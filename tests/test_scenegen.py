@@ -229,3 +229,17 @@ def test_a_target_no_state_sees_is_reported(tmp_path):
     (tmp_path / f"{name}.xml").write_text(spec.to_xml())
     (tmp_path / f"{name}.json").write_text(json.dumps(manifest))
     assert unfindable_targets(load_scene(tmp_path / f"{name}.xml"), TARGETS["bathroom"]) == ["Towel"]
+
+
+@pytest.mark.scenegen
+def test_a_drop_that_blows_up_is_drawn_again_not_simulated_forever():
+    """Seed 900005's first bathroom layout blows up when settled (MuJoCo resets the state,
+    time included); settling must give that layout up rather than loop."""
+    import subprocess
+    import sys
+
+    code = ("from cirn_mj.scenegen.pipeline import generate_scene\n"
+            "print(generate_scene('bathroom', 900005).manifest['attempt'])\n")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert int(result.stdout.strip()) > 0

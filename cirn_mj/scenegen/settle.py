@@ -29,10 +29,20 @@ def free_model(layout: SceneLayout) -> mujoco.MjModel:
 
 def simulate_to_rest(model: mujoco.MjModel, data: mujoco.MjData, max_seconds: float = MAX_SECONDS
                      ) -> bool:
-    """Step until every joint velocity is below REST_SPEED; True when that happened."""
+    """Step until every joint velocity is below REST_SPEED; True when that happened.
+
+    A drop can blow up (objects spawned interpenetrating): MuJoCo then warns of a bad
+    acceleration and resets the state, time included, so the loop would never end. That
+    layout cannot be settled: `PlacementError`, and the pipeline draws again."""
+    from cirn_mj.scenegen.planner import PlacementError
+
     steps = max(1, int(round(CHECK_EVERY / model.opt.timestep)))
+    checks = 0
     while data.time < max_seconds:
         mujoco.mj_step(model, data, nstep=steps)
+        checks += 1
+        if data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number or checks > 10 * max_seconds / CHECK_EVERY:
+            raise PlacementError("physics settling went unstable")
         if model.nv == 0 or np.abs(data.qvel).max() < REST_SPEED:
             return True
     return False
