@@ -24,6 +24,7 @@ from cirn_mj import rules
 from cirn_mj.embeddings import load_embeddings
 from cirn_mj.errors import CirnError, unknown
 from cirn_mj.navcache import SceneCache, load_scene_cache
+from cirn_mj.perception import as_perception
 from cirn_mj.navgraph import (DEFAULT_START_RULE, HEADINGS, HORIZONS, UNREACHABLE, NavGraph,
                               check_start_rule)
 from cirn_mj.rules import ACTIONS, MAX_DETECTIONS, N_ACTIONS, BadAction, episode_length, eval_steps
@@ -31,7 +32,7 @@ from cirn_mj.scene import available_scenes
 from cirn_mj.sim import IMAGE_SIZE, Pose
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 
-RESET_OPTIONS = ("scene", "target", "start", "max_steps")
+RESET_OPTIONS = ("scene", "target", "start", "max_steps", "episode_seed")
 
 
 class EpisodeOver(CirnError, ResetNeeded):
@@ -68,9 +69,12 @@ class ObjectNavEnv(gym.Env):
     def __init__(self, scenes=None, mode: str = "cached", max_steps: int | None = None,
                  image_obs: bool = False, render_mode: str | None = None, embeddings=None,
                  cache_directory=None, size: int = IMAGE_SIZE,
-                 start_rule: str = DEFAULT_START_RULE, max_renderers: int = 8):
+                 start_rule: str = DEFAULT_START_RULE, max_renderers: int = 8, perception="gt"):
         if mode not in ("online", "cached"):
             raise unknown("mode", mode, ("online", "cached"))
+        # What the agent observes of each view (`cirn_mj.perception`); the task's rules keep
+        # judging the ground truth.
+        self.perception = as_perception(perception)
         if image_obs and mode != "online":
             raise CirnError("image_obs=True needs mode='online' (caches hold no images)")
         if render_mode not in (None, "rgb_array"):
@@ -182,13 +186,19 @@ class ObjectNavEnv(gym.Env):
         self.scene_name, self.target, self.target_id = name, target, target_id
         self._sim = self._similarities(target)
         self._state, self._steps, self._done = state, 0, False
+        # The noise of a noisy perception model is a function of this seed, the step and the
+        # view; drawn only then, so that ground-truth runs consume the generator as before.
+        if options.get("episode_seed") is not None:
+            self._episode_seed = int(options["episode_seed"])
+        else:
+            self._episode_seed = 0 if self.perception.identity else int(rng.integers(2**31))
         self._start = state
         self._optimal = int(dist[state]) + 1 if dist[state] != UNREACHABLE else UNREACHABLE
         self._path = [state]
         self.max_steps = episode_length(options.get("max_steps") or self.max_steps_override,
                                         cache.scene.room_type)
         obs = self._observe()
-        self._best_sim = self._view_similarity(obs)
+        self._best_sim = self._view_similarity(self._truth)
         return obs, self._info(False)
 
     def step(self, action):
@@ -203,8 +213,8 @@ class ObjectNavEnv(gym.Env):
         # judge_steps reads whether the view sees the target only on Done, and the view's
         # similarity only on other actions: compute just the one it reads.
         done = action == rules.DONE
-        sees = self._sees_target(obs) if done else False
-        similarity = self._best_sim if done else self._view_similarity(obs)
+        sees = self._sees_target(self._truth) if done else False
+        similarity = self._best_sim if done else self._view_similarity(self._truth)
         reward, success, terminated, truncated, best = rules.judge_steps(
             action, sees, similarity, self._best_sim, self._steps, self.max_steps, dtype=np.float64)
         self._best_sim = float(best)
@@ -259,7 +269,8 @@ class ObjectNavEnv(gym.Env):
         obs["target"] = self.target_id
         obs["target_name"] = self.target
         obs.update(images)
-        return obs
+        self._truth = obs  # what success and the reward are judged on
+        return self.perception.apply_one(obs, self._episode_seed, self._steps, state)
 
     def _view_similarity(self, obs) -> float:
         n = obs["count"]

@@ -262,6 +262,11 @@ class PerceptionModel:
 
     name = "gt"
 
+    @property
+    def identity(self) -> bool:
+        """True when the agent observes the ground truth unchanged."""
+        return True
+
     def apply(self, obs: dict, episode_seed, step, state) -> dict:
         """Observations stacked over N views (detection arrays (N, K), `count` (N,)), with
         per-view `episode_seed`, `step` and `state` (each (N,) integers). Returns a dict of
@@ -289,6 +294,10 @@ class NoisyPerception(PerceptionModel):
         self.severity, self.parameters, self.size = severity, parameters, int(size)
         self.name = f"noisy:{severity}"
         self._embeddings = embeddings
+
+    @property
+    def identity(self) -> bool:
+        return self.severity == 0
 
     # confusion of classes: row s is the CDF of the class a false positive from s shows
     @cached_property
@@ -458,6 +467,11 @@ class NoisyPerception(PerceptionModel):
         out["distance"].reshape(-1)[at] = dist
         out["count"] = np.bincount(rows, minlength=n).astype(np.asarray(obs["count"]).dtype)
         return out
+
+
+def as_perception(model) -> PerceptionModel:
+    """A `PerceptionModel` given as one or by its spec ("gt", "noisy:3")."""
+    return model if isinstance(model, PerceptionModel) else load_perception(str(model))
 
 
 def load_perception(spec: str, parameters: str | Path | None = None, embeddings=None,

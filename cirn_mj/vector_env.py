@@ -29,6 +29,7 @@ from cirn_mj.embeddings import load_embeddings
 from cirn_mj.errors import CirnError
 from cirn_mj.navcache import load_scene_cache
 from cirn_mj.navgraph import DEFAULT_START_RULE, UNREACHABLE, check_start_rule
+from cirn_mj.perception import as_perception
 from cirn_mj.rules import MAX_DETECTIONS, episode_length
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 
@@ -43,18 +44,20 @@ class VectorObjectNavEnv:
 
     def __init__(self, scenes, num_envs: int, max_steps: int | None = None, targets=None,
                  seed: int | None = None, embeddings=None, cache_directory=None,
-                 start_rule: str = DEFAULT_START_RULE, autoreset: bool = True):
+                 start_rule: str = DEFAULT_START_RULE, autoreset: bool = True, perception="gt"):
         """`targets`: allowed target classes per room type (a dict, e.g. a class split's
         `train`), or None for every target class (taxonomy.TARGETS); a scene lacking some of them plays
         the others (one lacking all is never drawn, but `set_episodes` may still use it).
         `max_steps`: episode length (None: the evaluation lengths, 100 or 200 by room type;
-        or a dict from room type to length)."""
+        or a dict from room type to length). `perception`: what the agents observe
+        (`cirn_mj.perception`, "gt" or e.g. "noisy:3"); rewards and success stay ground truth."""
         if num_envs < 1:
             raise CirnError(f"num_envs must be at least 1, got {num_envs}")
         self.num_envs = int(num_envs)
         self.scenes = list(scenes)
         self.start_rule = check_start_rule(start_rule)
         self.autoreset = bool(autoreset)
+        self.perception = as_perception(perception)
         targets = dict(TARGETS if targets is None else targets)
         embeddings = embeddings or load_embeddings()
         self.rng = np.random.default_rng(seed)
@@ -138,6 +141,7 @@ class VectorObjectNavEnv:
         self.steps = np.zeros(n, dtype=np.int64)
         self.best_sim = np.zeros(n, dtype=np.float32)
         self.optimal = np.zeros(n, dtype=np.int64)
+        self.episode_seed = np.zeros(n, dtype=np.int64)  # keys a noisy perception's noise
 
     # --- tables -------------------------------------------------------------------------------
     @staticmethod
@@ -185,6 +189,8 @@ class VectorObjectNavEnv:
         # Observations are as wide as the busiest view of these scenes (at most
         # MAX_DETECTIONS, as in ObjectNavEnv); slots past `count` are padding in both.
         self.max_detections = int(min(MAX_DETECTIONS, max(1, self.det_count.max(initial=0))))
+        if not self.perception.identity:  # false positives may fill a view: ObjectNavEnv's width
+            self.max_detections = MAX_DETECTIONS
         self._arange_k = np.arange(self.max_detections)
 
     # --- API ----------------------------------------------------------------------------------
@@ -221,10 +227,13 @@ class VectorObjectNavEnv:
         self.steps[idx] = 0
         self.best_sim[idx] = self.view_sim[self.state[idx], self.target[idx]]
         self.optimal[idx] = self.dist[self.state[idx], self.target[idx]] + 1
+        if not self.perception.identity:  # drawn only then: gt runs keep their random stream
+            self.episode_seed[idx] = self.rng.integers(2**31, size=n)
 
-    def set_episodes(self, scene, target_class, state, slots=None) -> None:
+    def set_episodes(self, scene, target_class, state, slots=None, episode_seed=None) -> None:
         """Start episodes at given (scene index, target class id, global state) in `slots`
-        (default: all, in order) — for replaying given episodes in tests and evaluation."""
+        (default: all, in order) — for replaying given episodes in tests and evaluation;
+        `episode_seed` keys a noisy perception's noise (as `ObjectNavEnv`'s reset option)."""
         slots = np.arange(self.num_envs) if slots is None else np.asarray(slots, dtype=np.int64)
         t_index = {c: i for i, c in enumerate(self.target_classes)}
         try:
@@ -236,6 +245,7 @@ class VectorObjectNavEnv:
         self.target[slots] = target
         self.state[slots] = state
         self.steps[slots] = 0
+        self.episode_seed[slots] = 0 if episode_seed is None else episode_seed
         self.best_sim[slots] = self.view_sim[self.state[slots], self.target[slots]]
         self.optimal[slots] = self.dist[self.state[slots], self.target[slots]] + 1
 
@@ -248,12 +258,16 @@ class VectorObjectNavEnv:
         slot = self.det_offset[self.state][:, None] + self._arange_k
         slot[self._arange_k >= count[:, None]] = self._pad_row
         rec = np.take(self._records, slot, axis=0)  # (N, K, ROW) int16
-        return {"count": count.astype(np.int64), "class_id": rec[..., 0].astype(np.int32),
-                "instance": rec[..., 1].astype(np.int32), "boxes": rec[..., 2:6].astype(np.int32),
-                "pixels": np.ascontiguousarray(rec[..., 6:8]).view(np.int32)[..., 0],
-                "distance": np.ascontiguousarray(rec[..., 8:10]).view(np.float32)[..., 0],
-                "target": self._target_ids[self.target],
-                "target_name": self._target_names[self.target]}
+        obs = {"count": count.astype(np.int64), "class_id": rec[..., 0].astype(np.int32),
+               "instance": rec[..., 1].astype(np.int32), "boxes": rec[..., 2:6].astype(np.int32),
+               "pixels": np.ascontiguousarray(rec[..., 6:8]).view(np.int32)[..., 0],
+               "distance": np.ascontiguousarray(rec[..., 8:10]).view(np.float32)[..., 0],
+               "target": self._target_ids[self.target],
+               "target_name": self._target_names[self.target]}
+        if self.perception.identity:
+            return obs
+        local = self.state - self.state_offsets[self.scene]  # the scene's own state id, as ObjectNavEnv's
+        return self.perception.apply(obs, self.episode_seed, self.steps, local)
 
     def _info(self, success: np.ndarray) -> dict:
         return {"success": success, "scene": self.scene.copy(), "state": self.state.copy(),

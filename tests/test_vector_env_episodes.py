@@ -155,3 +155,44 @@ def test_vector_env_tables_are_compact_and_exact(cache_dir):
         assert np.array_equal(obs["distance"][0, :k], distance[keep])
         assert obs["distance"].dtype == np.float32 and obs["pixels"].dtype == np.int32
         assert np.array_equal(vec.next_state[base + local], cache.graph.next_state[local] + base)
+
+
+def test_noisy_perception_is_the_same_in_every_env_and_leaves_the_rules_alone(cache_dir):
+    """The noise is a function of (episode seed, step, view): the vector env, the cached and the
+    online single env observe the same noisy detections; rewards and success are those of the
+    ground truth."""
+    n, steps = 8, 25
+    noisy = VectorObjectNavEnv(SCENES, n, seed=5, cache_directory=cache_dir, perception="noisy:4",
+                               autoreset=False)
+    clean = VectorObjectNavEnv(SCENES, n, seed=5, cache_directory=cache_dir, autoreset=False)
+    clean.reset()
+    scene, target, state = clean.scene.copy(), clean.target.copy(), clean.state.copy()
+    seeds = np.arange(n) * 7919 + 11
+    classes = np.array([clean.target_classes[t] for t in target])
+    noisy.set_episodes(scene, classes, state, episode_seed=seeds)
+    clean.set_episodes(scene, classes, state)
+    rng = np.random.default_rng(1)
+    actions = rng.integers(0, 5, size=(steps, n))
+    v_obs = [noisy.observe()]
+    for a in actions:
+        o, r, te, tr, info = noisy.step(a)
+        _, r0, te0, tr0, info0 = clean.step(a)
+        assert np.array_equal(r, r0) and np.array_equal(info["success"], info0["success"])
+        v_obs.append(o)
+    changed = 0
+    for mode, slots in (("cached", range(n)), ("online", range(2))):
+        single = ObjectNavEnv(scenes=SCENES, mode=mode, cache_directory=cache_dir, perception="noisy:4")
+        for i in slots:
+            _, local = noisy.local_state(int(state[i]))
+            pose = single.scene_cache(SCENES[scene[i]]).graph.pose_of(local)
+            obs, _ = single.reset(options={"scene": SCENES[scene[i]], "target": VOCABULARY[classes[i]],
+                                           "start": pose, "episode_seed": int(seeds[i])})
+            for t in range(steps + 1):
+                if t:
+                    obs, *_ = single.step(int(actions[t - 1, i]))
+                for key in ("count", "class_id", "instance", "boxes", "pixels", "distance"):
+                    assert np.array_equal(obs[key], v_obs[t][key][i]), (mode, i, t, key)
+                truth = single._truth
+                changed += int(not np.array_equal(truth["class_id"], obs["class_id"]))
+        single.close()
+    assert changed > 20  # the noise did change what was seen
