@@ -56,6 +56,7 @@ class EvalRequest:
     batch: int = 256
     fresh: bool = False
     test_set: str | None = None  # a scene set's test rooms instead of the suite's own
+    perception: str = "gt"  # what the agent observes (`cirn_mj.perception`)
 
 
 def agent_label(name: str) -> str:
@@ -99,14 +100,15 @@ def _run_shard(args) -> list[dict]:
     from cirn_mj.eval.runner import run_episodes
     from cirn_mj.tasks import load_suite
 
-    suite_name, agent_name, checkpoint, specs, mode, batch, threads = args
+    suite_name, agent_name, checkpoint, specs, mode, batch, threads, perception = args
     if threads:
         import torch
 
         torch.set_num_threads(threads)
     suite = load_suite(suite_name)
     agent = make_agent(agent_name, checkpoint=checkpoint, suite=suite, seed=suite.seed)
-    results = run_episodes(agent, specs, mode=mode, batch=batch, max_steps=suite.eval_steps)
+    results = run_episodes(agent, specs, mode=mode, batch=batch, max_steps=suite.eval_steps,
+                           perception=perception)
     return [r.to_json() for r in results]
 
 
@@ -131,6 +133,9 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
                         f"got {request.episodes}")
     if request.workers < 1:
         raise CirnError(f"--workers must be at least 1, got {request.workers}")
+    from cirn_mj.perception import load_perception
+
+    perception = load_perception(request.perception).name  # a bad spec fails here, in one sentence
     suite = load_suite(request.suite).for_test_set(request.test_set)
     agent_cls = load_agent_class(request.agent)
     # Construct once here: a bad checkpoint or agent fails now, with one sentence.
@@ -139,8 +144,9 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
     privileged = is_privileged(agent)
     specs = select_specs(suite, request.groups, request.episodes)
     test_set_folder = "" if suite.test_set == CANONICAL else suite.test_set
-    folder = Path(out) / test_set_folder / suite.name / agent_label(request.agent)
-    run = {"suite": suite.name, "test_set": suite.test_set, "agent": request.agent,
+    perception_folder = "" if perception == "gt" else "perception-" + perception.replace(":", "-")
+    folder = Path(out) / perception_folder / test_set_folder / suite.name / agent_label(request.agent)
+    run = {"suite": suite.name, "test_set": suite.test_set, "perception": perception, "agent": request.agent,
            "agent_class": agent_cls.__name__,
            "checkpoint": str(checkpoint) if checkpoint else None,
            "checkpoint_sha256": _sha256(checkpoint), "mode": request.mode,
@@ -176,7 +182,8 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
                 ray_session.close()
     elapsed = time.perf_counter() - started
     by_id = {r["id"]: r for r in records}
-    metrics = {"suite": suite.name, "test_set": suite.test_set, "agent": request.agent,
+    metrics = {"suite": suite.name, "test_set": suite.test_set, "perception": perception,
+               "agent": request.agent,
                "checkpoint": run["checkpoint"], "checkpoint_sha256": run["checkpoint_sha256"],
                "training_seed": _training(agent, "seed"),
                "training_scene_set": _training(agent, "scene_set"), "mode": request.mode,
@@ -213,6 +220,8 @@ def command_line(request: EvalRequest, out) -> str:
         parts.append(f"--mode {request.mode}")
     if request.test_set and request.test_set != CANONICAL:
         parts.append(f"--test-set {request.test_set}")
+    if request.perception != "gt":
+        parts.append(f"--perception {request.perception}")
     if request.backend != "local":
         parts.append(f"--backend {request.backend}")
     parts.append(f"--out {out}")
@@ -250,8 +259,8 @@ def _dispatch(request: EvalRequest, suite, agent, checkpoint, todo, keep, ray_se
     # One torch thread per worker process or Ray task: they share the cores between them.
     threads = 0 if request.workers == 1 and request.backend == "local" else 1
     # Workers find the suite by its file, so suites outside tasks/ work too.
-    jobs = [(str(suite.path), request.agent, checkpoint, shard, request.mode, request.batch, threads)
-            for shard in shards]
+    jobs = [(str(suite.path), request.agent, checkpoint, shard, request.mode, request.batch, threads,
+             request.perception) for shard in shards]
     if request.backend == "ray":
         ray_session.run(_run_shard, jobs, keep)
     elif request.workers == 1:
@@ -259,7 +268,8 @@ def _dispatch(request: EvalRequest, suite, agent, checkpoint, todo, keep, ray_se
 
         for job in jobs:
             runner.run_episodes(agent, job[3], mode=request.mode, batch=request.batch,
-                                max_steps=suite.eval_steps, on_result=lambda r: keep([r.to_json()]))
+                                max_steps=suite.eval_steps, on_result=lambda r: keep([r.to_json()]),
+                                perception=request.perception)
     else:
         import multiprocessing
         from concurrent.futures import ProcessPoolExecutor, as_completed

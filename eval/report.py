@@ -173,7 +173,8 @@ def _read_run(path: Path, root: Path) -> Run:
 def load_runs(results_dir: str | Path) -> list[Run]:
     """Every `metrics.json` under a folder, at `<suite>/<agent>/metrics.json` or deeper,
     shallowest first; of two runs of the same test set, suite, agent and seed the shallower
-    is kept."""
+    is kept. Runs under another perception model than ground truth (`cirn-mj eval
+    --perception`) are the robustness track's, not these tables'."""
     root = Path(results_dir)
     if not root.is_dir():
         raise CirnError(f"results folder {str(root)!r} does not exist; run `cirn-mj eval` or "
@@ -182,7 +183,8 @@ def load_runs(results_dir: str | Path) -> list[Run]:
     runs: dict[tuple, Run] = {}
     for path in sorted(paths, key=lambda p: (len(p.parts), str(p))):
         run = _read_run(path, root)
-        runs.setdefault(run.key, run)
+        if run.metrics.get("perception", "gt") == "gt":
+            runs.setdefault(run.key, run)
     if not runs:
         raise CirnError(f"no results (*/*/metrics.json) in {str(root)!r}")
     return list(runs.values())

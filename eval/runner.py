@@ -72,14 +72,17 @@ def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batc
                  max_steps=None, on_result: Callable[[EpisodeRecord], None] | None = None,
                  cache_directory=None, progress: Callable[[int], None] | None = None,
                  engine: str | None = None,
-                 on_step: Callable[[EpisodeRecord], None] | None = None) -> list[EpisodeRecord]:
+                 on_step: Callable[[EpisodeRecord], None] | None = None,
+                 perception="gt") -> list[EpisodeRecord]:
     """Run `agent` on `specs`; results in the order episodes finish (ids say which is which).
 
     `max_steps`: None (the evaluation lengths), an int, or a dict room type -> length.
     `engine`: "batched" or "single" (default: batched when possible).
     `on_step(record)`: called with a snapshot of the running episode (end "running", its
     `actions` and `states` so far) when it starts and after each step, as the live viewer
-    shows them; episodes then run one by one (the single engine)."""
+    shows them; episodes then run one by one (the single engine).
+    `perception`: what the agent observes ("gt", "noisy:3", `cirn_mj.perception`); its noise
+    is keyed by each episode's seed, so both engines and both modes give the same records."""
     if on_step is not None and engine == "batched":
         raise ValueError("on_step needs the single engine (episodes stepped one by one)")
     if engine is None:
@@ -98,7 +101,7 @@ def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batc
             progress(1)
 
     run(agent, list(specs), mode=mode, batch=batch, max_steps=max_steps, emit=emit,
-        cache_directory=cache_directory, on_step=on_step)
+        cache_directory=cache_directory, on_step=on_step, perception=perception)
     return results
 
 
@@ -115,21 +118,22 @@ def _task(spec: EpisodeSpec, room_type: str, max_steps: int, privileged: bool) -
 
 # --- one by one --------------------------------------------------------------------------------
 
-def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None):
+def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None,
+                perception="gt"):
     from cirn_mj.env import ObjectNavEnv, episode_length
 
     rooms = _room_types(specs)
     if mode == "online":  # renderers are built per scene: take each scene's episodes together
         specs = sorted(specs, key=lambda s: s.episode.scene)
     env = ObjectNavEnv(scenes=sorted(rooms), mode=mode, cache_directory=cache_directory,
-                       max_renderers=2)
+                       max_renderers=2, perception=perception)
     privileged = is_privileged(agent)
     try:
         for spec in specs:
             e = spec.episode
             length = episode_length(max_steps, rooms[e.scene])
             obs, info = env.reset(options={"scene": e.scene, "target": e.target, "start": e.start,
-                                           "max_steps": length})
+                                           "max_steps": length, "episode_seed": spec.seed})
             playing = _Playing(spec, rooms[e.scene], info["optimal_length"], states=[info["state"]])
             try:
                 agent.reset(_task(spec, rooms[e.scene], length, privileged))
@@ -165,7 +169,8 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_
 
 # --- many at once ------------------------------------------------------------------------------
 
-def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None):
+def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None,
+                 perception="gt"):
     from cirn_mj.vector_env import VectorObjectNavEnv
 
     rooms = _room_types(specs)
@@ -175,7 +180,7 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
         targets.setdefault(rooms[s.episode.scene], set()).add(s.episode.target)
     n = min(batch, len(specs))
     env = VectorObjectNavEnv(scenes, n, max_steps=max_steps, targets=targets,
-                             cache_directory=cache_directory, autoreset=False)
+                             cache_directory=cache_directory, autoreset=False, perception=perception)
     scene_index = {name: k for k, name in enumerate(scenes)}
     limit = int(env.scene_max_steps.max())
     act_buf = np.zeros((n, limit), dtype=np.int64)
@@ -186,7 +191,7 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
 
     def start(slots: list[int]) -> list[int]:
         """Fill `slots` with the next pending episodes; the slots that got one."""
-        filled, scene_ids, target_ids, states = [], [], [], []
+        filled, scene_ids, target_ids, states, seeds = [], [], [], [], []
         for slot in slots:
             spec = next(pending, None)
             if spec is None:
@@ -201,9 +206,11 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
             scene_ids.append(k)
             target_ids.append(CLASS_ID[e.target])
             states.append(env.state_offsets[k] + local)
+            seeds.append(spec.seed)
             running[slot] = _Playing(spec, rooms[e.scene])
         if filled:
-            env.set_episodes(np.array(scene_ids), np.array(target_ids), np.array(states), slots=filled)
+            env.set_episodes(np.array(scene_ids), np.array(target_ids), np.array(states), slots=filled,
+                             episode_seed=np.array(seeds))
             for slot in filled:
                 running[slot].L = int(env.optimal[slot])
                 state_buf[slot, 0] = env.state[slot]

@@ -78,3 +78,45 @@ def test_eval_runs_refuses_a_run_that_has_not_finished(tmp_path, capsys):
     (run / "last.pt").write_bytes(b"")
     result = run_cli(capsys, "eval-runs", str(run))
     assert result.returncode == 2 and "has not finished (no done.json or best.pt)" in result.stderr
+
+
+def test_eval_under_noisy_perception_is_deterministic_and_kept_apart(tmp_path, capsys, scene_cache):
+    """`cirn-mj eval --perception noisy:3` gives the same records in a second run, other ones
+    than ground truth, goes to its own folder, and a bad spec is one sentence; the batched and
+    the one-by-one engines give the same noisy records."""
+    import json
+
+    from conftest import SCENES, run_cli, write_small_suite
+
+    for name in SCENES.values():
+        scene_cache(name)
+    suite = write_small_suite(tmp_path / "suite", "mini-noisy", per_group=6)
+    args = ["eval", "--suite", str(suite), "--agent", "approach", "--episodes", "6"]
+    first = run_cli(capsys, *args, "--perception", "noisy:3", "--out", str(tmp_path / "a"))
+    assert first.returncode == 0, first.stderr
+    again = run_cli(capsys, *args, "--perception", "noisy:3", "--out", str(tmp_path / "b"))
+    clean = run_cli(capsys, *args, "--out", str(tmp_path / "c"))
+    assert again.returncode == clean.returncode == 0
+    [noisy_records] = list((tmp_path / "a").glob("perception-noisy-3/*/approach/episodes.jsonl"))
+    [again_records] = list((tmp_path / "b").glob("perception-noisy-3/*/approach/episodes.jsonl"))
+    [clean_records] = list((tmp_path / "c").glob("*/approach/episodes.jsonl"))
+    rows = lambda p: sorted(p.read_text().splitlines())  # noqa: E731
+    assert rows(noisy_records) == rows(again_records)
+    assert rows(noisy_records) != rows(clean_records)
+    metrics = json.loads((noisy_records.parent / "metrics.json").read_text())
+    assert metrics["perception"] == "noisy:3" and "--perception noisy:3" in metrics["command"]
+    bad = run_cli(capsys, *args, "--perception", "noisy:7", "--out", str(tmp_path / "d"))
+    assert bad.returncode == 2 and "noisy:7" in bad.stderr and "0" in bad.stderr
+
+    from cirn_mj.agents import make_agent
+    from cirn_mj.eval.runner import run_episodes, specs_for
+    from cirn_mj.tasks import load_suite
+
+    mini = load_suite(suite)
+    specs = specs_for(mini.episodes("test_class")[:8], "test_class", mini.seed)
+    by_engine = {}
+    for engine in ("batched", "single"):
+        records = run_episodes(make_agent("approach"), specs, engine=engine, perception="noisy:3",
+                               max_steps=mini.eval_steps)
+        by_engine[engine] = sorted(json.dumps(r.to_json(), sort_keys=True) for r in records)
+    assert by_engine["batched"] == by_engine["single"]

@@ -27,6 +27,9 @@ def add_commands(sub) -> None:
     v.add_argument("--address", help="Ray cluster address (with --backend ray), e.g. ray://head:10001")
     v.add_argument("--test-set", help="evaluate on this scene set's test rooms (e.g. test-400; default: "
                    "the suite's own); results go to OUT/<test-set>/<suite>/<agent>/")
+    v.add_argument("--perception", default="gt",
+                   help="what the agent observes: gt (default) or noisy:S, severity S in 0-5 "
+                        "(tasks/perception/noisy.toml); results go to OUT/perception-noisy-S/...")
     v.add_argument("--out", default="results", help="results folder (default: results)")
     v.add_argument("--fresh", action="store_true", help="discard an earlier run in the folder instead of continuing it")
     v.set_defaults(run=_cmd_eval)
@@ -78,7 +81,7 @@ def _cmd_eval(args) -> None:
     request = EvalRequest(suite=args.suite, agent=args.agent, checkpoint=args.checkpoint,
                           groups=GROUP_CHOICES[args.group], episodes=args.episodes, mode=args.mode,
                           workers=args.workers, backend=args.backend, address=args.address,
-                          fresh=args.fresh, test_set=args.test_set)
+                          fresh=args.fresh, test_set=args.test_set, perception=args.perception)
     metrics = evaluate(request, out=args.out)
     print(metrics["table"])
     print(f"results in {metrics['folder']}")
