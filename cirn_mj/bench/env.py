@@ -52,6 +52,20 @@ def _limit(env: ObjectNavEnv, scene: str, states: list[int]) -> float:
     return time_limit(env._renderer(scene), [Pose(*graph.pose_of(s)) for s in states])
 
 
+NOISY_PERCEPTION = "noisy:3"
+
+
+def _vector_rate(scenes, perception: str, actions: np.ndarray, seed: int) -> float:
+    """Env steps per second of a vector env stepping `actions` (after one warm-up step)."""
+    vector = VectorObjectNavEnv(scenes, actions.shape[1], max_steps=30, seed=seed, perception=perception)
+    vector.reset()
+    vector.step(actions[0])
+    start = time.perf_counter()
+    for a in actions:
+        vector.step(a)
+    return actions.size / (time.perf_counter() - start)
+
+
 def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int = 100,
               seed: int = 0) -> dict:
     build_caches(scenes, progress=False)
@@ -82,14 +96,13 @@ def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int =
                               "cache_build_s": cache.build_seconds, "states": cache.graph.n_states})
     finally:
         online.close()
-    vector = VectorObjectNavEnv(scenes, VECTOR_ENVS, max_steps=30, seed=seed)
-    vector.reset()
     all_actions = rng.integers(0, 6, size=(vector_steps, VECTOR_ENVS))
-    vector.step(all_actions[0])
-    start = time.perf_counter()
-    for a in all_actions:
-        vector.step(a)
-    vector_rate = vector_steps * VECTOR_ENVS / (time.perf_counter() - start)
+    # Clean and noisy perception in alternating blocks, so that both see the same machine.
+    rates: dict[str, list[float]] = {"gt": [], NOISY_PERCEPTION: []}
+    for _ in range(2):
+        for perception in rates:
+            rates[perception].append(_vector_rate(scenes, perception, all_actions, seed))
+    vector_rate, noisy_rate = max(rates["gt"]), max(rates[NOISY_PERCEPTION])
 
     return {
         "online_steps_per_s": median(per_scene, "online_steps_per_s"),
@@ -97,6 +110,9 @@ def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int =
         "online_ratio": median(per_scene, "online_steps_per_s", over="limit_render_per_s"),
         "cached_steps_per_s": median(per_scene, "cached_steps_per_s"),
         "vector_steps_per_s": vector_rate,
+        "vector_noisy_steps_per_s": noisy_rate,
+        "vector_noisy_ratio": noisy_rate / vector_rate,  # target >= 0.8 (issue 14)
+        "vector_noisy_perception": NOISY_PERCEPTION,
         "vector_envs": VECTOR_ENVS,
         "cache_build_s_per_scene": median(per_scene, "cache_build_s"),
         "states_per_scene": median(per_scene, "states"),

@@ -98,7 +98,8 @@ def _eval_summary(args, result: dict) -> str:
 BENCHMARKS = {
     "render": (_render, _keys("views_per_s", "raw_views_per_s", "limit_views_per_s", "ratio")),
     "env": (_env, _keys("online_steps_per_s", "limit_render_per_s", "online_ratio", "cached_steps_per_s",
-                        "vector_steps_per_s", "cache_build_s_per_scene", "states_per_scene")),
+                        "vector_steps_per_s", "vector_noisy_steps_per_s", "vector_noisy_ratio",
+                        "cache_build_s_per_scene", "states_per_scene")),
     "train": (_train, _train_summary),
     "eval": (_eval, _eval_summary),
     "scenes": (_scenes, _scenes_summary),
