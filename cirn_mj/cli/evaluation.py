@@ -40,6 +40,13 @@ def add_commands(sub) -> None:
     w.add_argument("--test-sets", nargs="+", default=["canonical", "test-400"])
     w.set_defaults(run=_cmd_eval_runs)
 
+    a = sub.add_parser("analyse", help="what agents did in their episodes: blocked moves, Dones, an ideal stop")
+    a.add_argument("results", nargs="?", default="results", help="results folder (default: results)")
+    a.add_argument("--suite", required=True)
+    a.add_argument("--agents", nargs="+", default=["spin", "approach", "ssnet", "cirn"])
+    a.add_argument("--group", default="train", help="train (seen classes, default) or test")
+    a.set_defaults(run=_cmd_analyse)
+
     p = sub.add_parser("report", help="tables beside the paper's, and a plot, from a results folder")
     p.add_argument("results", nargs="?", default="results", help="results folder (default: results)")
     p.add_argument("--out", default="eval/REPORT.md", help="markdown file; results.png goes beside it")
@@ -93,6 +100,17 @@ def _cmd_eval_runs(args) -> None:
     for metrics in evaluate_runs(args.runs, out=args.out, test_sets=args.test_sets):
         m = metrics["test_class"]["L>=1"]
         print(f"{metrics['folder']}: test-class SR {m['SR']:.1f} SPL {m['SPL']:.1f}")
+
+
+def _cmd_analyse(args) -> None:
+    from cirn_mj.eval.episode_analysis import analyse_results, analysis_table
+    from cirn_mj.eval.evaluate import GROUP_CHOICES
+
+    if args.group not in ("train", "test"):
+        raise CirnError(f"unknown group {args.group!r}; allowed: train, test")
+    group = GROUP_CHOICES[args.group][0]
+    print(f"{args.suite}, {group} episodes\n")
+    print(analysis_table(analyse_results(args.results, args.suite, args.agents, group)))
 
 
 def _cmd_report(args) -> None:
