@@ -3,8 +3,11 @@
 
     cirn-mj eval-runs runs/cirn-zs-18-4-seed1 runs/cirn-zs-18-4-p1k-seed0 [--out results]
 
-Each run folder's kept checkpoint (`best.pt`, chosen on val) is evaluated on its suite's
-committed episodes of every `--test-sets` (default: the canonical rooms and test-400) into
+Each run folder's kept checkpoint (`best.pt`, chosen on val) is first written as float16
+weights to `agents/checkpoints/seeds/<run name>.pt` (in a checkout; elsewhere to
+`$CIRN_MJ_CACHE/checkpoints/seeds/`), as shipped checkpoints are, so that the numbers come
+from a file that can be committed. That file is evaluated on its suite's committed episodes
+of every `--test-sets` (default: the canonical rooms and test-400) into
 `<out>/runs/<run name>/[<test set>/]<suite>/<agent>/`; `metrics.json` records the run's
 training seed and scene set, which is how the report groups them. A run still training (no
 `done.json`) is refused, so that no half-trained checkpoint enters a table.
@@ -31,15 +34,33 @@ def finished_run(run_dir: Path) -> dict:
     return json.loads((run_dir / "config.json").read_text())
 
 
+def half_checkpoint(run_dir: Path, folder: Path | None = None) -> Path:
+    """A run's `best.pt` as float16 weights in `folder` (default: `seeds/` beside the shipped
+    checkpoints), named after the run."""
+    from cirn_mj.agents.learned import half_weights, read_checkpoint, save_checkpoint
+    from cirn_mj.shipping import ship_folders
+
+    if folder is None:
+        folder = ship_folders()[0] / "seeds"
+    best = read_checkpoint(run_dir / "best.pt")
+    record = {**best, "weights": half_weights(best["weights"])}
+    record["training"] = {**best.get("training", {}), "run": run_dir.name}
+    path = folder / f"{run_dir.name}.pt"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    save_checkpoint(path, record)
+    return path
+
+
 def evaluate_runs(run_dirs, out: str | Path = "results", test_sets=DEFAULT_TEST_SETS,
-                  progress: bool = True) -> list[dict]:
+                  progress: bool = True, checkpoints: Path | None = None) -> list[dict]:
     from cirn_mj.eval.evaluate import EvalRequest, evaluate
 
     configs = [(Path(d), finished_run(Path(d))) for d in run_dirs]  # all checked before any work
     done = []
     for run_dir, config in configs:
+        checkpoint = half_checkpoint(run_dir, checkpoints)
         for test_set in test_sets:
             request = EvalRequest(suite=config["suite"], agent=config["agent"],
-                                  checkpoint=str(run_dir / "best.pt"), test_set=test_set)
+                                  checkpoint=str(checkpoint), test_set=test_set)
             done.append(evaluate(request, out=Path(out) / "runs" / run_dir.name, progress=progress))
     return done

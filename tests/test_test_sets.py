@@ -120,3 +120,24 @@ def test_eval_under_noisy_perception_is_deterministic_and_kept_apart(tmp_path, c
                                max_steps=mini.eval_steps)
         by_engine[engine] = sorted(json.dumps(r.to_json(), sort_keys=True) for r in records)
     assert by_engine["batched"] == by_engine["single"]
+
+
+def test_a_finished_run_is_evaluated_from_a_float16_copy_named_after_it(tmp_path):
+    import shutil
+
+    import torch
+
+    from cirn_mj.eval.runs import finished_run, half_checkpoint
+    from cirn_mj.paths import checkpoints_dir
+
+    run = tmp_path / "cirn-zs-18-4-seed7"
+    run.mkdir()
+    shutil.copy(checkpoints_dir() / "cirn-zs-18-4.pt", run / "best.pt")
+    (run / "config.json").write_text('{"agent": "cirn", "suite": "zs-18-4", "seed": 7}')
+    (run / "done.json").write_text("{}")
+    assert finished_run(run)["seed"] == 7
+    path = half_checkpoint(run, tmp_path / "seeds")
+    assert path == tmp_path / "seeds" / "cirn-zs-18-4-seed7.pt"
+    record = torch.load(path, weights_only=True)
+    assert record["training"]["run"] == "cirn-zs-18-4-seed7"
+    assert all(w.dtype == torch.float16 for w in record["weights"].values() if w.is_floating_point())
