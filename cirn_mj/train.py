@@ -108,7 +108,7 @@ class Trainer:
         self.env = VectorObjectNavEnv(scenes, cfg.num_envs, max_steps=self.suite.train_steps,
                                       targets=self.suite.seen, seed=cfg.seed,
                                       start_rule=self.suite.start_rule,
-                                      cache_directory=cache_directory)
+                                      cache_directory=cache_directory, perception=cfg.perception)
         if val_scenes:
             from cirn_mj.episodes import sample_episodes
 
@@ -249,18 +249,25 @@ class Trainer:
             self._returns[done] = 0.0
 
     # --- evaluation and checkpoints -------------------------------------------------------------
-    def evaluate(self) -> dict:
-        from cirn_mj.eval.metrics import compute_metrics
+    def val_records(self) -> list:
+        """The val episodes played greedily by the weights being trained, under the run's
+        perception (selection judges the model as it was trained to see)."""
         from cirn_mj.eval.runner import run_episodes
 
         self.net.eval()
+        try:
+            return run_episodes(self.val_agent, self.val_specs, batch=256,
+                                cache_directory=self.cache_directory, perception=self.cfg.perception)
+        finally:
+            self.net.train()
+
+    def evaluate(self) -> dict:
+        from cirn_mj.eval.metrics import compute_metrics
+
         start = time.perf_counter()
-        results = run_episodes(self.val_agent, self.val_specs, batch=256,
-                               cache_directory=self.cache_directory)
-        self.net.train()
-        m = compute_metrics(results)
+        m = compute_metrics(self.val_records())
         return {"val_SR": m["L>=1"]["SR"], "val_SPL": m["L>=1"]["SPL"],
-                "val_SR_L>=5": m["L>=5"]["SR"], "val_seconds": round(time.perf_counter() - start, 2)}
+                "val_SR_L>=5": m["L>=5"]["SR"], "val_mean_length": m["mean_length"], "val_seconds": round(time.perf_counter() - start, 2)}
 
     def checkpoint(self) -> dict:
         from cirn_mj.agents.learned import save_checkpoint

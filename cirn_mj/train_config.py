@@ -44,6 +44,9 @@ class TrainConfig:
     # Or a scene set's rooms (`cirn-mj scene-sets`): its train split for training, its val split
     # for selection (the suite's number of val episodes, drawn with the suite's seed).
     scene_set: str | None = None
+    # What the agent observes while training and at selection (`cirn_mj.perception`:
+    # "gt", or "noisy:S" for the robustness track's noise-aware model); val runs under it too.
+    perception: str = "gt"
 
     def __post_init__(self):
         if self.agent not in LEARNED_AGENTS:
@@ -58,6 +61,9 @@ class TrainConfig:
             from cirn_mj.scene_sets import load_scene_set
 
             load_scene_set(self.scene_set)  # an unknown set fails here, naming the known ones
+        from cirn_mj.perception import as_perception
+
+        as_perception(self.perception)  # an unknown model or severity fails here
         if not self.entropy_coef >= 0:
             raise CirnError(f"entropy weight must be zero or positive, got {self.entropy_coef!r}")
 

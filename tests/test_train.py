@@ -124,6 +124,8 @@ def test_checkpoints_load_weights_only_and_bad_ones_are_refused(caches, tmp_path
     (["--agent", "random", "--suite", "zs-18-4"], "unknown agent to train 'random'; allowed: cirn, ssnet"),
     (["--agent", "cirn", "--suite", "zs-18-4", "--resume"], "nothing to resume in"),
     (["--agent", "cirn", "--suite", "zs-18-4", "--episodes", "0"], "episodes must be a positive integer"),
+    (["--agent", "cirn", "--suite", "zs-18-4", "--perception", "noisy:7"],
+     "perception severity 7 in 'noisy:7' is out of range"),
 ])
 def test_bad_training_input(args, message, tmp_path, capsys):
     result = run_cli(capsys, "train", *args, "--out", str(tmp_path / "run"))
@@ -140,6 +142,20 @@ def test_a_finished_run_is_not_overwritten(caches, tmp_path):
         train(small(episodes=100), out=tmp_path / "run", progress=False)
     with pytest.raises(CirnError, match="other settings"):
         train(small(episodes=100, lr=1e-3), out=tmp_path / "run", resume=True, progress=False)
+
+
+def test_noise_aware_training_trains_and_selects_under_its_perception(caches, tmp_path):
+    from cirn_mj.train import Trainer
+
+    trainer = Trainer(small(perception="noisy:5"), tmp_path / "run", progress=False)
+    assert not trainer.env.perception.identity
+    # An untrained network acts alike on any view; an agent that follows boxes shows the noise.
+    trainer.val_agent = make_agent("approach")
+    noisy = {r.id: r.states for r in trainer.val_records()}
+    trainer.cfg = small()  # the same agent on clean views: selection saw the noise
+    clean = {r.id: r.states for r in trainer.val_records()}
+    assert noisy.keys() == clean.keys() and noisy != clean
+    assert Trainer(small(), tmp_path / "clean", progress=False).env.perception.identity
 
 
 def test_shipped_checkpoints_load_weights_only_and_fit_their_suite():

@@ -32,6 +32,8 @@ def add_commands(sub) -> None:
                    help="draw val episodes (seen classes) on these scenes")
     t.add_argument("--scene-set", default=d["scene_set"],
                    help="train on this scene set's train rooms, select on its val rooms (e.g. procedural-1k)")
+    t.add_argument("--perception", default=d["perception"],
+                   help="what the agent observes while training and at selection: gt or noisy:0..5")
     t.add_argument("--val-episodes", type=int, default=d["val_episodes"],
                    help="val episodes (default: the suite's all)")
     t.add_argument("--ship", action="store_true",
@@ -50,7 +52,8 @@ def add_commands(sub) -> None:
 
 # The `train` flags that are TrainConfig fields of the same name.
 CONFIG_FLAGS = ("episodes", "seed", "num_envs", "rollout", "lr", "entropy_coef", "eval_every", "threads",
-                "train_scenes", "val_scenes", "val_episodes", "scene_set")
+                "train_scenes", "val_scenes", "val_episodes", "scene_set",
+                "perception")
 
 
 def _cmd_train(args) -> None:
