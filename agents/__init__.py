@@ -21,7 +21,10 @@ A constructor without arguments must work. Keyword arguments the constructor acc
 filled in: `checkpoint` (a path, when the user gives one or a shipped one exists), `suite`
 (the `cirn_mj.tasks.Suite` being run) and `seed` (an int). An agent class with
 `privileged = True` gets `task.shortest_path` (actions of a shortest path, ending in Done);
-its results are marked privileged. Everyone else gets None there.
+its results are marked privileged. Everyone else gets None there. Under a continuous
+motion model (`cirn_mj.motion`) a privileged agent also gets `task.plan`, a function that
+returns the first action of a shortest path from the graph state nearest its true pose now
+(Done there when the true view would succeed): the replanning oracle's ceiling.
 
 Names (`load_agent_class`): a registered name (`random`, `oracle`, `ssnet`, `cirn`, and the
 heuristic references `spin` and `approach` of `heuristics.py`: entry points in the group
@@ -36,6 +39,7 @@ import importlib.metadata
 import importlib.util
 import inspect
 import sys
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol, runtime_checkable
@@ -56,6 +60,7 @@ class Task:
     max_steps: int
     seed: int = 0  # for stochastic agents: a per-episode seed, so reruns and resumes agree
     shortest_path: tuple[int, ...] | None = None  # privileged agents only
+    plan: Callable[[], int] | None = None  # privileged agents under continuous motion only
 
 
 @runtime_checkable

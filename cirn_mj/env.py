@@ -11,6 +11,13 @@ an int or map room types to lengths, and `reset(options={"max_steps": n})` sets 
 `mode="online"` renders every observation with MuJoCo; `mode="cached"` reads the
 detections that the same renderer stored in the scene's cache. Both read moves and the
 goal distances from the cached navigation graph, and give identical observations.
+
+`motion` (`cirn_mj.motion`): "grid" (the graph's moves, the default), "noisy[:M]" or
+"physics", the last two from continuous poses and in online mode only. Under them `info`'s
+`state` is the graph state nearest the true pose (the goal distance is read there), `pose`
+the true pose and `poses` the true poses so far. Every motion reports `geodesic_m`, the
+start's geodesic distance to the nearest goal cell in metres, and `path_m`, the metres
+walked, for Habitat's SPL.
 """
 
 from __future__ import annotations
@@ -24,9 +31,10 @@ from cirn_mj import rules
 from cirn_mj.embeddings import load_embeddings
 from cirn_mj.errors import CirnError, unknown
 from cirn_mj.navcache import SceneCache, load_scene_cache
+from cirn_mj.motion import check_motion_mode, load_motion, make_mover
 from cirn_mj.perception import as_perception
-from cirn_mj.navgraph import (DEFAULT_START_RULE, HEADINGS, HORIZONS, UNREACHABLE, NavGraph,
-                              check_start_rule)
+from cirn_mj.navgraph import (DEFAULT_START_RULE, HEADINGS, HORIZONS, STATES_PER_CELL, UNREACHABLE,
+                              NavGraph, check_start_rule)
 from cirn_mj.rules import ACTIONS, MAX_DETECTIONS, N_ACTIONS, BadAction, episode_length, eval_steps
 from cirn_mj.scene import available_scenes
 from cirn_mj.sim import IMAGE_SIZE, Pose
@@ -69,9 +77,14 @@ class ObjectNavEnv(gym.Env):
     def __init__(self, scenes=None, mode: str = "cached", max_steps: int | None = None,
                  image_obs: bool = False, render_mode: str | None = None, embeddings=None,
                  cache_directory=None, size: int = IMAGE_SIZE,
-                 start_rule: str = DEFAULT_START_RULE, max_renderers: int = 8, perception="gt"):
+                 start_rule: str = DEFAULT_START_RULE, max_renderers: int = 8, perception="gt",
+                 motion="grid"):
         if mode not in ("online", "cached"):
             raise unknown("mode", mode, ("online", "cached"))
+        self.motion = load_motion(motion)
+        check_motion_mode(self.motion.name, mode)
+        self.continuous = self.motion.name != "grid"
+        self._movers: dict[str, object] = {}  # continuous motion: one per scene, least recent first
         # What the agent observes of each view (`cirn_mj.perception`); the task's rules keep
         # judging the ground truth.
         self.perception = as_perception(perception)
@@ -93,6 +106,7 @@ class ObjectNavEnv(gym.Env):
         self.max_renderers = max(1, int(max_renderers))
         self._similarity: dict[str, np.ndarray] = {}
         self._distances: dict[tuple[str, int], np.ndarray] = {}
+        self._metres: dict[tuple[str, int], np.ndarray] = {}
         self.action_space = spaces.Discrete(N_ACTIONS)
         k, v = MAX_DETECTIONS, len(VOCABULARY)
         obs = {
@@ -126,6 +140,13 @@ class ObjectNavEnv(gym.Env):
             self._distances[key] = graph.distances_to(graph.goal_states(class_id))
         return self._distances[key]
 
+    def goal_metres(self, name: str, class_id: int) -> np.ndarray:
+        key = (name, class_id)
+        if key not in self._metres:
+            graph = self.scene_cache(name).graph
+            self._metres[key] = graph.metres_to(graph.goal_states(class_id))
+        return self._metres[key]
+
     def _starts(self, name: str, class_id: int) -> np.ndarray:
         return self.scene_cache(name).graph.start_states(self.goal_distances(name, class_id),
                                                          self.start_rule)
@@ -147,6 +168,23 @@ class ObjectNavEnv(gym.Env):
             renderer = SceneRenderer(self.scene_cache(name).scene, self.size)
         self._renderers[name] = renderer
         return renderer
+
+    def _mover(self, name: str):
+        mover = self._movers.pop(name, None)
+        if mover is None:
+            while len(self._movers) >= self.max_renderers:  # a physics mover holds a GL context
+                self._movers.pop(next(iter(self._movers))).close()
+            mover = make_mover(self.motion, self.scene_cache(name).scene, self.size)
+        self._movers[name] = mover
+        return mover
+
+    def _view_renderer(self):
+        """The renderer whose world matches the episode's (a physics mover's own)."""
+        mover = self._movers.get(self.scene_name) if self.continuous else None
+        return (mover.renderer if mover is not None else None) or self._renderer(self.scene_name)
+
+    def _view_pose(self) -> Pose:
+        return self._pose if self.continuous else Pose(*self.graph.pose_of(self._state))
 
     # --- gymnasium API --------------------------------------------------------------------
     def reset(self, *, seed=None, options=None):
@@ -191,7 +229,14 @@ class ObjectNavEnv(gym.Env):
         if options.get("episode_seed") is not None:
             self._episode_seed = int(options["episode_seed"])
         else:
-            self._episode_seed = 0 if self.perception.identity else int(rng.integers(2**31))
+            noiseless = self.perception.identity and not self.continuous
+            self._episode_seed = 0 if noiseless else int(rng.integers(2**31))
+        if self.continuous:
+            self._pose = Pose(*graph.pose_of(state))
+            self._mover(name).reset(self._pose, self._episode_seed)
+            self._poses = [self._pose]
+        self._geodesic = float(self.goal_metres(name, target_id)[state])
+        self._path_m = 0.0
         self._start = state
         self._optimal = int(dist[state]) + 1 if dist[state] != UNREACHABLE else UNREACHABLE
         self._path = [state]
@@ -206,7 +251,17 @@ class ObjectNavEnv(gym.Env):
             raise EpisodeOver("the episode has ended; call reset() before step()")
         action = rules.check_action(action)
         self._steps += 1
-        self._state = rules.next_states(self.graph.next_state, self._state, action)
+        if self.continuous:
+            before, self._pose = self._pose, self._movers[self.scene_name].step(action, self._steps)
+            self._state = self.graph.nearest_state(*self._pose.astuple())
+            self._path_m += float(np.hypot(self._pose.x - before.x, self._pose.y - before.y))
+            if action != rules.DONE:
+                self._poses.append(self._pose)
+        else:
+            before = self._state
+            self._state = rules.next_states(self.graph.next_state, self._state, action)
+            if self._state // STATES_PER_CELL != before // STATES_PER_CELL:  # moved to another cell
+                self._path_m += self.graph.path_metres((before, self._state))
         if action != rules.DONE:
             self._path.append(self._state)
         obs = self._observe()
@@ -224,12 +279,39 @@ class ObjectNavEnv(gym.Env):
     def render(self):
         if self.render_mode != "rgb_array" or self._state is None:
             return None
-        return self._renderer(self.scene_name).render_rgb(Pose(*self.graph.pose_of(self._state)))
+        return self._view_renderer().render_rgb(self._view_pose())
 
     def close(self):
         for renderer in self._renderers.values():
             renderer.close()
         self._renderers.clear()
+        for mover in self._movers.values():
+            mover.close()
+        self._movers.clear()
+
+    def planned_action(self) -> int:
+        """Privileged: the replanning oracle's next action. Done when the true view would
+        succeed; else the first action of a shortest path from the graph state nearest the
+        true pose (ties in ACTIONS order, as `NavGraph.shortest_path`); where that state is
+        already a goal but the true view misses the target (the pose is off the grid), a turn
+        toward the nearest target instance, or a step closer when it is ahead."""
+        if self._sees_target(self._truth):
+            return rules.DONE
+        state, dist = self._state, self._dist
+        if dist[state] > 0:
+            for action in range(rules.DONE):
+                if dist[self.graph.next_state[state, action]] == dist[state] - 1:
+                    return action
+        pose = self._view_pose()
+        if pose.horizon_deg > 0:
+            return rules.LOOK_UP
+        centres = [0.5 * (i.lo + i.hi) for i in self.cache.scene.instances if i.cls == self.target]
+        centre = min(centres, key=lambda c: np.hypot(c[0] - pose.x, c[1] - pose.y))
+        bearing = np.degrees(np.arctan2(centre[1] - pose.y, centre[0] - pose.x)) - pose.heading_deg
+        bearing = (bearing + 180.0) % 360.0 - 180.0
+        if abs(bearing) > 22.5:
+            return rules.ROTATE_LEFT if bearing > 0 else rules.ROTATE_RIGHT
+        return rules.MOVE_AHEAD
 
     # --- pieces -----------------------------------------------------------------------------
     def _start_state(self, graph: NavGraph, cache: SceneCache, start) -> int:
@@ -256,7 +338,7 @@ class ObjectNavEnv(gym.Env):
         if self.mode == "cached":
             instance, boxes, pixels, distance = cache.detections(state)
         else:
-            renderer, pose = self._renderer(self.scene_name), Pose(*self.graph.pose_of(state))
+            renderer, pose = self._view_renderer(), self._view_pose()
             if self.image_obs:  # one segmentation render serves both
                 det, images["segmentation"] = renderer.detect_and_segment(pose)
                 images["rgb"] = renderer.render_rgb(pose)
@@ -282,10 +364,15 @@ class ObjectNavEnv(gym.Env):
 
     def _info(self, success: bool) -> dict:
         d = self._dist[self._state]
-        return {"success": success, "scene": self.scene_name, "target": self.target,
+        info = {"success": success, "scene": self.scene_name, "target": self.target,
                 "pose": self.graph.pose_of(self._state), "state": self._state,
                 "distance_to_goal": int(d), "optimal_length": self._optimal,
-                "steps": self._steps, "path": list(self._path)}
+                "steps": self._steps, "path": list(self._path),
+                "geodesic_m": self._geodesic, "path_m": self._path_m}
+        if self.continuous:
+            info["pose"] = self._pose.astuple()
+            info["poses"] = [p.astuple() for p in self._poses]
+        return info
 
 
 __all__ = ["ACTIONS", "BadAction", "EpisodeOver", "HEADINGS", "ObjectNavEnv", "eval_steps"]

@@ -65,19 +65,23 @@ class CollisionChecker:
         self._cache: dict[tuple[int, int], bool] = {}
 
     def collides(self, x: float, y: float) -> bool:
-        key = (round(x * 1000), round(y * 1000))  # millimetre keys: sweep points repeat
+        """`touches`, remembered at millimetre keys: the graph's sweep points repeat."""
+        key = (round(x * 1000), round(y * 1000))
         hit = self._cache.get(key)
         if hit is None:
-            d = self.data
-            d.qpos[self._qx], d.qpos[self._qy] = x, y
-            mujoco.mj_kinematics(self.model, d)
-            mujoco.mj_collision(self.model, d)
-            contacts = d.contact[: d.ncon]
-            touching = ((contacts.geom1 == self._geom) | (contacts.geom2 == self._geom)) \
-                & (contacts.dist < 0)
-            hit = bool(np.any(touching))
-            self._cache[key] = hit
+            hit = self._cache[key] = self.touches(x, y)
         return hit
+
+    def touches(self, x: float, y: float) -> bool:
+        """Whether the cylinder at exactly (x, y) overlaps a scene geom (continuous poses)."""
+        d = self.data
+        d.qpos[self._qx], d.qpos[self._qy] = x, y
+        mujoco.mj_kinematics(self.model, d)
+        mujoco.mj_collision(self.model, d)
+        contacts = d.contact[: d.ncon]
+        touching = ((contacts.geom1 == self._geom) | (contacts.geom2 == self._geom)) \
+            & (contacts.dist < 0)
+        return bool(np.any(touching))
 
     def path_free(self, a: tuple[float, float], b: tuple[float, float]) -> bool:
         n = max(1, math.ceil(math.dist(a, b) / SWEEP_STEP))
@@ -134,6 +138,18 @@ class NavGraph:
             return None
         return self.state_of(cell, int(round(k)) % HEADINGS, HORIZONS.index(horizon_deg))
 
+    def nearest_state(self, x: float, y: float, heading_deg: float, horizon_deg: float) -> int:
+        """The graph state closest to a continuous pose: the nearest free cell, the nearest
+        of the headings and of the horizons (continuous motion reads goal distances here)."""
+        d2 = (self.cells[:, 0] * GRID - x) ** 2 + (self.cells[:, 1] * GRID - y) ** 2
+        heading = int(round(heading_deg / 45.0)) % HEADINGS
+        horizon = int(np.argmin([abs(h - horizon_deg) for h in HORIZONS]))
+        return self.state_of(int(np.argmin(d2)), heading, horizon)
+
+    def cell_xy(self, states) -> np.ndarray:
+        """(n, 2) metres: the position of each state's cell."""
+        return self.cells[np.asarray(states, dtype=np.intp) // STATES_PER_CELL] * GRID
+
     # --- goals and shortest paths -------------------------------------------------------
     def goal_states(self, class_id: int) -> np.ndarray:
         """(n_states,) bool: where Done would succeed for class `class_id`."""
@@ -153,6 +169,35 @@ class NavGraph:
             dist[reaches] = level
             frontier = reaches
         return dist
+
+    def metres_to(self, goal: np.ndarray) -> np.ndarray:
+        """(n_states,) the geodesic distance in metres from each state's cell to the nearest
+        cell with a goal state, walking the graph's moves (0.25 m, diagonals 0.354 m);
+        inf where none can be reached. Habitat's SPL reads it for L (`path_metres` for P)."""
+        import heapq
+
+        n = self.n_cells
+        goal_cell = goal.reshape(n, STATES_PER_CELL).any(axis=1)
+        horizon0 = self.next_state[::len(HORIZONS), MOVE_AHEAD].reshape(n, HEADINGS) // STATES_PER_CELL
+        step = np.array([GRID * math.hypot(*heading_step(h)) for h in range(HEADINGS)])
+        metres = np.full(n, np.inf)
+        metres[goal_cell] = 0.0
+        heap = [(0.0, int(c)) for c in np.flatnonzero(goal_cell)]
+        while heap:  # moves are symmetric (a free sweep is free both ways): search from the goals
+            d, cell = heapq.heappop(heap)
+            if d > metres[cell]:
+                continue
+            for h in range(HEADINGS):
+                other = int(horizon0[cell, h])
+                if other != cell and d + step[h] < metres[other]:
+                    metres[other] = d + step[h]
+                    heapq.heappush(heap, (metres[other], other))
+        return np.repeat(metres, STATES_PER_CELL)
+
+    def path_metres(self, states) -> float:
+        """Metres walked along a sequence of states (their cells' positions)."""
+        xy = self.cell_xy(states)
+        return float(np.hypot(*np.diff(xy, axis=0).T).sum()) if len(xy) > 1 else 0.0
 
     def start_states(self, dist: np.ndarray, rule: str = DEFAULT_START_RULE) -> np.ndarray:
         """Where episodes may start, given goal distances: horizon 0 and the goal reachable;

@@ -71,6 +71,9 @@ class Pose:
     heading_deg: float = 0.0
     horizon_deg: float = 0.0
 
+    def astuple(self) -> tuple[float, float, float, float]:
+        return (self.x, self.y, self.heading_deg, self.horizon_deg)
+
     @property
     def camera_pos(self) -> np.ndarray:
         return np.array([self.x, self.y, CAMERA_HEIGHT])
@@ -102,6 +105,7 @@ def add_agent(spec: mujoco.MjSpec) -> None:
     head.explicitinertial = True
     head.mass = 1.0
     head.inertia = [1e-2, 1e-2, 1e-2]
+    head.ipos = [0, 0, 0]  # on the tilt axis (left unset, MuJoCo puts it 1.5 m above it)
     head.add_joint(name=AGENT_JOINTS[3], type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 1, 0])
     # MuJoCo cameras look along their -z with +y up: at heading 0 and horizon 0 that is
     # camera x = world -y, camera y = world +z (looking along world +x).
@@ -142,16 +146,19 @@ class SceneRenderer:
     """
 
     def __init__(self, scene: Scene | str | os.PathLike, size: int = IMAGE_SIZE,
-                 min_pixels: int = MIN_PIXELS):
+                 min_pixels: int = MIN_PIXELS, model: mujoco.MjModel | None = None,
+                 data: mujoco.MjData | None = None):
         if int(size) < 1:
             raise CirnError(f"image size {size!r} must be a positive number of pixels")
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
         self.size = int(size)
-        self.model = compile_with_agent(self.scene, self.size)
+        # `model`/`data`: a world whose objects move (the physics motion model's), shown as
+        # they are after each `sync`; by default the scene with the agent, static.
+        self.model = model if model is not None else compile_with_agent(self.scene, self.size)
         # No scene casts shadows, and MuJoCo's default 4096^2 shadow map costs about 64 MiB of
         # memory per context: one renderer per scene of an online run would add up.
         self.model.vis.quality.shadowsize = 0
-        self.data = mujoco.MjData(self.model)
+        self.data = data if data is not None else mujoco.MjData(self.model)
         self.instances = self.scene.instances
 
         self._gl = make_context(self.size, self.size)
@@ -166,7 +173,8 @@ class SceneRenderer:
 
         # The segmentation scene is built once: geoms never move, only the camera does.
         self._seg_scene = mujoco.MjvScene(self.model, maxgeom)
-        set_pose(self.model, self.data, Pose(*self.scene.bounds[:2]))
+        if data is None:
+            set_pose(self.model, self.data, Pose(*self.scene.bounds[:2]))
         mujoco.mjv_updateScene(self.model, self.data, self._option, None, self._camera,
                                mujoco.mjtCatBit.mjCAT_ALL, self._seg_scene)
         flags = self._seg_scene.flags
@@ -219,6 +227,23 @@ class SceneRenderer:
             if geom.segid >= 0 and geom.objtype == mujoco.mjtObj.mjOBJ_GEOM:
                 lookup[geom.segid + 1] = geom_to_instance[geom.objid] + 1
         return lookup
+
+    @property
+    def instance_aabbs(self) -> np.ndarray:
+        """(n, 6) world AABB of each instance, as the detections' distances use them now."""
+        return self._extract.aabbs
+
+    def sync(self, aabbs: dict[int, np.ndarray] | None = None) -> None:
+        """Show the world as `data` holds it now (objects that moved), with the boxes of the
+        instances in `aabbs` (index -> world AABB) replaced, for the detections' distances."""
+        self._gl.make_current()
+        ngeom = self._seg_scene.ngeom
+        mujoco.mjv_updateScene(self.model, self.data, self._option, None, self._camera,
+                               mujoco.mjtCatBit.mjCAT_ALL, self._seg_scene)
+        if self._seg_scene.ngeom != ngeom:  # the segment lookup is by position in the scene
+            raise CirnError(f"scene {self.scene.name!r} changed its number of visible geoms")
+        for index, box in (aabbs or {}).items():
+            self._extract.aabbs[index] = box
 
     # --- rendering -----------------------------------------------------------------------
 

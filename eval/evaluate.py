@@ -57,6 +57,7 @@ class EvalRequest:
     fresh: bool = False
     test_set: str | None = None  # a scene set's test rooms instead of the suite's own
     perception: str = "gt"  # what the agent observes (`cirn_mj.perception`)
+    motion: str = "grid"  # how actions move it (`cirn_mj.motion`; noisy and physics: online)
 
 
 def agent_label(name: str) -> str:
@@ -100,7 +101,7 @@ def _run_shard(args) -> list[dict]:
     from cirn_mj.eval.runner import run_episodes
     from cirn_mj.tasks import load_suite
 
-    suite_name, agent_name, checkpoint, specs, mode, batch, threads, perception = args
+    suite_name, agent_name, checkpoint, specs, mode, batch, threads, perception, motion = args
     if threads:
         import torch
 
@@ -108,7 +109,7 @@ def _run_shard(args) -> list[dict]:
     suite = load_suite(suite_name)
     agent = make_agent(agent_name, checkpoint=checkpoint, suite=suite, seed=suite.seed)
     results = run_episodes(agent, specs, mode=mode, batch=batch, max_steps=suite.eval_steps,
-                           perception=perception)
+                           perception=perception, motion=motion)
     return [r.to_json() for r in results]
 
 
@@ -135,7 +136,11 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
         raise CirnError(f"--workers must be at least 1, got {request.workers}")
     from cirn_mj.perception import load_perception
 
+    from cirn_mj.motion import check_motion_mode, load_motion
+
     perception = load_perception(request.perception).name  # a bad spec fails here, in one sentence
+    motion = load_motion(request.motion).label
+    check_motion_mode(motion, request.mode)
     suite = load_suite(request.suite).for_test_set(request.test_set)
     agent_cls = load_agent_class(request.agent)
     # Construct once here: a bad checkpoint or agent fails now, with one sentence.
@@ -145,12 +150,16 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
     specs = select_specs(suite, request.groups, request.episodes)
     test_set_folder = "" if suite.test_set == CANONICAL else suite.test_set
     perception_folder = "" if perception == "gt" else "perception-" + perception.replace(":", "-")
-    folder = Path(out) / perception_folder / test_set_folder / suite.name / agent_label(request.agent)
+    motion_folder = "" if motion == "grid" else "motion-" + motion.replace(":", "-")
+    folder = Path(out) / perception_folder / motion_folder / test_set_folder / suite.name / \
+        agent_label(request.agent)
     run = {"suite": suite.name, "test_set": suite.test_set, "perception": perception, "agent": request.agent,
            "agent_class": agent_cls.__name__,
            "checkpoint": str(checkpoint) if checkpoint else None,
            "checkpoint_sha256": _sha256(checkpoint), "mode": request.mode,
            "groups": list(request.groups), "episodes_per_room": request.episodes}
+    if motion != "grid":  # (grid runs keep the run.json they always had: resumable)
+        run["motion"] = motion
     records = _prepare_folder(folder, run, request.fresh)
     done = {r["id"] for r in records}
     todo = [s for group in request.groups for s in specs[group] if s.id not in done]
@@ -183,7 +192,7 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
     elapsed = time.perf_counter() - started
     by_id = {r["id"]: r for r in records}
     metrics = {"suite": suite.name, "test_set": suite.test_set, "perception": perception,
-               "agent": request.agent,
+               "motion": motion, "agent": request.agent,
                "checkpoint": run["checkpoint"], "checkpoint_sha256": run["checkpoint_sha256"],
                "training_seed": _training(agent, "seed"),
                "training_scene_set": _training(agent, "scene_set"), "mode": request.mode,
@@ -222,6 +231,8 @@ def command_line(request: EvalRequest, out) -> str:
         parts.append(f"--test-set {request.test_set}")
     if request.perception != "gt":
         parts.append(f"--perception {request.perception}")
+    if request.motion != "grid":
+        parts.append(f"--motion {request.motion}")
     if request.backend != "local":
         parts.append(f"--backend {request.backend}")
     parts.append(f"--out {out}")
@@ -260,7 +271,7 @@ def _dispatch(request: EvalRequest, suite, agent, checkpoint, todo, keep, ray_se
     threads = 0 if request.workers == 1 and request.backend == "local" else 1
     # Workers find the suite by its file, so suites outside tasks/ work too.
     jobs = [(str(suite.path), request.agent, checkpoint, shard, request.mode, request.batch, threads,
-             request.perception) for shard in shards]
+             request.perception, request.motion) for shard in shards]
     if request.backend == "ray":
         ray_session.run(_run_shard, jobs, keep)
     elif request.workers == 1:
@@ -269,7 +280,7 @@ def _dispatch(request: EvalRequest, suite, agent, checkpoint, todo, keep, ray_se
         for job in jobs:
             runner.run_episodes(agent, job[3], mode=request.mode, batch=request.batch,
                                 max_steps=suite.eval_steps, on_result=lambda r: keep([r.to_json()]),
-                                perception=request.perception)
+                                perception=request.perception, motion=request.motion)
     else:
         import multiprocessing
         from concurrent.futures import ProcessPoolExecutor, as_completed

@@ -7,6 +7,10 @@ and `get_bucketed_metrics`, reused by SSNet and CIRN):
 - `P`: actions taken, Done included.
 - SR = mean success; SPL = mean S * L / max(P, L) (an optimal episode scores 1).
 - Buckets: every episode (L >= 1) and those with L >= 5.
+- `SPL_geo`: Habitat's SPL on distances in metres, S * G / max(G, W), with G the geodesic
+  distance from the start's cell to the nearest goal cell on the navigation graph and W the
+  metres walked (1 for a success from a start with G = 0 that walks nowhere); given where
+  every record carries `geodesic_m` and `path_m`.
 
 Also the mean episode length (P), the mean remaining distance to a goal at the end (in
 actions), bootstrap 95% intervals for SR and SPL from a seeded generator, so that the
@@ -35,6 +39,14 @@ _DRAWS_PER_CHUNK = 4_000_000  # episode draws held in memory at once by the room
 def episode_spl(success: bool, L: int, P: int) -> float:
     """One episode's SPL, S * L / max(P, L): the one definition (records and metrics use it)."""
     return float(L / max(P, L)) if success else 0.0
+
+
+def episode_spl_geo(success: bool, geodesic_m: float, path_m: float) -> float:
+    """One episode's SPL on metres, S * G / max(G, W) (Habitat's), the one definition."""
+    if not success:
+        return 0.0
+    longest = max(geodesic_m, path_m)
+    return 1.0 if longest <= 0 else float(geodesic_m / longest)
 
 
 def bootstrap_ci(values: np.ndarray, samples: int = BOOTSTRAP_SAMPLES, seed: int = BOOTSTRAP_SEED
@@ -140,6 +152,12 @@ def compute_metrics(results: Iterable) -> dict:
     spl = np.array([episode_spl(s, l_, p) for s, l_, p in zip(success, L, P)])
     out = {name: bucket_metrics(success[L >= low], spl[L >= low], rooms[L >= low])
            for name, low in BUCKETS.items()}
+    if rows and all(r.get("geodesic_m") is not None and r.get("path_m") is not None for r in rows):
+        geo = np.array([episode_spl_geo(bool(r["success"]), float(r["geodesic_m"]), float(r["path_m"]))
+                        for r in rows])
+        for name, low in BUCKETS.items():
+            chosen = geo[L >= low]
+            out[name]["SPL_geo"] = _pct(chosen.mean()) if len(chosen) else 0.0
     out["mean_length"] = round(float(P.mean()), 2) if len(P) else 0.0
     dist = np.array([int(r["distance_to_goal"]) for r in rows])
     out["mean_distance_to_goal"] = round(float(dist[dist >= 0].mean()), 2) if (dist >= 0).any() else 0.0

@@ -3,7 +3,10 @@
 A record (`EpisodeRecord`, the one type for an episode's outcome: the runner makes them,
 `cirn-mj eval` writes them with `to_json`, the viewer reads them back) holds the scene, room type, target,
 start pose, L, the actions, the scene-local state ids (start first, one more per action),
-success, P, SPL, how the episode ended and the distance to the goal at the end. The suite and
+success, P, SPL, how the episode ended and the distance to the goal at the end; and, for
+Habitat's reading of SPL, the start's geodesic distance to the goal and the metres walked
+(`geodesic_m`, `path_m`), and under a continuous motion model the true poses (`poses`,
+one per state; the states are then the graph states nearest to them). The suite and
 agent come from `run.json` beside the file (or, without one, from the folder names
 `<suite>/<agent>/`), so that records of several runs can be told apart in the viewer.
 
@@ -29,6 +32,11 @@ REQUIRED = ("id", "scene", "room_type", "target", "start", "L", "actions", "stat
 ENDS = ("success", "done", "max_steps", "invalid_action", "agent_error")
 RUNNING = "running"  # the `end` of an episode still being played (the live viewer shows them)
 _RUN_FIELDS = ("suite", "agent")  # which run a record belongs to: not written per line
+_OPTIONAL_FIELDS = ("geodesic_m", "path_m", "poses")  # left out of a line when None
+
+
+def _float_or_none(value) -> float | None:
+    return None if value is None else float(value)
 
 
 @dataclass(frozen=True)
@@ -54,6 +62,9 @@ class EpisodeRecord:
     distance_to_goal: int = -1
     suite: str = ""
     agent: str = ""
+    geodesic_m: float | None = None  # metres from the start's cell to the nearest goal cell
+    path_m: float | None = None  # metres walked
+    poses: tuple[tuple[float, float, float, float], ...] | None = None  # continuous motion only
 
     @property
     def key(self) -> str:
@@ -68,7 +79,8 @@ class EpisodeRecord:
     @classmethod
     def finished(cls, id: str, scene: str, room_type: str, target: str, start, L: int, actions,
                  states, end: str, success: bool, distance_to_goal: int,
-                 error: str | None = None) -> EpisodeRecord:
+                 error: str | None = None, geodesic_m: float | None = None,
+                 path_m: float | None = None, poses=None) -> EpisodeRecord:
         """The record of an episode that ended (`end` one of ENDS, or RUNNING for a snapshot of
         one still going, which has not succeeded yet); P and SPL follow from the actions."""
         success = bool(success) and end != RUNNING
@@ -77,7 +89,10 @@ class EpisodeRecord:
                    start=tuple(float(v) for v in start), L=int(L), actions=tuple(int(a) for a in actions),
                    states=tuple(int(s) for s in states), success=success, P=P,
                    spl=episode_spl(success, int(L), P), end=end, error=error,
-                   distance_to_goal=int(distance_to_goal))
+                   distance_to_goal=int(distance_to_goal),
+                   geodesic_m=None if geodesic_m is None else round(float(geodesic_m), 4),
+                   path_m=None if path_m is None else round(float(path_m), 4),
+                   poses=None if poses is None else tuple(tuple(round(float(v), 4) for v in p) for p in poses))
 
     def to_json(self) -> dict:
         """The record as one line of `episodes.jsonl` holds it (without the run's names)."""
@@ -85,6 +100,10 @@ class EpisodeRecord:
         for f in fields(self):
             if f.name not in _RUN_FIELDS:
                 value = getattr(self, f.name)
+                if value is None and f.name in _OPTIONAL_FIELDS:
+                    continue
+                if f.name == "poses":
+                    value = [list(p) for p in value]
                 out[f.name] = list(value) if isinstance(value, tuple) else value
         return out
 
@@ -103,9 +122,16 @@ class EpisodeRecord:
                          states=tuple(int(s) for s in data["states"]), success=bool(data["success"]),
                          P=int(data["P"]), spl=float(data["spl"]), end=str(data["end"]),
                          error=data.get("error"), distance_to_goal=int(data.get("distance_to_goal", -1)),
-                         suite=suite, agent=agent)
+                         suite=suite, agent=agent,
+                         geodesic_m=_float_or_none(data.get("geodesic_m")),
+                         path_m=_float_or_none(data.get("path_m")),
+                         poses=None if data.get("poses") is None else
+                         tuple(tuple(float(v) for v in p) for p in data["poses"]))
         except (TypeError, ValueError) as error:
             raise CirnError(f"{where} has a malformed value ({error})") from None
+        if record.poses is not None and len(record.poses) != len(record.states):
+            raise CirnError(f"{where} has {len(record.poses)} poses for {len(record.states)} states; "
+                            "expected one pose per state")
         if len(record.start) != 4 or len(record.states) != len(record.actions) + 1:
             raise CirnError(f"{where} has {len(record.states)} states for {len(record.actions)} actions "
                             f"and a start of {len(record.start)} numbers; expected one state more than "

@@ -50,12 +50,16 @@ class _Playing:
     L: int = 0
     actions: list[int] = field(default_factory=list)
     states: list[int] = field(default_factory=list)  # the scene's state ids, start first
+    geodesic_m: float | None = None
+    path_m: float = 0.0
+    poses: list | None = None  # true poses under continuous motion
 
     def record(self, end: str, success: bool = False, distance: int = -1,
                error: str | None = None) -> EpisodeRecord:
         e = self.spec.episode
         return EpisodeRecord.finished(self.spec.id, e.scene, self.room_type, e.target, e.start,
-                                      self.L, self.actions, self.states, end, success, distance, error)
+                                      self.L, self.actions, self.states, end, success, distance, error,
+                                      self.geodesic_m, self.path_m, self.poses)
 
 
 def _bad_action_message(action) -> str:
@@ -73,7 +77,7 @@ def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batc
                  cache_directory=None, progress: Callable[[int], None] | None = None,
                  engine: str | None = None,
                  on_step: Callable[[EpisodeRecord], None] | None = None,
-                 perception="gt") -> list[EpisodeRecord]:
+                 perception="gt", motion="grid") -> list[EpisodeRecord]:
     """Run `agent` on `specs`; results in the order episodes finish (ids say which is which).
 
     `max_steps`: None (the evaluation lengths), an int, or a dict room type -> length.
@@ -82,7 +86,15 @@ def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batc
     `actions` and `states` so far) when it starts and after each step, as the live viewer
     shows them; episodes then run one by one (the single engine).
     `perception`: what the agent observes ("gt", "noisy:3", `cirn_mj.perception`); its noise
-    is keyed by each episode's seed, so both engines and both modes give the same records."""
+    is keyed by each episode's seed, so both engines and both modes give the same records.
+    `motion`: how actions move the agent ("grid", "noisy[:M]", "physics"; `cirn_mj.motion`);
+    the last two run online and one by one, their noise keyed by the episode's seed too."""
+    from cirn_mj.motion import check_motion_mode, load_motion
+
+    motion = load_motion(motion)
+    check_motion_mode(motion.name, mode)
+    if motion.name != "grid":
+        engine = "single"
     if on_step is not None and engine == "batched":
         raise ValueError("on_step needs the single engine (episodes stepped one by one)")
     if engine is None:
@@ -101,7 +113,7 @@ def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batc
             progress(1)
 
     run(agent, list(specs), mode=mode, batch=batch, max_steps=max_steps, emit=emit,
-        cache_directory=cache_directory, on_step=on_step, perception=perception)
+        cache_directory=cache_directory, on_step=on_step, perception=perception, motion=motion)
     return results
 
 
@@ -109,24 +121,26 @@ def _room_types(specs) -> dict[str, str]:
     return {name: load_scene(name).room_type for name in sorted({s.episode.scene for s in specs})}
 
 
-def _task(spec: EpisodeSpec, room_type: str, max_steps: int, privileged: bool) -> Task:
+def _task(spec: EpisodeSpec, room_type: str, max_steps: int, privileged: bool, plan=None) -> Task:
     e = spec.episode
     return Task(scene=e.scene, room_type=room_type, target=e.target, target_id=CLASS_ID[e.target],
                 max_steps=max_steps, seed=spec.seed,
-                shortest_path=tuple(e.shortest_path) if privileged else None)
+                shortest_path=tuple(e.shortest_path) if privileged else None,
+                plan=plan if privileged else None)
 
 
 # --- one by one --------------------------------------------------------------------------------
 
 def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None,
-                perception="gt"):
+                perception="gt", motion="grid"):
     from cirn_mj.env import ObjectNavEnv, episode_length
 
     rooms = _room_types(specs)
     if mode == "online":  # renderers are built per scene: take each scene's episodes together
         specs = sorted(specs, key=lambda s: s.episode.scene)
     env = ObjectNavEnv(scenes=sorted(rooms), mode=mode, cache_directory=cache_directory,
-                       max_renderers=2, perception=perception)
+                       max_renderers=2, perception=perception, motion=motion)
+    plan = env.planned_action if env.continuous else None
     privileged = is_privileged(agent)
     try:
         for spec in specs:
@@ -134,9 +148,10 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_
             length = episode_length(max_steps, rooms[e.scene])
             obs, info = env.reset(options={"scene": e.scene, "target": e.target, "start": e.start,
                                            "max_steps": length, "episode_seed": spec.seed})
-            playing = _Playing(spec, rooms[e.scene], info["optimal_length"], states=[info["state"]])
+            playing = _Playing(spec, rooms[e.scene], info["optimal_length"], states=[info["state"]],
+                               geodesic_m=info["geodesic_m"], poses=info.get("poses"))
             try:
-                agent.reset(_task(spec, rooms[e.scene], length, privileged))
+                agent.reset(_task(spec, rooms[e.scene], length, privileged, plan))
             except Exception as error:
                 emit(playing.record("agent_error", False, info["distance_to_goal"], _error_message(error)))
                 continue
@@ -157,6 +172,9 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_
                 obs, _, terminated, truncated, info = env.step(action)
                 playing.actions.append(action)
                 playing.states.append(info["state"])
+                playing.path_m = info["path_m"]
+                if env.continuous:  # Done adds no pose to the env's; a record has one per state
+                    playing.poses.append(info["pose"])
                 if on_step is not None:
                     on_step(playing.record(RUNNING))
                 if terminated or truncated:
@@ -170,7 +188,7 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_
 # --- many at once ------------------------------------------------------------------------------
 
 def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None,
-                 perception="gt"):
+                 perception="gt", motion="grid"):
     from cirn_mj.vector_env import VectorObjectNavEnv
 
     rooms = _room_types(specs)
@@ -188,6 +206,14 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
     running: list[_Playing | None] = [None] * n
     pending = iter(specs)
     first = np.zeros(n, dtype=bool)
+    geodesic: dict[tuple[int, int], np.ndarray] = {}
+
+    def metres(k: int, target_id: int) -> np.ndarray:
+        """Geodesic metres to the target from each state of scene k (as `ObjectNavEnv`'s)."""
+        if (k, target_id) not in geodesic:
+            graph = env.graphs[k]
+            geodesic[(k, target_id)] = graph.metres_to(graph.goal_states(target_id))
+        return geodesic[(k, target_id)]
 
     def start(slots: list[int]) -> list[int]:
         """Fill `slots` with the next pending episodes; the slots that got one."""
@@ -204,10 +230,11 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
                 raise ValueError(f"episode {spec.id}: start {e.start} is not a state of {e.scene!r}")
             filled.append(slot)
             scene_ids.append(k)
+            geodesic_m = metres(k, CLASS_ID[e.target])[local]
             target_ids.append(CLASS_ID[e.target])
             states.append(env.state_offsets[k] + local)
             seeds.append(spec.seed)
-            running[slot] = _Playing(spec, rooms[e.scene])
+            running[slot] = _Playing(spec, rooms[e.scene], geodesic_m=float(geodesic_m))
         if filled:
             env.set_episodes(np.array(scene_ids), np.array(target_ids), np.array(states), slots=filled,
                              episode_seed=np.array(seeds))
@@ -221,6 +248,7 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
         base = env.state_offsets[env.scene[slot]]
         playing.actions = act_buf[slot, :t].tolist()
         playing.states = (state_buf[slot, :t + 1] - base).tolist()
+        playing.path_m = env.graphs[env.scene[slot]].path_metres(playing.states)
         emit(playing.record(end, success, int(env.dist[env.state[slot], env.target[slot]]), error))
 
     first[start(list(range(n)))] = True

@@ -21,7 +21,8 @@ def add_commands(sub) -> None:
     v.add_argument("--checkpoint", help="weights for cirn/ssnet (default: the suite's shipped checkpoint)")
     v.add_argument("--group", default="both", help="test (unseen classes), train (seen) or both")
     v.add_argument("--episodes", type=int, help="episodes per room type and group (default: all 250)")
-    v.add_argument("--mode", default="cached", help="cached (default) or online (MuJoCo renders each step)")
+    v.add_argument("--mode", help="cached (default under grid motion) or online (MuJoCo renders each step; "
+                   "the default and the only mode under noisy or physics motion)")
     v.add_argument("--workers", type=int, default=1, help="processes (local) or CPUs (a local Ray)")
     v.add_argument("--backend", default="local", help="local (default) or ray")
     v.add_argument("--address", help="Ray cluster address (with --backend ray), e.g. ray://head:10001")
@@ -30,6 +31,9 @@ def add_commands(sub) -> None:
     v.add_argument("--perception", default="gt",
                    help="what the agent observes: gt (default) or noisy:S, severity S in 0-5 "
                         "(tasks/perception/noisy.toml); results go to OUT/perception-noisy-S/...")
+    v.add_argument("--motion", default="grid",
+                   help="how actions move the agent: grid (default), noisy[:M] (LoCoBot's actuation noise "
+                        "times M) or physics (a MuJoCo base); results go to OUT/.../motion-<model>/...")
     v.add_argument("--out", default="results", help="results folder (default: results)")
     v.add_argument("--fresh", action="store_true", help="discard an earlier run in the folder instead of continuing it")
     v.set_defaults(run=_cmd_eval)
@@ -85,10 +89,14 @@ def _cmd_eval(args) -> None:
 
     if args.group not in GROUP_CHOICES:
         raise CirnError(f"unknown group {args.group!r}; allowed: {', '.join(GROUP_CHOICES)}")
+    from cirn_mj.motion import load_motion
+
+    mode = args.mode or ("cached" if load_motion(args.motion).name == "grid" else "online")
     request = EvalRequest(suite=args.suite, agent=args.agent, checkpoint=args.checkpoint,
-                          groups=GROUP_CHOICES[args.group], episodes=args.episodes, mode=args.mode,
+                          groups=GROUP_CHOICES[args.group], episodes=args.episodes, mode=mode,
                           workers=args.workers, backend=args.backend, address=args.address,
-                          fresh=args.fresh, test_set=args.test_set, perception=args.perception)
+                          fresh=args.fresh, test_set=args.test_set, perception=args.perception,
+                          motion=args.motion)
     metrics = evaluate(request, out=args.out)
     print(metrics["table"])
     print(f"results in {metrics['folder']}")

@@ -1,0 +1,227 @@
+"""Motion models (`cirn_mj.motion`): grid is today's task, noisy follows LoCoBot's noise and
+stops at contact, physics moves a MuJoCo base that stops at its bumper and pushes light
+objects; both are reproducible, and the replanning oracle still succeeds under them."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cirn_mj.env import ObjectNavEnv
+from cirn_mj.errors import CirnError
+from cirn_mj.motion import (LOCOBOT_LINEAR, LOCOBOT_ROTATIONAL, STOP_TOLERANCE, NoisyMover, PhysicsMover,
+                            load_motion)
+from cirn_mj.navgraph import CollisionChecker
+from cirn_mj.rules import LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
+from cirn_mj.sim import Pose
+
+from conftest import SCENES, run_cli
+
+KITCHEN = SCENES["kitchen"]  # holds a garbage can standing on the floor: pushable
+
+
+@pytest.fixture(scope="module")
+def kitchen(scene_cache):
+    return scene_cache(KITCHEN)
+
+
+@pytest.mark.parametrize("spec, message", [
+    ("wobbly", "unknown motion model 'wobbly'; allowed: grid, noisy, physics"),
+    ("noisy:-1", "noise multiplier '-1' in 'noisy:-1' must be a number >= 0"),
+    ("noisy:x", "noise multiplier 'x' in 'noisy:x' must be a number >= 0"),
+    ("physics:2", "only noisy takes a value"),
+])
+def test_bad_motion_specs_get_one_sentence(spec, message):
+    with pytest.raises(CirnError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        load_motion(spec)
+
+
+def test_continuous_motion_needs_online_mode_and_the_cli_says_so(capsys):
+    with pytest.raises(CirnError, match="runs in online mode only"):
+        ObjectNavEnv(scenes=[KITCHEN], mode="cached", motion="physics")
+    result = run_cli(capsys, "eval", "--suite", "zs-18-4", "--agent", "random", "--motion", "physics",
+                     "--mode", "cached", "--out", "/tmp/never-written")
+    assert result.returncode == 2 and "runs in online mode only" in result.stderr
+    result = run_cli(capsys, "eval", "--suite", "zs-18-4", "--agent", "random", "--motion", "wobbly")
+    assert result.returncode == 2 and "unknown motion model 'wobbly'" in result.stderr
+
+
+def test_truncated_gaussians_have_locobots_moments_and_bounds():
+    rng = np.random.default_rng(0)
+    draws = np.array([LOCOBOT_LINEAR.translation.sample(rng) for _ in range(4000)])
+    sd = np.sqrt(LOCOBOT_LINEAR.translation.variance)
+    mean = np.array(LOCOBOT_LINEAR.translation.mean)
+    # A normal cut at 3 sd keeps its mean and 98.7% of its sd.
+    assert np.all(np.abs(draws.mean(axis=0) - mean) < 4 * sd / np.sqrt(len(draws)))
+    assert np.allclose(draws.std(axis=0), 0.9866 * sd, rtol=0.05)
+    assert np.all(np.abs(draws - mean) <= 3 * sd + 1e-12)
+    low = LOCOBOT_ROTATIONAL.rotation.sample
+    turns = np.array([low(rng, (-0.95 * math.radians(45),))[0] for _ in range(2000)])
+    assert turns.min() >= -0.95 * math.radians(45)
+
+
+def _free_pose(graph, checker, clearance=0.6):
+    """A grid pose with nothing within `clearance` around it."""
+    for cell in range(graph.n_cells):
+        x, y, _, _ = graph.pose_of(cell * 16)
+        ring = [(x + clearance * math.cos(a), y + clearance * math.sin(a)) for a in np.linspace(0, 2 * math.pi, 16)]
+        if not any(checker.touches(*p) for p in ring):
+            return Pose(x, y, 0.0, 0.0)
+    raise AssertionError("no open spot")
+
+
+def test_noisy_moves_follow_locobots_noise_in_open_space(kitchen):
+    mover = NoisyMover(kitchen.scene)
+    start = _free_pose(kitchen.graph, mover.checker)
+    along, across = [], []
+    for seed in range(400):
+        mover.reset(start, seed)
+        end = mover.step(MOVE_AHEAD, 1)
+        along.append(end.x - start.x)  # heading 0: along +x, the right is -y
+        across.append(start.y - end.y)
+    sd = np.sqrt(LOCOBOT_LINEAR.translation.variance)
+    assert abs(np.mean(along) - (0.25 + 0.014)) < 4 * sd[0] / 20
+    assert abs(np.mean(across) - 0.009) < 4 * sd[1] / 20
+    mover.reset(start, 7)
+    turned = mover.step(ROTATE_LEFT, 1)
+    assert 45 - 3 * 6.3 < turned.heading_deg < 45 + 4 * 6.3 + 2  # 45 degrees, LoCoBot's spread
+    assert mover.step(LOOK_DOWN, 2).horizon_deg == 30 and mover.step(LOOK_DOWN, 3).horizon_deg == 30
+    assert mover.step(LOOK_UP, 4).horizon_deg == 0
+
+
+def test_noisy_motion_is_a_function_of_the_episode_seed(kitchen):
+    def poses(seed):
+        env = ObjectNavEnv(scenes=[KITCHEN], mode="online", motion="noisy")
+        env.reset(seed=3, options={"episode_seed": seed})
+        out = [env.step(a)[4]["pose"] for a in [0, 0, 1, 0, 2, 0, 0]]
+        env.close()
+        return out
+
+    assert poses(11) == poses(11)
+    assert poses(11) != poses(12)
+
+
+def test_noisy_moves_never_enter_and_never_slide_along_an_obstacle(kitchen):
+    checker = CollisionChecker(kitchen.scene)
+    # Without noise a move toward a wall at 45 degrees must stop on its own line, touching.
+    exact = NoisyMover(kitchen.scene, multiplier=0.0)
+    graph = kitchen.graph
+    blocked = [s for s in range(0, graph.n_states, 2)
+               if graph.next_state[s, MOVE_AHEAD] == s and (s // 2) % 2 == 1][:25]  # odd headings
+    assert blocked
+    for state in blocked:
+        pose = Pose(*graph.pose_of(state))
+        exact.reset(pose, 0)
+        end = exact.step(MOVE_AHEAD, 1)
+        h = math.radians(pose.heading_deg)
+        dx, dy = end.x - pose.x, end.y - pose.y
+        assert abs(-dx * math.sin(h) + dy * math.cos(h)) < 1e-9  # no sideways motion at all
+        assert dx * math.cos(h) + dy * math.sin(h) < 0.25 * math.sqrt(2)  # short of a full diagonal
+        assert not checker.touches(end.x, end.y)
+        ahead = (end.x + 2 * STOP_TOLERANCE * math.cos(h), end.y + 2 * STOP_TOLERANCE * math.sin(h))
+        assert checker.touches(*ahead)  # it stopped at contact
+    # With noise, a long random walk never ends a move inside anything.
+    noisy = NoisyMover(kitchen.scene, multiplier=2.0)
+    noisy.reset(Pose(*graph.pose_of(0)), 5)
+    rng = np.random.default_rng(1)
+    for step in range(1, 301):
+        pose = noisy.step(int(rng.choice([MOVE_AHEAD] * 3 + [ROTATE_LEFT, ROTATE_RIGHT])), step)
+        assert not checker.touches(pose.x, pose.y)
+
+
+def test_physics_base_moves_a_step_turns_and_stops_at_its_bumper(kitchen):
+    mover = PhysicsMover(kitchen.scene, 64)
+    try:
+        start = _free_pose(kitchen.graph, CollisionChecker(kitchen.scene))
+        mover.reset(start, 0)
+        moved = mover.step(MOVE_AHEAD, 1)
+        assert abs(moved.x - start.x - 0.25) < 0.02 and abs(moved.y - start.y) < 0.005
+        turned = mover.step(ROTATE_LEFT, 2)
+        assert abs(turned.heading_deg - 45) < 2
+        assert abs(mover.step(LOOK_DOWN, 3).horizon_deg - 30) < 0.5
+        # Drive into walls from many blocked grid states: never inside, never sliding on.
+        graph = kitchen.graph
+        blocked = [s for s in range(0, graph.n_states, 2) if graph.next_state[s, MOVE_AHEAD] == s][::7][:20]
+        bumps = 0
+        for state in blocked:
+            pose = Pose(*graph.pose_of(state))
+            mover.reset(pose, 0)
+            for k in range(3):
+                after = mover.step(MOVE_AHEAD, k + 1)
+                assert mover.penetration() < 0.002
+                if mover.bumped:  # it stopped within a few centimetres of the trip, no sliding on
+                    assert math.dist(mover.bumped_at, (after.x, after.y)) < 0.03
+                    bumps += 1
+        assert bumps >= len(blocked) // 2  # (others push the can, or were blocked only on the grid)
+    finally:
+        mover.close()
+
+
+def test_physics_pushes_a_garbage_can_and_the_views_show_it_moved(kitchen):
+    graph, scene = kitchen.graph, kitchen.scene
+    can = next(i for i in scene.instances if i.body == "GarbageCan_0")
+    index = scene.instances.index(can)
+    centre = 0.5 * (can.lo + can.hi)
+    mover = PhysicsMover(scene, 128)
+    try:
+        candidates = []
+        for s in range(0, graph.n_states, 2):
+            x, y, h, _ = graph.pose_of(s)
+            d = math.dist((x, y), centre[:2])
+            bearing = math.degrees(math.atan2(centre[1] - y, centre[0] - x)) - h
+            if 0.35 < d < 0.8 and abs((bearing + 180) % 360 - 180) < 5:
+                candidates.append((d, s))
+        assert candidates
+        pushed = False
+        for _, s in sorted(candidates)[:6]:
+            mover.reset(Pose(*graph.pose_of(s)), 0)
+            look = Pose(*graph.pose_of(s))
+            before = mover.renderer.detect(look)
+            start = mover.object_poses()["GarbageCan_0"][:2]
+            for k in range(4):
+                mover.step(MOVE_AHEAD, k + 1)
+            where = mover.object_poses()["GarbageCan_0"]
+            if math.dist(where[:2], start) > 0.03:
+                pushed = True
+                after = mover.renderer.detect(look)  # the same camera pose, the can elsewhere
+                b = before.boxes[list(before.instance).index(index)] if index in before.instance else None
+                a = after.boxes[list(after.instance).index(index)] if index in after.instance else None
+                assert b is None or a is None or not np.array_equal(a, b)
+                assert not np.allclose(mover.renderer.instance_aabbs[index], can.aabb)
+                break
+        assert pushed, "no approach pushed the garbage can"
+    finally:
+        mover.close()
+
+
+@pytest.mark.parametrize("motion", ["noisy", "physics"])
+def test_the_replanning_oracle_succeeds_in_most_episodes(motion, kitchen):
+    from cirn_mj.agents import make_agent
+    from cirn_mj.episodes import sample_episodes
+    from cirn_mj.eval.runner import run_episodes, specs_for
+
+    episodes = sample_episodes([KITCHEN], 12, seed=4)
+    records = run_episodes(make_agent("oracle"), specs_for(episodes, "t"), mode="online", motion=motion)
+    assert sum(r.success for r in records) >= 9
+    for r in records:
+        assert r.poses is not None and len(r.poses) == len(r.states)
+        assert r.path_m > 0 or r.geodesic_m == 0  # (turning on the spot walks nowhere)
+        assert r.geodesic_m is not None
+
+
+def test_grid_motion_gives_todays_records_from_either_engine(kitchen):
+    from cirn_mj.agents import make_agent
+    from cirn_mj.episodes import sample_episodes
+    from cirn_mj.eval.runner import run_episodes, specs_for
+
+    specs = specs_for(sample_episodes([KITCHEN], 16, seed=2), "t")
+    batched = {r.id: r.to_json() for r in run_episodes(make_agent("approach"), specs, engine="batched")}
+    single = {r.id: r.to_json() for r in run_episodes(make_agent("approach"), specs, engine="single",
+                                                       motion="grid")}
+    assert batched == single
+    for row in single.values():
+        assert "poses" not in row  # grid records carry no poses
+        graph = kitchen.graph
+        assert row["path_m"] == pytest.approx(graph.path_metres(row["states"]), abs=1e-4)
