@@ -372,7 +372,13 @@ class PhysicsMover(Mover):
         bumper stops the base's translation, before a step, once a fixed obstacle in the
         direction of travel is within `CONTACT_MARGIN`: it stops, it never slides along."""
         m, d, q, v, act = self.model, self.data, self._q, self._v, self._act
-        for _ in range(int(round(duration / TIMESTEP))):
+        steps = int(round(duration / TIMESTEP))
+        if not speed:  # nothing to bump into: one call steps the whole hold
+            d.ctrl[act[0]] = d.ctrl[act[1]] = 0.0
+            d.ctrl[act[2]] = yaw_rate
+            mujoco.mj_step(m, d, nstep=steps)
+            return
+        for _ in range(steps):
             heading = d.qpos[q[2]]
             direction = (math.cos(heading), math.sin(heading))
             if speed and not self.bumped and self._blocked(direction):

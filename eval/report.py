@@ -173,17 +173,20 @@ def _read_run(path: Path, root: Path) -> Run:
 def load_runs(results_dir: str | Path) -> list[Run]:
     """Every `metrics.json` under a folder, at `<suite>/<agent>/metrics.json` or deeper,
     shallowest first; of two runs of the same test set, suite, agent and seed the shallower
-    is kept. Runs under another perception model than ground truth (`cirn-mj eval
-    --perception`) are the robustness track's, not these tables'."""
+    is kept. Runs under another perception model than ground truth or another motion model
+    than the grid (`cirn-mj eval --perception/--motion`), and those under `robustness/`, are
+    the robustness track's, not these tables'."""
     root = Path(results_dir)
     if not root.is_dir():
         raise CirnError(f"results folder {str(root)!r} does not exist; run `cirn-mj eval` or "
                         "`cirn-mj benchmark` first")
-    paths = [p for p in root.rglob("metrics.json") if len(p.relative_to(root).parts) >= 3]
+    # The robustness sweep's runs (OUT/robustness/) have their own section.
+    paths = [p for p in root.rglob("metrics.json") if len(p.relative_to(root).parts) >= 3
+             and p.relative_to(root).parts[0] != "robustness"]
     runs: dict[tuple, Run] = {}
     for path in sorted(paths, key=lambda p: (len(p.parts), str(p))):
         run = _read_run(path, root)
-        if run.metrics.get("perception", "gt") == "gt":
+        if run.metrics.get("perception", "gt") == "gt" and run.metrics.get("motion", "grid") == "grid":
             runs.setdefault(run.key, run)
     if not runs:
         raise CirnError(f"no results (*/*/metrics.json) in {str(root)!r}")
@@ -622,6 +625,12 @@ def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
                    "selection on each set's val rooms, the same 900k-episode budget), evaluated on "
                    "the same test rooms: mean ± std over seeds at L≥1."), "",
                   scaling_table(runs), "", f"![SR and SPL against training rooms]({scaling.name})", ""]
+    from cirn_mj.eval.robustness import load_summaries, robustness_plot, robustness_section
+
+    summaries = load_summaries(results_dir)
+    if summaries:
+        robustness = robustness_plot(summaries, out.with_name("robustness.png"))
+        parts += robustness_section(summaries, robustness.name)
     atomic_write(out, ("\n".join(parts).rstrip() + "\n").encode())
     results_plot({n: results[n] for n in ordered}, {n: suites[n] for n in ordered}, png)
     return out, png

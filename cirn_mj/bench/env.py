@@ -6,6 +6,11 @@ online mode, and, block by block in turn, the views it visited are rendered agai
 `online_ratio` is the online rate over that limit. The same sequence is stepped in cached mode, and a
 vectorised env of 4096 episodes over all the scenes steps random actions. Cache build
 time and size are read from the caches (built first where missing). Medians over scenes.
+
+The motion models (issue 14) step the same sequence online under `grid`, `noisy` and
+`physics` motion, block by block in turn; `physics_ratio` and `noisy_motion_ratio` are their
+rates over the online grid env's, and `physics_sim_ms_per_action` is the simulation's share
+(the mover alone, no rendering) of a physics action.
 """
 
 from __future__ import annotations
@@ -66,6 +71,49 @@ def _vector_rate(scenes, perception: str, actions: np.ndarray, seed: int) -> flo
     return actions.size / (time.perf_counter() - start)
 
 
+MOTIONS = ("grid", "noisy", "physics")
+
+
+def _motion_rates(scenes: list[str], actions: np.ndarray) -> dict:
+    """Online actions per second under each motion model, in alternating blocks, and the
+    physics simulation's own milliseconds per action."""
+    from cirn_mj.motion import PhysicsMover
+
+    envs = {m: ObjectNavEnv(scenes=scenes, mode="online", max_steps=10 ** 9, motion=m) for m in MOTIONS}
+    seconds = dict.fromkeys(MOTIONS, 0.0)
+    sim_seconds = 0.0
+    try:
+        for scene in scenes:
+            for env in envs.values():
+                env.reset(seed=0, options={"scene": scene})
+                _steps(env, actions[:5])  # warm up: renderer, mover
+            for k in range(0, len(actions), BLOCK):
+                for motion, env in envs.items():
+                    seconds[motion] += _steps(env, actions[k:k + BLOCK])[0]
+            cache = envs["physics"].scene_cache(scene)
+            mover = PhysicsMover(cache.scene, 16)
+            try:
+                mover.reset(Pose(*cache.graph.pose_of(0)), 0)
+                start = time.perf_counter()
+                for step, a in enumerate(actions, 1):
+                    mover.step(int(a), step)
+                sim_seconds += time.perf_counter() - start
+            finally:
+                mover.close()
+    finally:
+        for env in envs.values():
+            env.close()
+    n = len(actions) * len(scenes)
+    rate = {m: n / seconds[m] for m in MOTIONS}
+    return {"online_grid_actions_per_s": rate["grid"],
+            "noisy_motion_actions_per_s": rate["noisy"],
+            "noisy_motion_ratio": rate["noisy"] / rate["grid"],
+            "physics_actions_per_s": rate["physics"],
+            "physics_ratio": rate["physics"] / rate["grid"],  # target >= 0.5 (issue 14)
+            "physics_sim_ms_per_action": 1000 * sim_seconds / n,
+            "online_grid_ms_per_action": 1000 / rate["grid"]}
+
+
 def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int = 100,
               seed: int = 0) -> dict:
     build_caches(scenes, progress=False)
@@ -103,6 +151,7 @@ def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int =
         for perception in rates:
             rates[perception].append(_vector_rate(scenes, perception, all_actions, seed))
     vector_rate, noisy_rate = max(rates["gt"]), max(rates[NOISY_PERCEPTION])
+    motion = _motion_rates(scenes, np.random.default_rng(seed + 1).integers(0, DONE, size=steps_per_scene))
 
     return {
         "online_steps_per_s": median(per_scene, "online_steps_per_s"),
@@ -114,6 +163,7 @@ def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int =
         "vector_noisy_ratio": noisy_rate / vector_rate,  # target >= 0.8 (issue 14)
         "vector_noisy_perception": NOISY_PERCEPTION,
         "vector_envs": VECTOR_ENVS,
+        **motion,
         "cache_build_s_per_scene": median(per_scene, "cache_build_s"),
         "states_per_scene": median(per_scene, "states"),
         "scenes": len(per_scene), "steps_per_scene": steps_per_scene,

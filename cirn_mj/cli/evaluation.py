@@ -51,6 +51,19 @@ def add_commands(sub) -> None:
     a.add_argument("--group", default="train", help="train (seen classes, default) or test")
     a.set_defaults(run=_cmd_analyse)
 
+    b = sub.add_parser("robustness", help="agents under noisy perception and noisy/physics motion (issue 14)")
+    b.add_argument("--suite", required=True, help="a suite name (see `cirn-mj suites`)")
+    b.add_argument("--agents", nargs="+", help="agents (default: random ssnet cirn oracle, and the "
+                   "noise-aware cirn-noisy3 where it is shipped)")
+    b.add_argument("--out", default="results", help="results folder; runs go to OUT/robustness/")
+    b.add_argument("--backend", default="local", help="local (default) or ray, for the online motion sweep")
+    b.add_argument("--workers", type=int, default=2, help="processes (local) or CPUs (a local Ray)")
+    b.add_argument("--address", help="Ray cluster address (with --backend ray)")
+    b.add_argument("--motion-episodes", type=int, default=25,
+                   help="episodes per room type and group in the (online) motion sweep (default 25)")
+    b.add_argument("--plot", default="eval/robustness.png", help="where the plot goes")
+    b.set_defaults(run=_cmd_robustness)
+
     p = sub.add_parser("report", help="tables beside the paper's, and a plot, from a results folder")
     p.add_argument("results", nargs="?", default="results", help="results folder (default: results)")
     p.add_argument("--out", default="eval/REPORT.md", help="markdown file; results.png goes beside it")
@@ -119,6 +132,20 @@ def _cmd_analyse(args) -> None:
     group = GROUP_CHOICES[args.group][0]
     print(f"{args.suite}, {group} episodes\n")
     print(analysis_table(analyse_results(args.results, args.suite, args.agents, group)))
+
+
+def _cmd_robustness(args) -> None:
+    from cirn_mj.eval.robustness import load_summaries, robustness_plot, robustness_table, run_robustness
+
+    if args.motion_episodes < 1:
+        raise CirnError(f"--motion-episodes must be a positive number of episodes, got {args.motion_episodes}")
+    summary = run_robustness(args.suite, args.agents, out=args.out, backend=args.backend,
+                             workers=args.workers, address=args.address, motion_episodes=args.motion_episodes)
+    print(f"\n## {summary['suite']}, test classes: SR / SPL (SPL on metres) at L>=1\n")
+    print(robustness_table(summary))
+    png = robustness_plot(load_summaries(args.out), args.plot)
+    print(f"\ndone in {summary['minutes']:.1f} min; wrote {png} and "
+          f"{Path(args.out) / 'robustness' / (summary['suite'] + '.json')}")
 
 
 def _cmd_report(args) -> None:

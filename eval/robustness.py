@@ -1,0 +1,197 @@
+"""`cirn-mj robustness`: how agents degrade when perception and motion stop being perfect.
+
+Two sweeps on a suite's committed episodes, each point one `cirn-mj eval` run:
+
+- perception: `gt` and `noisy:1` .. `noisy:5` under grid motion, every episode (cached);
+- motion: `grid`, `noisy` and `physics` under `gt` perception, online, on the first
+  `motion_episodes` episodes per room type and group (continuous motion renders every
+  view, so the full set would take hours; the grid point is run on the same subset, so the
+  three bars compare like with like).
+
+Agents: random, SSNet, CIRN and the (replanning) oracle by default, plus the noise-aware CIRN
+(trained under `noisy:3`, `NOISE_TRAINED`) where its checkpoint is shipped. Runs go to
+`OUT/robustness/<variant>/...` (`cirn-mj eval`'s layout below that, so an interrupted sweep
+continues), the summary to `OUT/robustness/<suite>.json`; `robustness_plot` draws
+`eval/robustness.png` and `robustness_section` is the report's section.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from cirn_mj.errors import CirnError
+from cirn_mj.files import atomic_write
+
+PERCEPTION_SWEEP = ("gt", "noisy:1", "noisy:2", "noisy:3", "noisy:4", "noisy:5")
+MOTION_SWEEP = ("grid", "noisy", "physics")
+DEFAULT_AGENTS = ("random", "ssnet", "cirn", "oracle")
+MOTION_EPISODES = 25  # per room type and group, for the motion sweep
+NOISE_TRAINED = "cirn-noisy3"  # the variant name of the noise-aware CIRN
+ROBUSTNESS_DIR = "robustness"
+
+
+@dataclass(frozen=True)
+class Variant:
+    """An agent as the sweep runs it: its label, registered agent name and checkpoint."""
+
+    label: str
+    agent: str
+    checkpoint: str | None = None
+
+
+def noise_trained_checkpoint(suite: str) -> Path | None:
+    """The shipped noise-aware CIRN of `suite`, if there is one."""
+    from cirn_mj.agents.learned import shipped_checkpoint
+
+    path = shipped_checkpoint("cirn", suite).with_name(f"cirn-{suite}-noisy3.pt")
+    return path if path.is_file() else None
+
+
+def variants(suite: str, agents) -> list[Variant]:
+    from cirn_mj.agents import load_agent_class
+
+    out = []
+    for name in agents:
+        if name == NOISE_TRAINED:
+            path = noise_trained_checkpoint(suite)
+            if path is None:
+                raise CirnError(f"no noise-aware CIRN is shipped for suite {suite!r} (expected "
+                                f"agents/checkpoints/cirn-{suite}-noisy3.pt)")
+            out.append(Variant(NOISE_TRAINED, "cirn", str(path)))
+        else:
+            load_agent_class(name)  # a bad name fails before any work
+            out.append(Variant(name, name))
+    return out
+
+
+def run_robustness(suite: str, agents=None, out: str | Path = "results", backend: str = "local",
+                   workers: int = 2, address: str | None = None,
+                   motion_episodes: int = MOTION_EPISODES, perception_episodes: int | None = None,
+                   progress: bool = True) -> dict:
+    """Both sweeps for `agents` on `suite` (see the module docstring); returns the summary."""
+    from cirn_mj.eval.evaluate import EvalRequest, evaluate
+    from cirn_mj.tasks import load_suite
+
+    suite_name = load_suite(suite).name
+    if agents is None:
+        agents = list(DEFAULT_AGENTS) + ([NOISE_TRAINED] if noise_trained_checkpoint(suite_name) else [])
+    chosen = variants(suite_name, agents)
+    root = Path(out) / ROBUSTNESS_DIR
+    rows, started = [], time.perf_counter()
+    timings = {}
+    for axis, conditions in (("perception", PERCEPTION_SWEEP), ("motion", MOTION_SWEEP)):
+        t0 = time.perf_counter()
+        for condition in conditions:
+            for v in chosen:
+                online = axis == "motion"
+                request = EvalRequest(
+                    suite=suite, agent=v.agent, checkpoint=v.checkpoint,
+                    episodes=motion_episodes if online else perception_episodes,
+                    mode="online" if online else "cached", backend=backend, address=address,
+                    workers=workers if online else 1,
+                    perception=condition if axis == "perception" else "gt",
+                    motion=condition if axis == "motion" else "grid")
+                if progress:
+                    print(f"{axis} {condition}: {v.label}", flush=True)
+                metrics = evaluate(request, out=root / v.label / axis, progress=progress)
+                for group in ("test_class", "train_class"):
+                    m = metrics[group]["L>=1"]
+                    rows.append({"axis": axis, "condition": condition, "agent": v.label, "group": group,
+                                 "SR": m["SR"], "SPL": m["SPL"], "SPL_geo": m.get("SPL_geo"),
+                                 "SR_ci_rooms": m.get("SR_ci_rooms"), "n": m["n"]})
+        timings[f"{axis}_minutes"] = round((time.perf_counter() - t0) / 60, 2)
+    from cirn_mj.provenance import machine
+
+    summary = {"suite": suite_name, "agents": [v.label for v in chosen], "motion_episodes": motion_episodes,
+               "rows": rows, "minutes": round((time.perf_counter() - started) / 60, 2), **timings,
+               "backend": backend, "workers": workers, "machine": machine(),
+               "command": f"cirn-mj robustness --suite {suite_name} --agents {' '.join(agents)} --out {out}"}
+    atomic_write(root / f"{suite_name}.json", (json.dumps(summary, indent=1) + "\n").encode())
+    return summary
+
+
+def load_summaries(results_dir: str | Path) -> list[dict]:
+    """Every `OUT/robustness/<suite>.json` under a results folder."""
+    return [json.loads(p.read_text()) for p in sorted((Path(results_dir) / ROBUSTNESS_DIR).glob("*.json"))]
+
+
+def _value(rows, axis, condition, agent, group, key="SR"):
+    for r in rows:
+        if (r["axis"], r["condition"], r["agent"], r["group"]) == (axis, condition, agent, group):
+            return r.get(key)
+    return None
+
+
+def robustness_table(summary: dict, group: str = "test_class") -> str:
+    """Agents by conditions: SR / SPL (and SPL on metres under motion) in percent at L≥1."""
+    rows, agents = summary["rows"], summary["agents"]
+    head = ["agent"] + [f"perception {c}" for c in PERCEPTION_SWEEP] + [f"motion {c}" for c in MOTION_SWEEP]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for agent in agents:
+        cells = [agent]
+        for axis, conditions in (("perception", PERCEPTION_SWEEP), ("motion", MOTION_SWEEP)):
+            for c in conditions:
+                sr, spl = _value(rows, axis, c, agent, group), _value(rows, axis, c, agent, group, "SPL")
+                geo = _value(rows, axis, c, agent, group, "SPL_geo")
+                cell = "–" if sr is None else f"{sr:.1f} / {spl:.1f}"
+                if axis == "motion" and geo is not None:
+                    cell += f" ({geo:.1f})"
+                cells.append(cell)
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def robustness_plot(summaries: list[dict], path: str | Path, group: str = "test_class") -> Path:
+    """SR and SPL against perception severity (a line per agent) and per motion model (grouped
+    bars), one row per suite."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from cirn_mj.plots import save_png, success_axes
+
+    fig, axes = plt.subplots(len(summaries), 4, figsize=(15, 3.6 * len(summaries)), dpi=100, squeeze=False)
+    for row, summary in zip(axes, summaries):
+        rows, agents = summary["rows"], summary["agents"]
+        for k, key in enumerate(("SR", "SPL")):
+            ax = row[k]
+            for agent in agents:
+                ys = [_value(rows, "perception", c, agent, group, key) for c in PERCEPTION_SWEEP]
+                ax.plot(range(len(ys)), [np.nan if y is None else y for y in ys], marker="o", label=agent)
+            ax.set_xticks(range(len(PERCEPTION_SWEEP)), ["gt"] + [str(s) for s in range(1, 6)])
+            success_axes(ax, f"{summary['suite']}: {key} vs perception noise", f"{key} (%)", "severity")
+            ax = row[2 + k]
+            width = 0.8 / max(1, len(agents))
+            for j, agent in enumerate(agents):
+                ys = [_value(rows, "motion", c, agent, group, key) or 0.0 for c in MOTION_SWEEP]
+                ax.bar(np.arange(len(MOTION_SWEEP)) + (j - (len(agents) - 1) / 2) * width, ys, width, label=agent)
+            ax.set_xticks(range(len(MOTION_SWEEP)), MOTION_SWEEP)
+            success_axes(ax, f"{summary['suite']}: {key} per motion model", f"{key} (%)", "motion model")
+        row[0].legend(fontsize=7)
+    fig.suptitle(f"Robustness, {group.replace('_', ' ')} episodes at L≥1", fontsize=10)
+    return save_png(fig, path)
+
+
+def robustness_section(summaries: list[dict], png_name: str = "robustness.png") -> list[str]:
+    """The report's robustness section (empty when no sweep has run)."""
+    if not summaries:
+        return []
+    parts = ["## Robustness: noisy perception and physical motion", "",
+             ("`cirn-mj robustness --suite S` (issue 14): perception severities 0–5 (`tasks/perception/noisy.toml`) "
+              "under grid motion on every episode, and the motion models under ground-truth perception, online, "
+              "on a subset per room type and group. SR / SPL in percent at L≥1; under motion, Habitat's SPL "
+              "on metres in parentheses. The oracle replans from its true pose under noisy and physics motion."),
+             "", f"![SR and SPL against perception noise and per motion model]({png_name})", ""]
+    for s in summaries:
+        parts += [f"### {s['suite']}", "",
+                  f"Motion sweep on {s['motion_episodes']} episodes per room type and group; the whole "
+                  f"sweep took {s['minutes']:.0f} min ({s.get('backend', 'local')}, {s.get('workers', 1)} "
+                  f"workers; `{s['command']}`).", "",
+                  "Test classes:", "", robustness_table(s, "test_class"), "",
+                  "Train classes:", "", robustness_table(s, "train_class"), ""]
+    return parts
