@@ -31,7 +31,9 @@ REQUIRED = ("id", "scene", "room_type", "target", "start", "L", "actions", "stat
             "P", "spl", "end")
 ENDS = ("success", "done", "max_steps", "invalid_action", "agent_error")
 RUNNING = "running"  # the `end` of an episode still being played (the live viewer shows them)
-_RUN_FIELDS = ("suite", "agent")  # which run a record belongs to: not written per line
+# Which run a record belongs to, and what its agent observed and how it moved: from run.json,
+# not written per line.
+_RUN_FIELDS = ("suite", "agent", "perception", "motion")
 _OPTIONAL_FIELDS = ("geodesic_m", "path_m", "poses")  # left out of a line when None
 
 
@@ -65,6 +67,8 @@ class EpisodeRecord:
     geodesic_m: float | None = None  # metres from the start's cell to the nearest goal cell
     path_m: float | None = None  # metres walked
     poses: tuple[tuple[float, float, float, float], ...] | None = None  # continuous motion only
+    perception: str = "gt"  # the run's perception model (`cirn_mj.perception`)
+    motion: str = "grid"  # the run's motion model (`cirn_mj.motion`)
 
     @property
     def key(self) -> str:
@@ -92,7 +96,8 @@ class EpisodeRecord:
                    distance_to_goal=int(distance_to_goal),
                    geodesic_m=None if geodesic_m is None else round(float(geodesic_m), 4),
                    path_m=None if path_m is None else round(float(path_m), 4),
-                   poses=None if poses is None else tuple(tuple(round(float(v), 4) for v in p) for p in poses))
+                   # Poses at full precision: the viewer renders the views again from them.
+                   poses=None if poses is None else tuple(tuple(float(v) for v in p) for p in poses))
 
     def to_json(self) -> dict:
         """The record as one line of `episodes.jsonl` holds it (without the run's names)."""
@@ -108,7 +113,8 @@ class EpisodeRecord:
         return out
 
     @classmethod
-    def from_json(cls, data: dict, suite: str = "", agent: str = "", where: str = "record") -> EpisodeRecord:
+    def from_json(cls, data: dict, suite: str = "", agent: str = "", where: str = "record",
+                  perception: str = "gt", motion: str = "grid") -> EpisodeRecord:
         if not isinstance(data, dict):
             raise CirnError(f"{where} is a JSON {type(data).__name__}, not an episode record object")
         missing = [k for k in REQUIRED if k not in data]
@@ -122,7 +128,7 @@ class EpisodeRecord:
                          states=tuple(int(s) for s in data["states"]), success=bool(data["success"]),
                          P=int(data["P"]), spl=float(data["spl"]), end=str(data["end"]),
                          error=data.get("error"), distance_to_goal=int(data.get("distance_to_goal", -1)),
-                         suite=suite, agent=agent,
+                         suite=suite, agent=agent, perception=perception, motion=motion,
                          geodesic_m=_float_or_none(data.get("geodesic_m")),
                          path_m=_float_or_none(data.get("path_m")),
                          poses=None if data.get("poses") is None else
@@ -167,6 +173,15 @@ def _run_names(file: Path) -> tuple[str, str]:
         except (OSError, json.JSONDecodeError, AttributeError):
             pass  # a damaged run.json still leaves the folder names, which say the same
     return file.parent.parent.name, file.parent.name
+
+
+def _run_models(file: Path) -> tuple[str, str]:
+    """(perception, motion) of a records file's run, from its run.json (default gt, grid)."""
+    try:
+        meta = json.loads((file.parent / RUN_FILE).read_text())
+        return str(meta.get("perception") or "gt"), str(meta.get("motion") or "grid")
+    except (OSError, json.JSONDecodeError, AttributeError):
+        return "gt", "grid"
 
 
 def append_rows(sink, rows: list[dict]) -> None:
@@ -215,11 +230,13 @@ def read_records(file: str | Path, run: tuple[str, str] | None = None) -> list[E
     `cirn-mj eval` resumes from) is left out; a bad line elsewhere is an error."""
     file = Path(file)
     suite, agent = run or _run_names(file)
+    perception, motion = _run_models(file)
     try:
         rows = read_rows(file)
     except OSError as error:
         raise CirnError(f"cannot read episode records {str(file)!r}: {error.strerror}") from None
-    return [EpisodeRecord.from_json(row, suite, agent, where=f"line {number} of {str(file)!r}")
+    return [EpisodeRecord.from_json(row, suite, agent, where=f"line {number} of {str(file)!r}",
+                                    perception=perception, motion=motion)
             for number, row in enumerate(rows, start=1)]
 
 

@@ -29,7 +29,7 @@ from cirn_mj.rules import ALLOWED_ACTIONS, as_action, invalid_actions
 from cirn_mj.scene import load_scene
 from cirn_mj.taxonomy import CLASS_ID
 
-__all__ = ["ENDS", "EpisodeSpec", "run_episodes", "specs_for"]
+__all__ = ["ENDS", "EpisodeSpec", "episode_seed", "run_episodes", "specs_for"]
 
 
 @dataclass(frozen=True)
@@ -300,7 +300,12 @@ class _BadBatch(Exception):
     pass
 
 
+def episode_seed(seed: int, index: int) -> int:
+    """The per-episode seed of episode `index` of a run seeded `seed` (the suite's seed in
+    `cirn-mj eval`): stochastic agents and the perception and motion noise are keyed by it."""
+    return int(np.random.SeedSequence([int(seed), int(index)]).generate_state(1)[0])
+
+
 def specs_for(episodes: Sequence[Episode], prefix: str, seed: int = 0) -> list[EpisodeSpec]:
     """Episode ids `<prefix>-<index>` and per-episode seeds derived from `seed`."""
-    return [EpisodeSpec(f"{prefix}-{i:04d}", e, int(np.random.SeedSequence([seed, i]).generate_state(1)[0]))
-            for i, e in enumerate(episodes)]
+    return [EpisodeSpec(f"{prefix}-{i:04d}", e, episode_seed(seed, i)) for i, e in enumerate(episodes)]

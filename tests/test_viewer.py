@@ -176,7 +176,7 @@ def test_viewer_opens_steps_plays_and_picks(results):
         assert viewer.step == record.steps - 1
         assert server.scene.get_handle_by_name("/episode/path/line") is not None
         assert server.scene.get_handle_by_name("/episode/goals/0") is not None
-        assert server.scene.get_handle_by_name("/fixed_bodies") is not None
+        assert server.scene.get_handle_by_name("/room/opaque") is not None
         # The picker: filter, then choose an episode of another run.
         viewer.g_filters["agent"].value = "random"
         options = viewer.g_pick.options

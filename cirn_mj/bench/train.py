@@ -6,6 +6,9 @@ scenes; `fwd_bwd_steps_per_s` times the same network, batch and rollout length t
 forward, the same loss, backward and the optimiser step alone, on states prepared
 beforehand (the floor under any training loop here); `ratio` is the first over the second.
 The two are timed in alternating blocks, so that a machine whose speed drifts slows both.
+For the first agent, a third trainer steps the same loop under `noisy:3` perception in the
+same blocks (`train_noisy_steps_per_s`, `train_noisy_ratio` over the clean loop): what the
+perception noise costs a training run, the vector env's share of it being small.
 """
 
 from __future__ import annotations
@@ -46,32 +49,49 @@ def _fwd_bwd(trainer: Trainer, states: list[torch.Tensor], updates: int) -> floa
     return time.perf_counter() - start
 
 
+NOISY = "noisy:3"
+
+
+def _trainer(agent: str, suite: str, num_envs: int, rollout: int, perception: str, out: str) -> Trainer:
+    cfg = TrainConfig(agent=agent, suite=suite, episodes=10 ** 12, num_envs=num_envs, rollout=rollout,
+                      eval_every=10 ** 9, perception=perception)
+    trainer = Trainer(cfg, out, progress=False)
+    trainer.start()
+    for _ in range(3):  # warm up: allocator, first env draws
+        trainer.update()
+    return trainer
+
+
 def bench_train(agents=("cirn", "ssnet"), suite: str = "zs-18-4", updates: int = 30,
                 blocks: int = 3, num_envs: int = 256, rollout: int = 20) -> dict:
     out = {"suite": suite, "num_envs": num_envs, "rollout": rollout,
            "torch_threads": torch.get_num_threads(), "machine": machine()}
     for agent in agents:
-        cfg = TrainConfig(agent=agent, suite=suite, episodes=10 ** 12, num_envs=num_envs,
-                          rollout=rollout, eval_every=10 ** 9)
+        noisy = agent == agents[0]
         with tempfile.TemporaryDirectory() as tmp:
-            trainer = Trainer(cfg, tmp, progress=False)
-            trainer.start()
-            for _ in range(3):  # warm up: allocator, first env draws
-                trainer.update()
+            trainers = {p: _trainer(agent, suite, num_envs, rollout, p, f"{tmp}/{p}")
+                        for p in (("gt", NOISY) if noisy else ("gt",))}
+            trainer = trainers["gt"]
             # Ready-made states: the ones the env gives now, one rollout's worth.
             states = [torch.from_numpy(trainer.agent.build_state(trainer.obs))] * rollout
             _fwd_bwd(trainer, states, 2)
-            t_loop = t_floor = 0.0
+            t_loop = dict.fromkeys(trainers, 0.0)
+            t_floor = 0.0
             per = max(1, updates // blocks)
             for _ in range(blocks):
-                start = time.perf_counter()
-                for _ in range(per):
-                    trainer.update()
-                t_loop += time.perf_counter() - start
+                for p, t in trainers.items():
+                    start = time.perf_counter()
+                    for _ in range(per):
+                        t.update()
+                    t_loop[p] += time.perf_counter() - start
                 t_floor += _fwd_bwd(trainer, states, per)
         steps = blocks * per * num_envs * rollout
-        out[agent] = {"train_env_steps_per_s": steps / t_loop, "fwd_bwd_steps_per_s": steps / t_floor,
-                      "ratio": t_floor / t_loop}
+        out[agent] = {"train_env_steps_per_s": steps / t_loop["gt"], "fwd_bwd_steps_per_s": steps / t_floor,
+                      "ratio": t_floor / t_loop["gt"]}
+        if noisy:
+            out["train_noisy_steps_per_s"] = steps / t_loop[NOISY]
+            out["train_noisy_ratio"] = t_loop["gt"] / t_loop[NOISY]
+            out["train_noisy_perception"] = NOISY
     first = out[agents[0]]
     # The headline keys are CIRN's (the issue's targets); each agent's are under its name.
     out.update({k: first[k] for k in ("train_env_steps_per_s", "fwd_bwd_steps_per_s", "ratio")})

@@ -83,6 +83,8 @@ def _train_summary(args, result: dict) -> str:
     lines = [f"{agent:>6}: train {result[agent]['train_env_steps_per_s']:,.0f} env-steps/s, network "
              f"alone {result[agent]['fwd_bwd_steps_per_s']:,.0f}, ratio {result[agent]['ratio']:.2f}"
              for agent in args.agents]
+    lines.append(f"{args.agents[0]} under {result['train_noisy_perception']} perception: "
+                 f"{result['train_noisy_steps_per_s']:,.0f} env-steps/s, {result['train_noisy_ratio']:.2f} of clean")
     return "\n".join(lines + [f"torch threads: {result['torch_threads']}"])
 
 

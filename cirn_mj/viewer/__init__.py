@@ -2,7 +2,10 @@
 
 - `records`: the one reader of `episodes.jsonl` (what `cirn-mj eval` writes);
 - `frames`: each step's ego RGB (rendered on demand), boxes and CIRN state, kept per episode;
-- `room`: the scene on a viser server through mjviser, ceiling hidden, near walls cut away;
+- `observed`: what the agent of a run observed (its perception model replayed from the
+  record's episode seed) and where it stood (the record's continuous poses, if any);
+- `room`: the scene on a viser server as a few merged meshes (mjviser's geom conversions),
+  ceiling hidden, near walls cut away;
 - `overlay`: the episode over the room (path, agent, goals, camera frustum with its frame);
 - `panel`: the side panel's texts, state heatmap and picker filters;
 - `server`: the viewer (`EpisodeViewer`) and its server on 127.0.0.1;

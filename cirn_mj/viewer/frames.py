@@ -1,11 +1,14 @@
 """What the agent saw at each step of an episode: ego RGB, detection boxes, its CIRN state.
 
 A step k of a record is its state `states[k]` (the view after k actions). Its pose comes from
-the scene's navigation graph (`NavGraph.pose_of`), its detections from the navigation cache
-(the same `SceneRenderer.detect` output that online and cached episodes observe, so the boxes
-are exactly the agent's), and its RGB is rendered on demand by the project's `SceneRenderer`
-(online). `FrameRenderer` computes frames and keeps them per episode; it owns OpenGL
-contexts, so every call must come from one thread: the viewer's server wraps it in a
+the scene's navigation graph (`NavGraph.pose_of`), or from the record's `poses` for an episode
+under a continuous motion model. Its ground-truth detections come from the navigation cache
+(the same `SceneRenderer.detect` output that online and cached episodes observe), or, at a
+continuous pose, from `SceneRenderer.detect` there, packed as the env packs them. What the
+agent observed is that ground truth through the run's perception model (`observed`: exactly
+the env's observation, noise included), and its RGB is rendered on demand by the project's
+`SceneRenderer` (online). `FrameRenderer` computes frames and keeps them per episode; it owns
+OpenGL contexts, so every call must come from one thread: the viewer's server wraps it in a
 `RenderThread`, video and benchmarks call it directly.
 """
 
@@ -27,12 +30,16 @@ from cirn_mj.env import pack_detections
 from cirn_mj.rules import view_sees_target
 from cirn_mj.errors import CirnError
 from cirn_mj.navcache import SceneCache, load_scene_cache
+from cirn_mj.perception import PerceptionModel, load_perception
 from cirn_mj.sim import IMAGE_SIZE, Pose, SceneRenderer
 from cirn_mj.taxonomy import CLASS_ID, VOCABULARY
 from cirn_mj.eval.records import EpisodeRecord
+from cirn_mj.viewer.observed import (GROUND_TRUTH, ViewDetections, episode_seed, record_perception,
+                                     record_poses, suite_seed)
 
 ANNOTATION_SCALE = 2  # boxes and labels are drawn on a 2x upscale, so the text stays legible
 TARGET_COLOUR = (40, 200, 60)  # RGB
+FALSE_POSITIVE_COLOUR = (0, 220, 255)  # cyan: in neither the similarity colour map nor green
 EPISODES_KEPT = 4  # episodes whose frames stay in memory (a 200-step episode: about 55 MB)
 
 
@@ -40,46 +47,91 @@ EPISODES_KEPT = 4  # episodes whose frames stay in memory (a 200-step episode: a
 class Frame:
     """One step of an episode as the viewer shows it. What is drawn from the detections
     (the annotated view, the CIRN state) is made when asked, so that rendering an episode's
-    frames costs little more than its RGB renders, and kept frames cost only their RGB."""
+    frames costs little more than its RGB renders, and kept frames cost only their RGB.
+
+    `observed` is what the agent observed (the env's observation of the view, through the
+    run's `perception` model); `truth` the view's ground-truth detections, which the task's
+    success rule reads (the same object under "gt")."""
 
     step: int
     pose: Pose
     rgb: np.ndarray  # (H, W, 3) uint8 ego view
-    class_id: np.ndarray  # (n,) detections (instance order): class ids
-    boxes: np.ndarray  # (n, 4) x1, y1, x2, y2 in ego pixels (x2, y2 exclusive)
-    pixels: np.ndarray  # (n,) visible pixels
-    distance: np.ndarray  # (n,) float32 metres, as observations hold them
+    observed: ViewDetections
+    truth: ViewDetections
     target_id: int
     similarity_table: np.ndarray = field(repr=False)  # vocabulary x vocabulary cosines
+    perception: str = GROUND_TRUTH
+
+    # The agent's observation, detection by detection (observation order).
+    @property
+    def class_id(self) -> np.ndarray:
+        return self.observed.class_id
+
+    @property
+    def boxes(self) -> np.ndarray:
+        """(n, 4) x1, y1, x2, y2 in ego pixels (x2, y2 exclusive)."""
+        return self.observed.boxes
+
+    @property
+    def pixels(self) -> np.ndarray:
+        return self.observed.pixels
+
+    @property
+    def distance(self) -> np.ndarray:
+        """(n,) float32 metres, as observations hold them."""
+        return self.observed.distance
+
+    @property
+    def false_positive(self) -> np.ndarray:
+        """(n,) bool: observed detections that are false positives (no object there)."""
+        return self.observed.false_positive
+
+    @cached_property
+    def missed(self) -> ViewDetections:
+        """Ground-truth detections of the view that the agent did not observe."""
+        if self.observed is self.truth:
+            return self.truth.rows(np.zeros(len(self.truth), dtype=bool))
+        return self.truth.missing_from(self.observed)
 
     @property
     def similarity(self) -> np.ndarray:
-        """(n,) cosine similarity of each detection's class to the target."""
+        """(n,) cosine similarity of each observed detection's class to the target."""
         return self.similarity_table[self.target_id, self.class_id]
 
     @property
     def sees_target(self) -> bool:
-        """Done here would succeed (`rules.view_sees_target`, as the env decides)."""
-        return view_sees_target(self.class_id, self.pixels, self.distance, self.target_id)
+        """Done here would succeed (`rules.view_sees_target` on the ground truth, as the env
+        decides)."""
+        t = self.truth
+        return view_sees_target(t.class_id, t.pixels, t.distance, self.target_id)
 
     def annotated(self) -> np.ndarray:
-        """(2H, 2W, 3) the ego view with its boxes drawn (about 2 ms)."""
-        return annotate(self.rgb, self.class_id, self.boxes, self.similarity, self.target_id)
+        """(2H, 2W, 3) the ego view with its boxes drawn (about 2 ms): the observed ones
+        labelled, false positives in cyan, missed objects as dashed outlines."""
+        missed = self.missed
+        return annotate(self.rgb, self.class_id, self.boxes, self.similarity, self.target_id,
+                        false_positive=self.false_positive, missed_class=missed.class_id,
+                        missed_boxes=missed.boxes,
+                        missed_similarity=self.similarity_table[self.target_id, missed.class_id])
 
     @cached_property
     def cirn_state(self) -> tuple[np.ndarray, tuple[str, ...]]:
-        """The (20, 5) CIRN state of the view and the class of each non-empty row."""
+        """The (20, 5) CIRN state of the observed view and the class of each non-empty row."""
         return state_of_view(self.class_id, self.boxes, self.pixels, self.distance, self.target_id,
                              self.similarity_table)
 
 
 def episode_poses(record: EpisodeRecord, cache: SceneCache) -> list[Pose]:
-    """The pose of every step, checked against the record's start."""
+    """The pose of every step: the record's `poses` where it has them (continuous motion),
+    else its states' poses, checked against the record's start."""
     graph = cache.graph
     bad = [s for s in record.states if not 0 <= s < graph.n_states]
     if bad:
         raise CirnError(f"episode {record.id} has state {bad[0]}, but scene {record.scene!r} has "
                         f"{graph.n_states} states; the scene changed since the episode was run")
+    continuous = record_poses(record)
+    if continuous is not None:
+        return continuous
     poses = [Pose(*graph.pose_of(s)) for s in record.states]
     first = poses[0]
     if not np.allclose((first.x, first.y, first.heading_deg % 360, first.horizon_deg),
@@ -98,20 +150,45 @@ def _label_colour(similarity: float, is_target: bool) -> tuple[int, int, int]:
     return int(bgr[2]), int(bgr[1]), int(bgr[0])
 
 
+def _dashed_rectangle(image: np.ndarray, lo: tuple[int, int], hi: tuple[int, int],
+                      colour: tuple[int, int, int], thickness: int = 2, dash: int = 8) -> None:
+    """The outline of the box `lo`..`hi` (inclusive corners) in dashes of `dash` pixels."""
+    (x1, y1), (x2, y2) = lo, hi
+    for a, b in (((x1, y1), (x2, y1)), ((x2, y1), (x2, y2)), ((x2, y2), (x1, y2)), ((x1, y2), (x1, y1))):
+        length = max(abs(b[0] - a[0]), abs(b[1] - a[1]))
+        for start in range(0, length + 1, 2 * dash):
+            t0, t1 = start / max(length, 1), min(start + dash, length) / max(length, 1)
+            p = (round(a[0] + (b[0] - a[0]) * t0), round(a[1] + (b[1] - a[1]) * t0))
+            q = (round(a[0] + (b[0] - a[0]) * t1), round(a[1] + (b[1] - a[1]) * t1))
+            cv2.line(image, p, q, colour, thickness)
+
+
 def annotate(rgb: np.ndarray, class_id: np.ndarray, boxes: np.ndarray, similarity: np.ndarray,
-             target_id: int, scale: int = ANNOTATION_SCALE) -> np.ndarray:
+             target_id: int, scale: int = ANNOTATION_SCALE, false_positive: np.ndarray | None = None,
+             missed_class: np.ndarray | None = None, missed_boxes: np.ndarray | None = None,
+             missed_similarity: np.ndarray | None = None) -> np.ndarray:
     """The ego view upscaled by `scale`, each detection's box labelled `Class 0.42`
-    (similarity to the target); the target's boxes green, the others by similarity."""
+    (similarity to the target); the target's boxes green, the others by similarity, false
+    positives (`false_positive`) cyan and labelled `FP`. Objects the agent missed
+    (`missed_*`: ground truth it did not observe) are dashed outlines in the colour they
+    would have had, without a label."""
     h, w = rgb.shape[:2]
     out = cv2.resize(rgb, (w * scale, h * scale), interpolation=cv2.INTER_LINEAR)
+    if missed_boxes is not None:
+        for i in range(len(missed_boxes)):
+            is_target = int(missed_class[i]) == target_id
+            colour = _label_colour(float(missed_similarity[i]), is_target)
+            x1, y1, x2, y2 = (int(v) * scale for v in missed_boxes[i])
+            _dashed_rectangle(out, (x1, y1), (x2 - 1, y2 - 1), colour, 2)
     areas = (boxes[:, 2] - boxes[:, 0]) * (boxes[:, 3] - boxes[:, 1])
     font, font_scale = cv2.FONT_HERSHEY_SIMPLEX, 0.45
     for i in np.argsort(-areas, kind="stable"):  # small boxes last, their labels on top
         is_target = int(class_id[i]) == target_id
-        colour = _label_colour(float(similarity[i]), is_target)
+        spurious = false_positive is not None and bool(false_positive[i])
+        colour = FALSE_POSITIVE_COLOUR if spurious else _label_colour(float(similarity[i]), is_target)
         x1, y1, x2, y2 = (int(v) * scale for v in boxes[i])
         cv2.rectangle(out, (x1, y1), (x2 - 1, y2 - 1), colour, 3 if is_target else 2)
-        text = f"{VOCABULARY[int(class_id[i])]} {float(similarity[i]):.2f}"
+        text = f"{VOCABULARY[int(class_id[i])]} {float(similarity[i]):.2f}" + (" FP" if spurious else "")
         (tw, th), base = cv2.getTextSize(text, font, font_scale, 1)
         ty = y1 - 3 if y1 - th - base - 3 >= 0 else y1 + th + 3
         tx = min(max(x1, 0), out.shape[1] - tw - 2)
@@ -138,12 +215,21 @@ def state_of_view(class_id, boxes, pixels, distance, target_id: int,
     return state, tuple(VOCABULARY[int(c)] for c in ranked)
 
 
+def _frames_key(record: EpisodeRecord) -> str:
+    """What a record's kept frames are filed under: its key, and how it was observed."""
+    return f"{record.key}|{record_perception(record)}"
+
+
 class FrameRenderer:
     """Frames of episodes, rendered on demand and kept per episode (`EPISODES_KEPT`).
 
+    `suite_seeds`: suite name -> seed, for records of suites that `load_suite` does not find
+    by name (a suite file elsewhere); a noisy run's perception is replayed from it.
+
     Not thread-safe: it owns OpenGL contexts (one `SceneRenderer` per recent scene)."""
 
-    def __init__(self, size: int = IMAGE_SIZE, scenes_kept: int = 2):
+    def __init__(self, size: int = IMAGE_SIZE, scenes_kept: int = 2,
+                 suite_seeds: dict[str, int] | None = None):
         self.size = size
         self._scenes_kept = scenes_kept
         self._renderers: OrderedDict[str, SceneRenderer] = OrderedDict()
@@ -151,6 +237,8 @@ class FrameRenderer:
         self._frames: OrderedDict[str, dict[int, Frame]] = OrderedDict()
         self._poses: dict[str, list[Pose]] = {}
         self._similarity = similarity_table()
+        self._suite_seeds = dict(suite_seeds or {})
+        self._perceptions: dict[str, PerceptionModel] = {}
 
     def scene_cache(self, scene: str) -> SceneCache:
         if scene not in self._caches:
@@ -170,14 +258,55 @@ class FrameRenderer:
 
     def poses(self, record: EpisodeRecord) -> list[Pose]:
         # A live episode grows: its poses are recomputed when it has more states.
-        poses = self._poses.get(record.key)
+        key = _frames_key(record)
+        poses = self._poses.get(key)
         if poses is None or len(poses) != len(record.states):
-            poses = self._poses[record.key] = episode_poses(record, self.scene_cache(record.scene))
+            poses = self._poses[key] = episode_poses(record, self.scene_cache(record.scene))
         return poses
 
+    def perception(self, record: EpisodeRecord) -> PerceptionModel:
+        """The perception model of the record's run (one instance per spec)."""
+        spec = record_perception(record)
+        if spec not in self._perceptions:
+            self._perceptions[spec] = load_perception(spec, size=self.size)
+        return self._perceptions[spec]
+
+    def episode_seed(self, record: EpisodeRecord) -> int:
+        """The record's per-episode seed, as the eval runner gave it."""
+        seed = self._suite_seeds.get(record.suite)
+        if seed is None:
+            seed = self._suite_seeds[record.suite] = suite_seed(record.suite)
+        return episode_seed(record.id, seed)
+
+    def observe(self, record: EpisodeRecord, step: int,
+                pose: Pose | None = None) -> tuple[ViewDetections, ViewDetections]:
+        """(observed, truth) of step `step`: the ground-truth detections of the view packed as
+        the env packs them, and what the run's perception model made of them (the same
+        object under "gt"). `pose`: the continuous pose to detect at (default: the cache's
+        detections of the step's state)."""
+        cache = self.scene_cache(record.scene)
+        state = record.states[step]
+        if pose is None:
+            instance, boxes, pixels, distance = cache.detections(state)
+        else:
+            det = self.scene_renderer(record.scene).detect(pose)
+            # Distances as the cache stores them (float32), as the env's online mode does.
+            instance, boxes, pixels, distance = (det.instance, det.boxes, det.pixels,
+                                                 det.distance.astype(np.float32))
+        obs = pack_detections(np.asarray(instance), np.asarray(boxes), np.asarray(pixels),
+                              np.asarray(distance, dtype=np.float32), cache.graph.instance_class)
+        obs["target"], obs["target_name"] = CLASS_ID[record.target], record.target
+        truth = ViewDetections.of_observation(obs)
+        model = self.perception(record)
+        if model.identity:
+            return truth, truth
+        seen = model.apply_one(obs, self.episode_seed(record), step, state)
+        return ViewDetections.of_observation(seen), truth
+
     def frame(self, record: EpisodeRecord, step: int) -> Frame:
-        frames = self._frames.setdefault(record.key, {})
-        self._frames.move_to_end(record.key)
+        key = _frames_key(record)
+        frames = self._frames.setdefault(key, {})
+        self._frames.move_to_end(key)
         while len(self._frames) > EPISODES_KEPT:
             old = self._frames.popitem(last=False)[0]
             self._poses.pop(old, None)
@@ -189,20 +318,18 @@ class FrameRenderer:
         return [self.frame(record, k) for k in range(record.steps + 1)]
 
     def forget(self, record: EpisodeRecord) -> None:
-        self._frames.pop(record.key, None)
-        self._poses.pop(record.key, None)
+        self._frames.pop(_frames_key(record), None)
+        self._poses.pop(_frames_key(record), None)
 
     def _render(self, record: EpisodeRecord, step: int) -> Frame:
         if not 0 <= step <= record.steps:
             raise CirnError(f"step {step} is outside episode {record.id}, which has steps 0..{record.steps}")
-        cache = self.scene_cache(record.scene)
         pose = self.poses(record)[step]
-        instance, boxes, pixels, distance = cache.detections(record.states[step])
-        classes = cache.graph.instance_class[np.asarray(instance, dtype=np.intp)].astype(np.int32)
+        continuous = getattr(record, "poses", None) is not None
+        observed, truth = self.observe(record, step, pose if continuous else None)
         rgb = self.scene_renderer(record.scene).render_rgb(pose)
-        return Frame(step, pose, rgb, classes, np.asarray(boxes, dtype=np.int32),
-                     np.asarray(pixels, dtype=np.int32), np.asarray(distance, dtype=np.float32),
-                     CLASS_ID[record.target], self._similarity)
+        return Frame(step, pose, rgb, observed, truth, CLASS_ID[record.target], self._similarity,
+                     self.perception(record).name)
 
     def close(self) -> None:
         for renderer in self._renderers.values():
@@ -216,16 +343,18 @@ class RenderThread:
 
     _URGENT, _BACKGROUND = 0, 1
 
-    def __init__(self, size: int = IMAGE_SIZE):
+    def __init__(self, size: int = IMAGE_SIZE, suite_seeds: dict[str, int] | None = None):
         self._queue: queue.PriorityQueue = queue.PriorityQueue()
         self._order = itertools.count()
         self._renderer: FrameRenderer | None = None
         self._size = size
+        self._suite_seeds = suite_seeds
         self._thread = threading.Thread(target=self._run, name="cirn-mj-frames", daemon=True)
         self._thread.start()
 
     def _run(self) -> None:
-        self._renderer = FrameRenderer(self._size)  # GL contexts are made on this thread
+        # GL contexts are made on this thread.
+        self._renderer = FrameRenderer(self._size, suite_seeds=self._suite_seeds)
         while True:
             _, _, job, future = self._queue.get()
             if job is None:

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cirn_mj.viewer.frames import Frame
+from cirn_mj.viewer.observed import GROUND_TRUTH, record_perception
 from cirn_mj.viewer.overlay import action_text
 from cirn_mj.eval.records import EpisodeRecord
 
@@ -23,6 +24,11 @@ def episode_markdown(record: EpisodeRecord, live: bool = False) -> str:
     outcome = "running" if live else ("**success**" if record.success else f"**failure** ({record.end})")
     spl = "–" if live else f"{record.spl:.2f}"
     run = f"{record.suite} / {record.agent} · " if record.suite or record.agent else ""
+    perception = record_perception(record)
+    if perception != GROUND_TRUTH:
+        run += f"perception `{perception}` · "
+    if getattr(record, "poses", None) is not None:
+        run += "continuous motion · "
     lines = [f"**Target: {record.target}** in `{record.scene}` ({record.room_type})",
              f"{run}`{record.id}` · {outcome}",
              f"L **{record.L}** · P **{len(record.actions)}** · SPL **{spl}**"]
@@ -34,9 +40,15 @@ def episode_markdown(record: EpisodeRecord, live: bool = False) -> str:
 def step_markdown(record: EpisodeRecord, frame: Frame) -> str:
     p = frame.pose
     sees = "yes" if frame.sees_target else "no"
-    return (f"**Step {frame.step} / {record.steps}** · action: **{action_text(record, frame.step)}**  \n"
+    text = (f"**Step {frame.step} / {record.steps}** · action: **{action_text(record, frame.step)}**  \n"
             f"pose x {p.x:.2f} y {p.y:.2f} heading {p.heading_deg:.0f}° horizon {p.horizon_deg:.0f}° · "
             f"{len(frame.class_id)} detections · target in reach: {sees}")
+    if frame.perception != GROUND_TRUTH:
+        spurious = int(frame.false_positive.sum())
+        text += (f"  \nobserved through `{frame.perception}`: {len(frame.class_id) - spurious} of "
+                 f"{len(frame.truth)} objects seen, {len(frame.missed)} missed (dashed), "
+                 f"{spurious} false positive{'s' if spurious != 1 else ''} (cyan, FP)")
+    return text
 
 
 def _cell_colour(column: int, value: float) -> str:

@@ -1,10 +1,19 @@
-"""The room in the browser: the scene's MJCF put on a viser server by mjviser, opened from above.
+"""The room in the browser: the scene's MJCF put on a viser server as a few meshes, opened from above.
 
-mjviser (`ViserMujocoScene`) turns the compiled `MjModel` into viser meshes with the model's
-own geoms, meshes and colours, so the browser shows exactly what MuJoCo renders. Two edits
-are made to a copy of the model first, for looking in from outside:
+mjviser's conversions (`merge_geoms`) turn each geom of the compiled `MjModel` into a trimesh
+with the model's own shape, mesh and colour, so the browser shows what MuJoCo renders. The
+room never moves, so its geoms are merged in world coordinates into a few meshes
+(`room_meshes`): every opaque untextured geom in one (colours per vertex), the translucent
+ones in one per opacity, textured ones per body and texture. mjviser's own scene
+(`ViserMujocoScene`) sends one mesh per body (28 in `living_room_test_00`), each a scene node
+and a draw call that the browser pays again on every redraw, and viser applies a slider
+step's messages only inside a redraw: merged, a slider step in headless Chromium (software
+WebGL) took about a fifth less time here (`cirn-mj bench-view`), and the picture is the same.
+Nothing in the viewer picks or highlights single objects, which would need them apart.
 
-- the ceiling is hidden (its alpha set to 0, which mjviser skips): the generator names it
+Two edits are made to a copy of the model first, for looking in from outside:
+
+- the ceiling is hidden (its alpha set to 0, which `room_meshes` skips): the generator names it
   `shell_ceiling`, and with it the room is a closed box;
 - the shell walls that face the opening camera are cut down to a skirting
   (`CUTAWAY_HEIGHT`), as in a doll's house: from a three-quarter view above, a 2.5 m wall
@@ -19,14 +28,20 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
 
 from cirn_mj.scene import Scene
 
+if TYPE_CHECKING:
+    import trimesh
+
 CEILING_PREFIX = "shell_ceiling"  # the generator's name for the ceiling geom
 SHELL_PREFIX = "shell_"  # floor, walls, lintels, doors, handles: the room's shell
+ROOT = "/room"  # the room's meshes on the viser scene
+VISIBLE_GROUPS = (0, 1, 2)  # geom groups shown, as mjviser and MuJoCo's viewer show by default
 CUTAWAY_HEIGHT = 0.3  # metres left of a wall that faces the opening camera
 VIEW_AZIMUTH_DEG = -120.0  # camera direction seen from the room's centre (CCW from +x)
 VIEW_ELEVATION_DEG = 52.0
@@ -109,24 +124,65 @@ def _cut_down(model: mujoco.MjModel, g: int) -> None:
     model.geom_pos[g, 2] = bottom + half
 
 
+def room_meshes(model: mujoco.MjModel) -> dict[str, trimesh.Trimesh]:
+    """The visible geoms of `model` (alpha above 0, groups `VISIBLE_GROUPS`, no planes) merged
+    in world coordinates, by name: `opaque` (every untextured geom drawn opaque), `alpha_<a>`
+    (the untextured geoms of opacity a), `texture_<t>_<body>` (a body's geoms of texture t,
+    whose images cannot share one mesh)."""
+    import trimesh
+    import viser.transforms as vtf
+    from mjviser.conversions import get_geom_texture_id, merge_geoms
+
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    groups: dict[str, list[int]] = {}
+    for g in range(model.ngeom):
+        if (model.geom_rgba[g, 3] == 0 or int(model.geom_group[g]) not in VISIBLE_GROUPS
+                or model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE):
+            continue
+        texture = get_geom_texture_id(model, g)
+        if texture >= 0:
+            key = f"texture_{texture}_{model.geom_bodyid[g]}"
+        else:
+            matid = model.geom_matid[g]
+            alpha = float(model.mat_rgba[matid, 3] if 0 <= matid < model.nmat else model.geom_rgba[g, 3])
+            key = "opaque" if alpha >= 1.0 else f"alpha_{round(alpha * 255)}"
+        groups.setdefault(key, []).append(g)
+    meshes = {}
+    for key, geoms in groups.items():
+        parts = []
+        for body in dict.fromkeys(int(model.geom_bodyid[g]) for g in geoms):
+            mine = [g for g in geoms if model.geom_bodyid[g] == body]
+            # One geom at a time when untextured, so that no vertices merge across geoms.
+            for part in ([mine] if key.startswith("texture_") else [[g] for g in mine]):
+                mesh = merge_geoms(model, part)  # in the body's frame
+                to_world = np.eye(4)
+                to_world[:3, :3] = vtf.SO3(data.xquat[body]).as_matrix()
+                to_world[:3, 3] = data.xpos[body]
+                mesh.apply_transform(to_world)
+                parts.append(mesh)
+        meshes[key] = parts[0] if len(parts) == 1 else trimesh.util.concatenate(parts)
+    return meshes
+
+
 class RoomView:
     """The room shown on a viser server; `show(scene)` swaps it when the scene changes."""
 
     def __init__(self, server):
         self.server = server
         self.scene_name: str | None = None
-        self._mjviser = None
 
     def show(self, scene: Scene) -> bool:
         """Put `scene`'s room on the server; False when it is already there."""
         if scene.name == self.scene_name:
             return False
-        from mjviser import ViserMujocoScene
-
+        meshes = room_meshes(room_model(scene))
         with self.server.atomic():
-            for root in ("/fixed_bodies", "/bodies", "/hull"):
-                self.server.scene.remove_by_name(root)
-            self._mjviser = ViserMujocoScene(self.server, room_model(scene), num_envs=1)
+            self.server.scene.remove_by_name(ROOT)
+            self.server.scene.add_frame(ROOT, show_axes=False)
+            for key, mesh in meshes.items():
+                self.server.scene.add_mesh_trimesh(f"{ROOT}/{key}", mesh, cast_shadow=False,
+                                                   receive_shadow=False)
             light_without_environment_map(self.server)
         self.scene_name = scene.name
         return True
@@ -134,8 +190,8 @@ class RoomView:
 
 def light_without_environment_map(server) -> None:
     """Cheap light for software WebGL (SwiftShader, where headless Chromium runs without a
-    GPU): a sky light and a sun without shadows, instead of the environment map mjviser
-    sets (prefiltering it took about 8 s of the first view here) and viser's default lights
+    GPU): a sky light and a sun without shadows, instead of an environment map (mjviser's
+    scene sets one; prefiltering it took about 8 s of the first view here) and viser's default lights
     (their cascaded shadow maps are three more passes over the scene every frame: about
     half of each update's time here)."""
     server.scene.configure_environment_map(hdri=None)

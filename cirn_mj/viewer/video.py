@@ -20,6 +20,7 @@ import numpy as np
 
 from cirn_mj.errors import CirnError
 from cirn_mj.viewer.frames import ANNOTATION_SCALE, FrameRenderer
+from cirn_mj.viewer.observed import GROUND_TRUTH, record_perception
 from cirn_mj.viewer.overlay import action_text
 from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.topdown import RoomMap
@@ -64,7 +65,9 @@ def open_writer(path: Path, fps: float, size: tuple[int, int]) -> tuple[cv2.Vide
 def _caption(record: EpisodeRecord, step: int, width: int) -> np.ndarray:
     bar = np.full((CAPTION_HEIGHT, width, 3), 30, dtype=np.uint8)
     outcome = "success" if record.success else f"failure ({record.end})"
-    lines = (f"target {record.target} in {record.scene} | {record.suite}/{record.agent} {record.id}",
+    perception = record_perception(record)
+    seen = "" if perception == GROUND_TRUTH else f" | perception {perception}"
+    lines = (f"target {record.target} in {record.scene} | {record.suite}/{record.agent} {record.id}{seen}",
              f"step {step}/{record.steps}: {action_text(record, step)} | L {record.L} P {record.P} | {outcome}")
     for k, text in enumerate(lines):
         cv2.putText(bar, text, (10, 25 + 28 * k), cv2.FONT_HERSHEY_SIMPLEX, 0.65, (240, 240, 240), 1,
