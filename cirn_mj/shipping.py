@@ -2,7 +2,9 @@
 
 `ship(run)` writes a run's `best.pt` as the checkpoint agents load by default: float16 weights
 in `agents/checkpoints/<agent>-<suite>.pt` (its val SR measured again from exactly those
-weights) and the run's learning curve in `eval/curves/<agent>-<suite>.png`. Those are the
+weights, under the perception it was trained with) and the run's learning curve in
+`eval/curves/<agent>-<suite>.png`. A run trained under noisy perception ships beside it as
+`<agent>-<suite>-noisy<S>.pt` (the robustness track's noise-aware model), not loaded by default. Those are the
 folders of the source checkout when cirn-mj runs from one (`pip install -e .`: `pyproject.toml`
 beside `cirn_mj/` and `agents/checkpoints/`). An installed package has no checkout to write
 into, and its `agents/checkpoints/` lies in site-packages, so there the files go to the data
@@ -31,7 +33,7 @@ def ship_folders() -> tuple[Path, Path, bool]:
     return cache_dir() / "checkpoints", cache_dir() / "curves", True
 
 
-def _val_sr(record: dict, suite) -> float:
+def _val_sr(record: dict, suite, perception: str = "gt") -> float:
     """Val SR (L>=1) of a checkpoint record, acting with exactly its (float16) weights."""
     from cirn_mj.agents import make_agent
     from cirn_mj.eval.metrics import compute_metrics
@@ -40,7 +42,8 @@ def _val_sr(record: dict, suite) -> float:
     with tempfile.TemporaryDirectory() as tmp:
         probe = save_checkpoint(Path(tmp) / "probe.pt", record)
         agent = make_agent(record["agent"], checkpoint=probe, suite=suite)
-        results = run_episodes(agent, specs_for(suite.episodes("val"), "val", suite.seed))
+        results = run_episodes(agent, specs_for(suite.episodes("val"), "val", suite.seed),
+                               perception=perception)
     return compute_metrics(results)["L>=1"]["SR"]
 
 
@@ -56,13 +59,14 @@ def ship(run_dir: str | Path, checkpoints_dir: Path | None = None, curves_dir: P
     log = read_log(run_dir)
     suite = load_suite(best["suite"])
     default_checkpoints, default_curves, data_folder = ship_folders()
-    name = f"{best['agent']}-{suite.name}"
     info = dict(best["training"])
+    perception = (info.get("config") or {}).get("perception", "gt")
+    name = f"{best['agent']}-{suite.name}" + ("" if perception == "gt" else "-" + perception.replace(":", ""))
     info["run_episodes"] = log[-1]["episodes"]  # the whole run; the kept checkpoint is earlier
     info["run_wall_s"] = log[-1]["wall_s"]
     record = {"agent": best["agent"], "suite": suite.name, "network": best["network"],
               "weights": half_weights(best["weights"]), "training": info}
-    info["val_SR_float16"] = _val_sr(record, suite)
+    info["val_SR_float16"] = _val_sr(record, suite, perception)
     path = save_checkpoint(Path(checkpoints_dir or default_checkpoints) / f"{name}.pt", record)
     curves = Path(curves_dir or default_curves)
     curves.mkdir(parents=True, exist_ok=True)
@@ -94,10 +98,15 @@ def checkpoint_table(checkpoints_dir: Path | None = None) -> str:
             "|---|---|---|---|---|---|---|"]
     order = {s.name: k for k, s in enumerate(all_suites())}
     records = [read_checkpoint(p) for p in Path(checkpoints_dir or CHECKPOINTS_DIR).glob("*.pt")]
-    for r in sorted(records, key=lambda r: (order.get(r["suite"], len(order)), r["suite"], r["agent"])):
+    def perception(r) -> str:
+        return (r["training"].get("config") or {}).get("perception", "gt")
+
+    for r in sorted(records, key=lambda r: (order.get(r["suite"], len(order)), r["suite"], r["agent"],
+                                            perception(r))):
         t = r["training"]
+        agent = r["agent"] if perception(r) == "gt" else f"{r['agent']} (trained under {perception(r)})"
         m = t.get("machine", {})
-        rows.append(f"| {r['suite']} | {r['agent']} | {t['episodes']:,} / {t.get('run_episodes', t['episodes']):,} "
+        rows.append(f"| {r['suite']} | {agent} | {t['episodes']:,} / {t.get('run_episodes', t['episodes']):,} "
                     f"| {t['env_steps'] / 1e6:.1f}M | {t.get('run_wall_s', t['wall_s']) / 60:.0f} min "
                     f"| {m.get('cpu_count', '?')}-core {m.get('processor', '?')}, {t.get('torch_threads', '?')} "
                     f"torch threads | {t['val_SR']:.1f}% ({t.get('val_SR_float16', float('nan')):.1f}%) |")

@@ -195,7 +195,8 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
                "motion": motion, "agent": request.agent,
                "checkpoint": run["checkpoint"], "checkpoint_sha256": run["checkpoint_sha256"],
                "training_seed": _training(agent, "seed"),
-               "training_scene_set": _training(agent, "scene_set"), "mode": request.mode,
+               "training_scene_set": _training(agent, "scene_set"),
+               "training_perception": _training(agent, "perception"), "mode": request.mode,
                "privileged": privileged, "machine": machine(),
                "command": command_line(request, out)}
     for group in request.groups:

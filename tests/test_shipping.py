@@ -20,7 +20,7 @@ from conftest import SCENES, write_small_suite
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def fake_run(folder: Path) -> Path:
+def fake_run(folder: Path, perception: str | None = None) -> Path:
     """A run folder as `train` leaves one (best.pt of an untrained CIRN, log.jsonl, curve.png),
     without training."""
     from cirn_mj.agents.cirn import CirnAgent
@@ -31,7 +31,8 @@ def fake_run(folder: Path) -> Path:
         "agent": "cirn", "suite": "zs-18-4", "network": agent.network_config(),
         "weights": agent.network.state_dict(),
         "training": {"episodes": 500, "env_steps": 16_000, "updates": 4, "wall_s": 3.0, "val_SR": 10.0,
-                     "val_SPL": 5.0, "config": {}, "machine": machine(), "torch_threads": 1}})
+                     "val_SPL": 5.0, "config": {"perception": perception} if perception else {},
+                     "machine": machine(), "torch_threads": 1}})
     (folder / "log.jsonl").write_text(json.dumps({"episodes": 800, "wall_s": 5.0}) + "\n")
     (folder / "curve.png").write_bytes(b"\x89PNG not really")
     return folder
@@ -54,7 +55,7 @@ def test_outside_a_checkout_ship_writes_into_the_data_folder(tmp_path, monkeypat
     data = tmp_path / "data"
     monkeypatch.setenv("CIRN_MJ_CACHE", str(data))
     monkeypatch.setattr(shipping, "checkout_root", lambda: None)  # as from an installed wheel
-    monkeypatch.setattr(shipping, "_val_sr", lambda record, suite: 12.5)  # no val caches needed
+    monkeypatch.setattr(shipping, "_val_sr", lambda record, suite, perception: 12.5)  # no val caches needed
     committed = _digests(CHECKPOINTS_DIR)
     run = fake_run(tmp_path / "run")
 
@@ -75,12 +76,21 @@ def test_outside_a_checkout_ship_writes_into_the_data_folder(tmp_path, monkeypat
 
 
 def test_in_a_checkout_the_message_is_one_line(tmp_path, monkeypatch):
-    monkeypatch.setattr(shipping, "_val_sr", lambda record, suite: 7.0)
+    monkeypatch.setattr(shipping, "_val_sr", lambda record, suite, perception: 7.0)
     shipped = shipping.ship(fake_run(tmp_path / "run"), checkpoints_dir=tmp_path / "ck",
                             curves_dir=tmp_path / "cv")
     assert shipped["path"] == str(tmp_path / "ck" / "cirn-zs-18-4.pt") and not shipped["data_folder"]
     assert shipping.shipped_message(shipped) == (f"shipped {shipped['path']} (val SR 7.0% with "
                                                  "float16 weights)")
+
+
+def test_a_noise_trained_run_ships_beside_the_default_and_is_judged_under_its_noise(tmp_path, monkeypatch):
+    judged = []
+    monkeypatch.setattr(shipping, "_val_sr", lambda record, suite, perception: judged.append(perception) or 9.0)
+    shipped = shipping.ship(fake_run(tmp_path / "run", perception="noisy:3"), checkpoints_dir=tmp_path / "ck",
+                            curves_dir=tmp_path / "cv")
+    assert Path(shipped["path"]).name == "cirn-zs-18-4-noisy3.pt" and judged == ["noisy:3"]
+    assert "cirn (trained under noisy:3)" in shipping.checkpoint_table(tmp_path / "ck")
 
 
 def test_the_float16_val_sr_is_measured_on_the_suites_val_episodes(tmp_path, scene_cache):
