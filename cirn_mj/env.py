@@ -134,18 +134,19 @@ class ObjectNavEnv(gym.Env):
         return self._caches[name]
 
     def goal_distances(self, name: str, class_id: int) -> np.ndarray:
-        key = (name, class_id)
-        if key not in self._distances:
-            graph = self.scene_cache(name).graph
-            self._distances[key] = graph.distances_to(graph.goal_states(class_id))
-        return self._distances[key]
+        """Per state of scene `name`: actions to the nearest goal of `class_id` (kept)."""
+        return self._per_goal(self._distances, NavGraph.distances_to, name, class_id)
 
     def goal_metres(self, name: str, class_id: int) -> np.ndarray:
+        """Per state: geodesic metres to the nearest goal cell of `class_id` (kept)."""
+        return self._per_goal(self._metres, NavGraph.metres_to, name, class_id)
+
+    def _per_goal(self, kept: dict, measure, name: str, class_id: int) -> np.ndarray:
         key = (name, class_id)
-        if key not in self._metres:
+        if key not in kept:
             graph = self.scene_cache(name).graph
-            self._metres[key] = graph.metres_to(graph.goal_states(class_id))
-        return self._metres[key]
+            kept[key] = measure(graph, graph.goal_states(class_id))
+        return kept[key]
 
     def _starts(self, name: str, class_id: int) -> np.ndarray:
         return self.scene_cache(name).graph.start_states(self.goal_distances(name, class_id),

@@ -5,8 +5,8 @@ Two sweeps on a suite's committed episodes, each point one `cirn-mj eval` run:
 - perception: `gt` and `noisy:1` .. `noisy:5` under grid motion, every episode (cached);
 - motion: `grid`, `noisy` and `physics` under `gt` perception, online, on the first
   `motion_episodes` episodes per room type and group (continuous motion renders every
-  view, so the full set would take hours; the grid point is run on the same subset, so the
-  three bars compare like with like).
+  view: the full 250 would take the sweep past half an hour on two cores; the grid point is
+  run on the same subset, so the three bars compare like with like).
 
 Agents: random, SSNet, CIRN and the (replanning) oracle by default, plus the noise-aware CIRN
 (trained under `noisy:3`, `NOISE_TRAINED`) where its checkpoint is shipped. Runs go to
@@ -28,7 +28,7 @@ from cirn_mj.files import atomic_write
 PERCEPTION_SWEEP = ("gt", "noisy:1", "noisy:2", "noisy:3", "noisy:4", "noisy:5")
 MOTION_SWEEP = ("grid", "noisy", "physics")
 DEFAULT_AGENTS = ("random", "ssnet", "cirn", "oracle")
-MOTION_EPISODES = 25  # per room type and group, for the motion sweep
+MOTION_EPISODES = 100  # per room type and group, for the motion sweep (the suites have 250)
 NOISE_TRAINED = "cirn-noisy3"  # the variant name of the noise-aware CIRN
 ROBUSTNESS_DIR = "robustness"
 
@@ -96,7 +96,9 @@ def run_robustness(suite: str, agents=None, out: str | Path = "results", backend
                     motion=condition if axis == "motion" else "grid")
                 if progress:
                     print(f"{axis} {condition}: {v.label}", flush=True)
-                metrics = evaluate(request, out=root / v.label / axis, progress=progress)
+                # The motion sweep's folder names its subset, so that another size starts afresh.
+                folder = f"motion-{motion_episodes}-per-room" if online else axis
+                metrics = evaluate(request, out=root / v.label / folder, progress=progress)
                 for group in ("test_class", "train_class"):
                     m = metrics[group]["L>=1"]
                     rows.append({"axis": axis, "condition": condition, "agent": v.label, "group": group,
@@ -189,9 +191,10 @@ def robustness_section(summaries: list[dict], png_name: str = "robustness.png") 
              "", f"![SR and SPL against perception noise and per motion model]({png_name})", ""]
     for s in summaries:
         parts += [f"### {s['suite']}", "",
-                  f"Motion sweep on {s['motion_episodes']} episodes per room type and group; the whole "
-                  f"sweep took {s['minutes']:.0f} min ({s.get('backend', 'local')}, {s.get('workers', 1)} "
-                  f"workers; `{s['command']}`).", "",
+                  f"Motion sweep on {s['motion_episodes']} episodes per room type and group. The "
+                  f"command's last run took {s['minutes']:.1f} min ({s.get('backend', 'local')}, "
+                  f"{s.get('workers', 1)} workers; points already in the folder are not run again; "
+                  f"`{s['command']}`).", "",
                   "Test classes:", "", robustness_table(s, "test_class"), "",
                   "Train classes:", "", robustness_table(s, "train_class"), ""]
     return parts

@@ -39,7 +39,7 @@ def test_both_sweeps_give_every_agent_every_condition(summary):
     assert [(r["SR"], r["SPL"]) for r in clean] != [(r["SR"], r["SPL"]) for r in noisy]
     assert sr[("motion", "grid", "oracle", "test_class")]["n"] == 4  # one per room type
     assert load_summaries(out)[0]["suite"] == "mini-robust"
-    physics = out / "robustness" / "oracle" / "motion" / "motion-physics" / "mini-robust" / "oracle"
+    physics = out / "robustness" / "oracle" / "motion-1-per-room" / "motion-physics" / "mini-robust" / "oracle"
     records = [json.loads(line) for line in (physics / "episodes.jsonl").read_text().splitlines()]
     assert all(len(r["poses"]) == len(r["states"]) for r in records)
 

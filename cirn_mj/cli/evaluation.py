@@ -59,8 +59,8 @@ def add_commands(sub) -> None:
     b.add_argument("--backend", default="local", help="local (default) or ray, for the online motion sweep")
     b.add_argument("--workers", type=int, default=2, help="processes (local) or CPUs (a local Ray)")
     b.add_argument("--address", help="Ray cluster address (with --backend ray)")
-    b.add_argument("--motion-episodes", type=int, default=25,
-                   help="episodes per room type and group in the (online) motion sweep (default 25)")
+    b.add_argument("--motion-episodes", type=int, default=100,
+                   help="episodes per room type and group in the (online) motion sweep (default 100 of 250)")
     b.add_argument("--plot", default="eval/robustness.png", help="where the plot goes")
     b.set_defaults(run=_cmd_robustness)
 
