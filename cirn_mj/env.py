@@ -15,7 +15,8 @@ goal distances from the cached navigation graph, and give identical observations
 `motion` (`cirn_mj.motion`): "grid" (the graph's moves, the default), "noisy[:M]" or
 "physics", the last two from continuous poses and in online mode only. Under them `info`'s
 `state` is the graph state nearest the true pose (the goal distance is read there), `pose`
-the true pose and `poses` the true poses so far. Every motion reports `geodesic_m`, the
+the true pose, `poses` the true poses so far and `objects` where the bodies it can push are
+(body -> x, y, z, quaternion; empty under noisy motion). Every motion reports `geodesic_m`, the
 start's geodesic distance to the nearest goal cell in metres, and `path_m`, the metres
 walked, for Habitat's SPL.
 """
@@ -373,6 +374,8 @@ class ObjectNavEnv(gym.Env):
         if self.continuous:
             info["pose"] = self._pose.astuple()
             info["poses"] = [p.astuple() for p in self._poses]
+            # Bodies the motion model can move (physics: pushable objects): position, quaternion.
+            info["objects"] = self._movers[self.scene_name].object_poses()
         return info
 
 

@@ -420,7 +420,7 @@ class PhysicsMover(Mover):
         self.renderer.sync(aabbs)
 
     def object_poses(self) -> dict[str, list[float]]:
-        return {b: [round(float(v), 4) for v in (*self.data.xpos[i], *self.data.xquat[i])]
+        return {b: [float(v) for v in (*self.data.xpos[i], *self.data.xquat[i])]
                 for b, i in zip(self.pushed_objects, self._pushed_ids)}
 
     def penetration(self) -> float:

@@ -34,11 +34,18 @@ RUNNING = "running"  # the `end` of an episode still being played (the live view
 # Which run a record belongs to, and what its agent observed and how it moved: from run.json,
 # not written per line.
 _RUN_FIELDS = ("suite", "agent", "perception", "motion")
-_OPTIONAL_FIELDS = ("geodesic_m", "path_m", "poses")  # left out of a line when None
+_OPTIONAL_FIELDS = ("geodesic_m", "path_m", "poses", "objects")  # left out of a line when None
 
 
 def _float_or_none(value) -> float | None:
     return None if value is None else float(value)
+
+
+def _object_track(objects) -> dict | None:
+    """Pushed objects' tracks with float entries (None: the run moved none)."""
+    if not objects:
+        return None
+    return {str(body): tuple(tuple(float(v) for v in e) for e in track) for body, track in objects.items()}
 
 
 @dataclass(frozen=True)
@@ -67,6 +74,9 @@ class EpisodeRecord:
     geodesic_m: float | None = None  # metres from the start's cell to the nearest goal cell
     path_m: float | None = None  # metres walked
     poses: tuple[tuple[float, float, float, float], ...] | None = None  # continuous motion only
+    # Physics motion: body -> ([step, x, y, z, qw, qx, qy, qz], ...), an entry at the start and
+    # one whenever the body moved (pushed objects); a step's pose is its latest entry's.
+    objects: dict | None = None
     perception: str = "gt"  # the run's perception model (`cirn_mj.perception`)
     motion: str = "grid"  # the run's motion model (`cirn_mj.motion`)
 
@@ -84,7 +94,7 @@ class EpisodeRecord:
     def finished(cls, id: str, scene: str, room_type: str, target: str, start, L: int, actions,
                  states, end: str, success: bool, distance_to_goal: int,
                  error: str | None = None, geodesic_m: float | None = None,
-                 path_m: float | None = None, poses=None) -> EpisodeRecord:
+                 path_m: float | None = None, poses=None, objects=None) -> EpisodeRecord:
         """The record of an episode that ended (`end` one of ENDS, or RUNNING for a snapshot of
         one still going, which has not succeeded yet); P and SPL follow from the actions."""
         success = bool(success) and end != RUNNING
@@ -97,7 +107,8 @@ class EpisodeRecord:
                    geodesic_m=None if geodesic_m is None else round(float(geodesic_m), 4),
                    path_m=None if path_m is None else round(float(path_m), 4),
                    # Poses at full precision: the viewer renders the views again from them.
-                   poses=None if poses is None else tuple(tuple(float(v) for v in p) for p in poses))
+                   poses=None if poses is None else tuple(tuple(float(v) for v in p) for p in poses),
+                   objects=_object_track(objects))
 
     def to_json(self) -> dict:
         """The record as one line of `episodes.jsonl` holds it (without the run's names)."""
@@ -109,6 +120,8 @@ class EpisodeRecord:
                     continue
                 if f.name == "poses":
                     value = [list(p) for p in value]
+                elif f.name == "objects":
+                    value = {body: [list(e) for e in track] for body, track in value.items()}
                 out[f.name] = list(value) if isinstance(value, tuple) else value
         return out
 
@@ -132,7 +145,8 @@ class EpisodeRecord:
                          geodesic_m=_float_or_none(data.get("geodesic_m")),
                          path_m=_float_or_none(data.get("path_m")),
                          poses=None if data.get("poses") is None else
-                         tuple(tuple(float(v) for v in p) for p in data["poses"]))
+                         tuple(tuple(float(v) for v in p) for p in data["poses"]),
+                         objects=_object_track(data.get("objects")))
         except (TypeError, ValueError) as error:
             raise CirnError(f"{where} has a malformed value ({error})") from None
         if record.poses is not None and len(record.poses) != len(record.states):

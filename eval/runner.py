@@ -53,13 +53,25 @@ class _Playing:
     geodesic_m: float | None = None
     path_m: float = 0.0
     poses: list | None = None  # true poses under continuous motion
+    objects: dict | None = None  # physics: pushed objects' tracks (records.EpisodeRecord.objects)
+
+    def track_objects(self, step: int, now: dict) -> None:
+        """Add an entry for each body that moved (over a millimetre or so) since its last."""
+        if not now:
+            return
+        if self.objects is None:
+            self.objects = {}
+        for body, pose in now.items():
+            track = self.objects.setdefault(body, [])
+            if not track or max(abs(a - b) for a, b in zip(track[-1][1:], pose)) > 1e-3:
+                track.append([step, *pose])
 
     def record(self, end: str, success: bool = False, distance: int = -1,
                error: str | None = None) -> EpisodeRecord:
         e = self.spec.episode
         return EpisodeRecord.finished(self.spec.id, e.scene, self.room_type, e.target, e.start,
                                       self.L, self.actions, self.states, end, success, distance, error,
-                                      self.geodesic_m, self.path_m, self.poses)
+                                      self.geodesic_m, self.path_m, self.poses, self.objects)
 
 
 def _bad_action_message(action) -> str:
@@ -150,6 +162,7 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_
                                            "max_steps": length, "episode_seed": spec.seed})
             playing = _Playing(spec, rooms[e.scene], info["optimal_length"], states=[info["state"]],
                                geodesic_m=info["geodesic_m"], poses=info.get("poses"))
+            playing.track_objects(0, info.get("objects"))
             try:
                 agent.reset(_task(spec, rooms[e.scene], length, privileged, plan))
             except Exception as error:
@@ -175,6 +188,7 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_
                 playing.path_m = info["path_m"]
                 if env.continuous:  # Done adds no pose to the env's; a record has one per state
                     playing.poses.append(info["pose"])
+                    playing.track_objects(len(playing.actions), info.get("objects"))
                 if on_step is not None:
                     on_step(playing.record(RUNNING))
                 if terminated or truncated:

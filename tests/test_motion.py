@@ -194,6 +194,26 @@ def test_physics_pushes_a_garbage_can_and_the_views_show_it_moved(kitchen):
         assert pushed, "no approach pushed the garbage can"
     finally:
         mover.close()
+    # Through the runner, the record keeps the can's track, which the viewer draws from.
+    from cirn_mj.episodes import Episode
+    from cirn_mj.eval.runner import run_episodes, specs_for
+
+    class Pusher:
+        def reset(self, task):
+            pass
+
+        def act(self, observation):
+            return MOVE_AHEAD
+
+    target = next(i.cls for i in scene.instances if i.cls in ("Apple", "Toaster", "Microwave", "Fridge"))
+    episode = Episode(KITCHEN, target, graph.pose_of(s), 2)
+    record = run_episodes(Pusher(), specs_for([episode], "push"), mode="online", motion="physics",
+                          max_steps=6)[0]
+    track = record.objects["GarbageCan_0"]
+    assert len(track) > 1 and track[0][0] == 0 and math.dist(track[-1][1:3], track[0][1:3]) > 0.03
+    from cirn_mj.eval.records import EpisodeRecord
+
+    assert EpisodeRecord.from_json(record.to_json()).objects == record.objects
 
 
 @pytest.mark.parametrize("motion", ["noisy", "physics"])
