@@ -267,6 +267,12 @@ class PerceptionModel:
         """True when the agent observes the ground truth unchanged."""
         return True
 
+    @property
+    def max_false_positives(self) -> int:
+        """The most false positives a view can get: a batch of views whose real detections
+        number at most n needs only n + this many slots (never more than MAX_DETECTIONS)."""
+        return 0
+
     def apply(self, obs: dict, episode_seed, step, state) -> dict:
         """Observations stacked over N views (detection arrays (N, K), `count` (N,)), with
         per-view `episode_seed`, `step` and `state` (each (N,) integers). Returns a dict of
@@ -298,6 +304,12 @@ class NoisyPerception(PerceptionModel):
     @property
     def identity(self) -> bool:
         return self.severity == 0
+
+    @property
+    def max_false_positives(self) -> int:
+        if self.severity == 0 or self.parameters.fp_rate == 0:
+            return 0
+        return len(self._poisson_cdf)  # the count is drawn by searchsorted over this CDF
 
     # confusion of classes: row s is the CDF of the class a false positive from s shows
     @cached_property

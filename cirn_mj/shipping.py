@@ -33,6 +33,19 @@ def ship_folders() -> tuple[Path, Path, bool]:
     return cache_dir() / "checkpoints", cache_dir() / "curves", True
 
 
+def trained_perception(record: dict) -> str:
+    """The perception model a checkpoint record was trained under ("gt" for the 12 default ones)."""
+    return (record["training"].get("config") or {}).get("perception", "gt")
+
+
+def shipped_name(record: dict) -> str:
+    """A checkpoint's shipped file name: `<agent>-<suite>.pt`, `-noisy<S>` before the suffix
+    for a model trained under noisy perception."""
+    perception = trained_perception(record)
+    tag = "" if perception == "gt" else "-" + perception.replace(":", "")
+    return f"{record['agent']}-{record['suite']}{tag}.pt"
+
+
 def _val_sr(record: dict, suite, perception: str = "gt") -> float:
     """Val SR (L>=1) of a checkpoint record, acting with exactly its (float16) weights."""
     from cirn_mj.agents import make_agent
@@ -60,13 +73,13 @@ def ship(run_dir: str | Path, checkpoints_dir: Path | None = None, curves_dir: P
     suite = load_suite(best["suite"])
     default_checkpoints, default_curves, data_folder = ship_folders()
     info = dict(best["training"])
-    perception = (info.get("config") or {}).get("perception", "gt")
-    name = f"{best['agent']}-{suite.name}" + ("" if perception == "gt" else "-" + perception.replace(":", ""))
     info["run_episodes"] = log[-1]["episodes"]  # the whole run; the kept checkpoint is earlier
     info["run_wall_s"] = log[-1]["wall_s"]
     record = {"agent": best["agent"], "suite": suite.name, "network": best["network"],
               "weights": half_weights(best["weights"]), "training": info}
+    perception = trained_perception(record)
     info["val_SR_float16"] = _val_sr(record, suite, perception)
+    name = shipped_name(record).removesuffix(".pt")
     path = save_checkpoint(Path(checkpoints_dir or default_checkpoints) / f"{name}.pt", record)
     curves = Path(curves_dir or default_curves)
     curves.mkdir(parents=True, exist_ok=True)
@@ -98,13 +111,11 @@ def checkpoint_table(checkpoints_dir: Path | None = None) -> str:
             "|---|---|---|---|---|---|---|"]
     order = {s.name: k for k, s in enumerate(all_suites())}
     records = [read_checkpoint(p) for p in Path(checkpoints_dir or CHECKPOINTS_DIR).glob("*.pt")]
-    def perception(r) -> str:
-        return (r["training"].get("config") or {}).get("perception", "gt")
-
     for r in sorted(records, key=lambda r: (order.get(r["suite"], len(order)), r["suite"], r["agent"],
-                                            perception(r))):
+                                            trained_perception(r))):
         t = r["training"]
-        agent = r["agent"] if perception(r) == "gt" else f"{r['agent']} (trained under {perception(r)})"
+        perception = trained_perception(r)
+        agent = r["agent"] if perception == "gt" else f"{r['agent']} (trained under {perception})"
         m = t.get("machine", {})
         rows.append(f"| {r['suite']} | {agent} | {t['episodes']:,} / {t.get('run_episodes', t['episodes']):,} "
                     f"| {t['env_steps'] / 1e6:.1f}M | {t.get('run_wall_s', t['wall_s']) / 60:.0f} min "

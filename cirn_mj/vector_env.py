@@ -188,9 +188,10 @@ class VectorObjectNavEnv:
         self._pad_row = shift
         # Observations are as wide as the busiest view of these scenes (at most
         # MAX_DETECTIONS, as in ObjectNavEnv); slots past `count` are padding in both.
-        self.max_detections = int(min(MAX_DETECTIONS, max(1, self.det_count.max(initial=0))))
-        if not self.perception.identity:  # false positives may fill a view: ObjectNavEnv's width
-            self.max_detections = MAX_DETECTIONS
+        # As wide as the busiest view, plus room for the most false positives a noisy perception
+        # model can add to it: then no view is ever cut, exactly as ObjectNavEnv's 48 wide.
+        busiest = max(1, int(self.det_count.max(initial=0)))
+        self.max_detections = int(min(MAX_DETECTIONS, busiest + self.perception.max_false_positives))
         self._arange_k = np.arange(self.max_detections)
 
     # --- API ----------------------------------------------------------------------------------

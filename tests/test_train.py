@@ -165,9 +165,12 @@ def test_shipped_checkpoints_load_weights_only_and_fit_their_suite():
     assert shipped, "checkpoints are committed"
     for path in shipped:
         record = torch.load(path, weights_only=True)
-        assert path.name == f"{record['agent']}-{record['suite']}.pt"
+        from cirn_mj.shipping import shipped_name, trained_perception
+
+        assert path.name == shipped_name(record)
         assert all(v.dtype == torch.float16 for v in record["weights"].values())
         assert path.stat().st_size < 8_000_000
-        agent = make_agent(record["agent"], suite=record["suite"])  # the shipped file, by default
-        assert agent.checkpoint_path == str(path)
+        agent = make_agent(record["agent"], suite=record["suite"], checkpoint=None)
+        if trained_perception(record) == "gt":  # the default; a noise-aware one is asked for by path
+            assert agent.checkpoint_path == str(path)
         assert record["training"]["episodes"] <= record["training"]["run_episodes"]

@@ -190,9 +190,15 @@ def test_noisy_perception_is_the_same_in_every_env_and_leaves_the_rules_alone(ca
             for t in range(steps + 1):
                 if t:
                     obs, *_ = single.step(int(actions[t - 1, i]))
-                for key in ("count", "class_id", "instance", "boxes", "pixels", "distance"):
-                    assert np.array_equal(obs[key], v_obs[t][key][i]), (mode, i, t, key)
+                # The vector env is as wide as its busiest view plus the most false positives
+                # (so that nothing is ever cut); the single env is 48 wide: the rest is padding.
+                width = noisy.max_detections
+                assert obs["count"] == v_obs[t]["count"][i] <= width, (mode, i, t)
+                for key in ("class_id", "instance", "boxes", "pixels", "distance"):
+                    assert np.array_equal(obs[key][:width], v_obs[t][key][i]), (mode, i, t, key)
+                    assert not np.any(obs[key][width:] > 0), (mode, i, t, key)
                 truth = single._truth
                 changed += int(not np.array_equal(truth["class_id"], obs["class_id"]))
         single.close()
     assert changed > 20  # the noise did change what was seen
+    assert noisy.max_detections == min(48, clean.max_detections + noisy.perception.max_false_positives)
