@@ -1,9 +1,11 @@
 """The viewer under a noisy perception model and under continuous motion: what it shows of each
 step is what the agent observed (the env's own observation, noise included), at the pose the
-record says; and the room as the browser gets it (a few merged meshes)."""
+record says, with the objects a physics run's agent pushed where they were then; and the room
+as the browser gets it (a few merged meshes, the pushable objects apart so that they move)."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 import numpy as np
@@ -12,15 +14,18 @@ import pytest
 from cirn_mj.agents import make_agent
 from cirn_mj.agents.states import cirn_state, similarity_table, stack_observations
 from cirn_mj.env import ObjectNavEnv, pack_detections
+from cirn_mj.episodes import Episode
 from cirn_mj.errors import CirnError
 from cirn_mj.eval.runner import run_episodes, specs_for
+from cirn_mj.rules import MOVE_AHEAD
 from cirn_mj.sim import Pose, SceneRenderer
 from cirn_mj.tasks import load_suite
 from cirn_mj.viewer import panel
 from cirn_mj.viewer.bench import random_walk
 from cirn_mj.viewer.frames import FALSE_POSITIVE_COLOUR, FrameRenderer
-from cirn_mj.viewer.observed import FALSE_POSITIVE, episode_seed, record_poses
-from cirn_mj.viewer.room import room_meshes, room_model
+from cirn_mj.viewer.observed import (FALSE_POSITIVE, episode_seed, object_poses_at, record_objects,
+                                     record_poses)
+from cirn_mj.viewer.room import OBJECTS, body_meshes, pushable_bodies, room_meshes, room_model
 from cirn_mj.viewer.topdown import RoomMap
 
 from conftest import SCENES, write_small_suite
@@ -214,3 +219,165 @@ def test_records_carry_their_runs_perception_and_motion(tmp_path):
     assert (record.perception, record.motion) == ("noisy:2", "noisy")
     assert record.poses[1] == (0.51, 0.5, 44.0, 0.0)
     assert "perception" not in record.to_json() and record.to_json()["poses"][1] == [0.51, 0.5, 44.0, 0.0]
+
+
+# --- physics motion: the objects the agent pushed ------------------------------------------------
+KITCHEN = SCENES["kitchen"]  # its garbage can stands on the floor: physics motion can push it
+CAN = "GarbageCan_0"
+PUSH_STEPS = 6
+
+
+class Pusher:
+    """Always MoveAhead."""
+
+    def reset(self, task):
+        pass
+
+    def act(self, observation):
+        return MOVE_AHEAD
+
+
+@pytest.fixture(scope="module")
+def pushed(scene_cache):
+    """A physics run's record (and its spec) whose agent walked into the kitchen's garbage can
+    and pushed it: MoveAhead from a start facing it from about half a metre, looking down 30
+    degrees so that the can stays in view."""
+    cache = scene_cache(KITCHEN)
+    graph, scene = cache.graph, cache.scene
+    can = next(i for i in scene.instances if i.body == CAN)
+    centre = 0.5 * (can.lo + can.hi)
+    candidates = []
+    for s in range(0, graph.n_states, 2):
+        x, y, h, _ = graph.pose_of(s)
+        bearing = math.degrees(math.atan2(centre[1] - y, centre[0] - x)) - h
+        if 0.35 < math.dist((x, y), centre[:2]) < 0.8 and abs((bearing + 180) % 360 - 180) < 5:
+            candidates.append((math.dist((x, y), centre[:2]), s))
+    target = next(i.cls for i in scene.instances if i.cls in ("Toaster", "Apple", "Microwave", "Fridge"))
+    for _, s in sorted(candidates)[:4]:
+        x, y, h, _ = graph.pose_of(s)
+        specs = specs_for([Episode(KITCHEN, target, (x, y, h, 30.0), 2)], "push")
+        record = run_episodes(Pusher(), specs, mode="online", motion="physics", max_steps=PUSH_STEPS)[0]
+        track = record.objects[CAN]
+        if math.dist(track[-1][1:3], track[0][1:3]) > 0.1:
+            return record, specs[0]
+    raise AssertionError("no start facing the garbage can pushed it")
+
+
+def test_frames_show_pushed_objects_where_they_were(pushed, renderer):
+    """Step k of a physics record is the env's view at step k: the agent's pose and the pushed
+    can where its track says, in the detections (instances, boxes, pixels, distances), the
+    CIRN state and the RGB; step 0 is the grid's view, and grid frames stay grid frames."""
+    record, spec = pushed
+    assert record.steps == PUSH_STEPS and record.actions == (MOVE_AHEAD,) * PUSH_STEPS
+    env = ObjectNavEnv(scenes=[record.scene], mode="online", motion="physics")
+    try:
+        obs, _ = env.reset(options={"scene": record.scene, "target": record.target,
+                                    "start": list(record.start), "max_steps": PUSH_STEPS,
+                                    "episode_seed": spec.seed})
+        assert spec.seed == episode_seed(record.id, 0)
+        for action in record.actions:
+            obs, *_ = env.step(action)
+        last = renderer.frame(record, record.steps)
+        assert last.pose == Pose(*record.poses[-1])
+        for a, b in zip(frame_detections(last.truth), detections_of(obs)):
+            np.testing.assert_array_equal(a, b)
+        assert last.observed is last.truth
+        np.testing.assert_array_equal(last.cirn_state[0],
+                                      cirn_state(stack_observations([obs]), similarity_table())[0])
+        # The env's own renderer (the physics world's) draws the same picture.
+        np.testing.assert_array_equal(last.rgb, env._view_renderer().render_rgb(last.pose))
+    finally:
+        env.close()
+    scene = renderer.scene_cache(record.scene).scene
+    can = [i.body for i in scene.instances].index(CAN)
+    assert can in last.truth.instance, "the pushed can is in view"
+    # Without its track the can would be drawn where it stood: another view.
+    still = renderer.frame(replace(record, id="push-0001", objects=None), record.steps)
+    where = list(last.truth.instance).index(can)
+    assert can not in still.truth.instance or not np.array_equal(
+        still.truth.boxes[list(still.truth.instance).index(can)], last.truth.boxes[where])
+    assert not np.array_equal(still.rgb, last.rgb)
+    # Step 0, rendered after the last step: the grid's view of the start, exactly.
+    grid = replace(record, id="push-0002", poses=None, objects=None)
+    first, grid_first = renderer.frame(record, 0), renderer.frame(grid, 0)
+    np.testing.assert_array_equal(first.rgb, grid_first.rgb)
+    for a, b in zip(frame_detections(first.truth), frame_detections(grid_first.truth)):
+        np.testing.assert_array_equal(a, b)
+    online = SceneRenderer(scene)
+    try:
+        np.testing.assert_array_equal(first.rgb, online.render_rgb(first.pose))
+    finally:
+        online.close()
+
+
+def test_tracks_give_each_steps_pose_and_bad_ones_are_one_sentence(pushed):
+    record, _ = pushed
+    tracks = record_objects(record)
+    rows = tracks[CAN]
+    assert rows[0, 0] == 0 and list(rows[:, 0]) == sorted(rows[:, 0])
+    for step in range(record.steps + 1):
+        latest = max((e for e in record.objects[CAN] if e[0] <= step), key=lambda e: e[0])
+        pos, quat = object_poses_at(tracks, step)[CAN]
+        assert tuple(pos) == latest[1:4] and tuple(quat) == latest[4:]
+    assert record_objects(replace(record, objects=None)) is None and object_poses_at(None, 3) == {}
+    for bad, message in (({CAN: ((0, 1, 2),)}, "malformed track"),
+                         ({CAN: ((1, 0, 0, 0, 1, 0, 0, 0),)}, "whole numbers rising from 0"),
+                         ({CAN: ((0, 0, 0, 0, 0, 0, 0, 0),)}, "not a rotation")):
+        with pytest.raises(CirnError, match=message):
+            record_objects(replace(record, objects=bad))
+    r = FrameRenderer()
+    try:
+        with pytest.raises(CirnError, match="moves object 'NoSuchBody_0', which scene"):
+            r.frame(replace(record, objects={"NoSuchBody_0": ((0, 0, 0, 0, 1, 0, 0, 0),)}), 0)
+    finally:
+        r.close()
+
+
+def test_the_3d_room_moves_pushed_objects_with_the_slider(pushed, scene_cache, tmp_path):
+    """Pushable bodies are their own meshes (the rest merged as before, no face lost); the
+    viewer moves them to the track's pose of the step shown, and back home for an episode
+    without tracks; a `.viser` export of the episode moves them too."""
+    record, _ = pushed
+    scene = scene_cache(KITCHEN).scene
+    model = room_model(scene)
+    assert pushable_bodies(scene) == (CAN,)
+    rest = room_meshes(model, (CAN,))
+    pos, quat, parts = body_meshes(model, CAN)
+    assert sum(len(m.faces) for m in rest.values()) + sum(len(m.faces) for m in parts.values()) == \
+        sum(len(m.faces) for m in room_meshes(model).values())
+    can = next(i for i in scene.instances if i.body == CAN)
+    import viser.transforms as vtf
+
+    corners = parts["opaque"].vertices @ vtf.SO3(quat).as_matrix().T + pos
+    np.testing.assert_allclose(np.concatenate([corners.min(0), corners.max(0)]), can.aabb, atol=1e-6)
+
+    from cirn_mj.viewer.server import EpisodeViewer, free_port, start_server, stop_server
+
+    grid = replace(record, id="push-0003", poses=None, objects=None)
+    server = start_server("127.0.0.1", free_port())
+    viewer = EpisodeViewer(server, [record, grid])
+    try:
+        viewer.open(record)
+        handle = server.scene.get_handle_by_name(f"{OBJECTS}/{CAN}")
+        np.testing.assert_allclose(handle.position, pos)
+        viewer.g_slider.value = record.steps
+        assert viewer.step == record.steps
+        track = record.objects[CAN][-1]
+        np.testing.assert_allclose(handle.position, track[1:4])
+        np.testing.assert_allclose(handle.wxyz, track[4:])
+        viewer.open(grid)
+        np.testing.assert_allclose(handle.position, pos)
+        np.testing.assert_allclose(handle.wxyz, quat)
+    finally:
+        viewer.close()
+        stop_server(server)
+    from cirn_mj.viewer import export
+
+    moves = []
+    real = export.RoomView.place
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(export.RoomView, "place",
+                   lambda self, poses: (moves.append(poses), real(self, poses)))
+        out = export.export_episode(record, tmp_path / "push.viser")
+    assert out.stat().st_size > 0 and len(moves) == record.steps + 1
+    np.testing.assert_allclose(moves[-1][CAN][0], record.objects[CAN][-1][1:4])

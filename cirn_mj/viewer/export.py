@@ -1,7 +1,8 @@
 """Shareable replays: an episode as a `.viser` recording, and serving one without Python.
 
 `export_room` writes a scene's room alone. `export_episode` builds the same 3D view as the live viewer (room, path, goals, agent, frustum
-with each step's ego frame, a label with the step's action) on a private viser server,
+with each step's ego frame, a label with the step's action, the objects a physics run's agent
+pushed where they were) on a private viser server,
 records every step with viser's scene serializer (`get_scene_serializer`, one
 `insert_sleep` per step) and writes the bytes. The side panel is not part of a recording
 (viser leaves GUI messages out), so the 3D label carries the step and action.
@@ -23,6 +24,7 @@ from pathlib import Path
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
 from cirn_mj.viewer.frames import FrameRenderer
+from cirn_mj.viewer.observed import object_poses_at, record_objects
 from cirn_mj.viewer.overlay import EpisodeOverlay
 from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.room import RoomView, opening_camera
@@ -49,15 +51,16 @@ def _check_out(out: str | Path) -> Path:
     return out
 
 
-def _private_room(scene):
+def _private_room(scene) -> tuple[object, RoomView]:
     """A private viser server (only the recording is kept) showing `scene` from the opening
-    camera, as the viewer opens it (a replay has no side panel)."""
+    camera, as the viewer opens it (a replay has no side panel), and its room."""
     server = start_server(DEFAULT_HOST, free_port())
-    RoomView(server).show(scene)
+    room = RoomView(server)
+    room.show(scene)
     view = opening_camera(scene, pan_right=0.0)
     cam = server.initial_camera
     cam.position, cam.look_at, cam.fov = view.position, view.look_at, view.fov_rad
-    return server
+    return server, room
 
 
 def export_episode(record: EpisodeRecord, out: str | Path, fps: float = 4.0) -> Path:
@@ -68,14 +71,17 @@ def export_episode(record: EpisodeRecord, out: str | Path, fps: float = 4.0) -> 
     try:
         scene = renderer.scene_cache(record.scene).scene
         poses = renderer.poses(record)
-        server = _private_room(scene)
+        tracks = record_objects(record)  # pushed bodies (physics motion) move with the steps
+        server, room = _private_room(scene)
         overlay = EpisodeOverlay(server)
         overlay.show_episode(record, poses, scene)
+        room.place(object_poses_at(tracks, 0))
         overlay.show_step(record, 0, poses[0], renderer.frame(record, 0).rgb)
         server.flush()
         recording = server.get_scene_serializer()
         for step in range(1, record.steps + 1):
             recording.insert_sleep(1.0 / fps)
+            room.place(object_poses_at(tracks, step))
             overlay.show_step(record, step, poses[step], renderer.frame(record, step).rgb)
             server.flush()
         recording.insert_sleep(1.0 / fps)  # the last step stays on screen before the loop
@@ -90,7 +96,7 @@ def export_episode(record: EpisodeRecord, out: str | Path, fps: float = 4.0) -> 
 def export_room(scene, out: str | Path) -> Path:
     """Write a scene's room (no episode) as a one-frame `.viser` recording."""
     out = _check_out(out)
-    server = _private_room(scene)
+    server, _ = _private_room(scene)
     try:
         server.flush()
         recording = server.get_scene_serializer()

@@ -7,9 +7,12 @@ under a continuous motion model. Its ground-truth detections come from the navig
 continuous pose, from `SceneRenderer.detect` there, packed as the env packs them. What the
 agent observed is that ground truth through the run's perception model (`observed`: exactly
 the env's observation, noise included), and its RGB is rendered on demand by the project's
-`SceneRenderer` (online). `FrameRenderer` computes frames and keeps them per episode; it owns
-OpenGL contexts, so every call must come from one thread: the viewer's server wraps it in a
-`RenderThread`, video and benchmarks call it directly.
+`SceneRenderer` (online). A physics run's record also says where each body the agent pushed
+was at each step (`observed.object_poses_at`): before a step's views are rendered, those
+bodies are put there in the renderer's model (`MovedObjects`), so its RGB, detections and
+CIRN state show them as the agent saw them. `FrameRenderer` computes frames and keeps them
+per episode; it owns OpenGL contexts, so every call must come from one thread: the viewer's
+server wraps it in a `RenderThread`, video and benchmarks call it directly.
 """
 
 from __future__ import annotations
@@ -23,10 +26,12 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 import cv2
+import mujoco
 import numpy as np
 
 from cirn_mj.agents.states import cirn_state, class_boxes, similarity_table, stack_observations
 from cirn_mj.env import pack_detections
+from cirn_mj.motion import _moved_aabb  # the physics mover's boxing of a moved body
 from cirn_mj.rules import view_sees_target
 from cirn_mj.errors import CirnError
 from cirn_mj.navcache import SceneCache, load_scene_cache
@@ -34,8 +39,9 @@ from cirn_mj.perception import PerceptionModel, load_perception
 from cirn_mj.sim import IMAGE_SIZE, Pose, SceneRenderer
 from cirn_mj.taxonomy import CLASS_ID, VOCABULARY
 from cirn_mj.eval.records import EpisodeRecord
-from cirn_mj.viewer.observed import (GROUND_TRUTH, ViewDetections, episode_seed, record_perception,
-                                     record_poses, suite_seed)
+from cirn_mj.viewer.observed import (GROUND_TRUTH, ObjectPose, ViewDetections, episode_seed,
+                                     object_poses_at, record_objects, record_perception, record_poses,
+                                     suite_seed)
 
 ANNOTATION_SCALE = 2  # boxes and labels are drawn on a 2x upscale, so the text stays legible
 TARGET_COLOUR = (40, 200, 60)  # RGB
@@ -215,6 +221,97 @@ def state_of_view(class_id, boxes, pixels, distance, target_id: int,
     return state, tuple(VOCABULARY[int(c)] for c in ranked)
 
 
+@dataclass(frozen=True)
+class _Home:
+    """Where a movable body of a renderer's model stands in the scene as built."""
+
+    body: int  # MuJoCo body id
+    index: int  # scene instance index
+    pos: np.ndarray  # model.body_pos (its world position: a child of the world body)
+    quat: np.ndarray  # model.body_quat
+    xpos: np.ndarray  # world position and rotation after kinematics, as the physics mover's
+    xmat: np.ndarray  # reference pose (`motion.PhysicsMover._pose0`)
+    aabb: np.ndarray  # the instance's AABB there
+
+
+class MovedObjects:
+    """Puts bodies of a `SceneRenderer`'s model where a record says they were, and back.
+
+    The viewer's model has the pushable objects as plain bodies without joints, children of
+    the world body, so each one's world pose is its `body_pos` / `body_quat`: `place` writes
+    them, runs `mj_kinematics` and `SceneRenderer.sync` with the moved instances' AABBs (boxed
+    as the physics mover boxes them, `motion._moved_aabb`), so detections, their distances
+    and `render_rgb` (which rebuilds its scene from the same model and data) show the bodies
+    there. Bodies at their home pose are left alone, so a step where nothing moved renders
+    exactly as a grid view does; `place({})` puts everything back."""
+
+    POSITION_TOLERANCE = 1e-9  # metres: closer to home than this is home
+    ROTATION_TOLERANCE = 1e-12  # 1 - |q . q_home|
+
+    def __init__(self, renderer: SceneRenderer):
+        self.renderer = renderer
+        self._instance = {inst.body: k for k, inst in enumerate(renderer.instances)}
+        self._homes: dict[str, _Home] = {}
+        self.moved: dict[str, ObjectPose] = {}  # bodies away from home now, where they are
+
+    def _home(self, body: str, where: str) -> _Home:
+        home = self._homes.get(body)
+        if home is not None:
+            return home
+        m, d = self.renderer.model, self.renderer.data
+        name = self.renderer.scene.name
+        index = self._instance.get(body)
+        if index is None:
+            raise CirnError(f"{where} moves object {body!r}, which scene {name!r} does not have; the "
+                            "scene changed since the episode was run")
+        i = m.body(body).id
+        if m.body_parentid[i] != 0 or m.body_jntnum[i] != 0:
+            raise CirnError(f"object {body!r} of scene {name!r} is not a fixed body under the world "
+                            "body, so the viewer cannot move it where the episode's track says")
+        # Read before this body is ever moved: the renderer's data holds the built scene.
+        aabb = np.array(self.renderer.scene.instances[index].aabb, dtype=np.float64)
+        home = _Home(i, index, m.body_pos[i].copy(), m.body_quat[i].copy(), d.xpos[i].copy(),
+                     d.xmat[i].reshape(3, 3).copy(), aabb)
+        self._homes[body] = home
+        return home
+
+    def _at_home(self, home: _Home, pos: np.ndarray, quat: np.ndarray) -> bool:
+        q = quat / np.linalg.norm(quat)
+        h = home.quat / np.linalg.norm(home.quat)
+        return bool(np.abs(pos - home.pos).max() <= self.POSITION_TOLERANCE
+                    and 1.0 - abs(float(q @ h)) <= self.ROTATION_TOLERANCE)
+
+    def place(self, poses: dict[str, ObjectPose], where: str = "the episode") -> None:
+        """Show each body of `poses` (body -> world position, quaternion) there and every other
+        body at home. Nothing is done when that is what the renderer shows already."""
+        target = {}
+        for body, (pos, quat) in poses.items():
+            pos, quat = np.asarray(pos, dtype=np.float64), np.asarray(quat, dtype=np.float64)
+            if not self._at_home(self._home(body, where), pos, quat):
+                target[body] = (pos, quat)
+        if target.keys() == self.moved.keys() and all(
+                np.array_equal(p, self.moved[b][0]) and np.array_equal(q, self.moved[b][1])
+                for b, (p, q) in target.items()):
+            return
+        m, d = self.renderer.model, self.renderer.data
+        aabbs = {}
+        for body in self.moved.keys() - target.keys():
+            home = self._homes[body]
+            m.body_pos[home.body], m.body_quat[home.body] = home.pos, home.quat
+            aabbs[home.index] = home.aabb
+        for body, (pos, quat) in target.items():
+            home = self._homes[body]
+            m.body_pos[home.body], m.body_quat[home.body] = pos, quat
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_camlight(m, d)
+        for body in target:
+            home = self._homes[body]
+            aabbs[home.index] = _moved_aabb(home.aabb, home.xpos, home.xmat, d.xpos[home.body],
+                                            d.xmat[home.body].reshape(3, 3))
+        self.renderer.sync(aabbs)
+        self.moved = target
+
+
 def _frames_key(record: EpisodeRecord) -> str:
     """What a record's kept frames are filed under: its key, and how it was observed."""
     return f"{record.key}|{record_perception(record)}"
@@ -233,6 +330,7 @@ class FrameRenderer:
         self.size = size
         self._scenes_kept = scenes_kept
         self._renderers: OrderedDict[str, SceneRenderer] = OrderedDict()
+        self._moved: dict[str, MovedObjects] = {}  # per renderer: the bodies it shows moved
         self._caches: OrderedDict[str, SceneCache] = OrderedDict()
         self._frames: OrderedDict[str, dict[int, Frame]] = OrderedDict()
         self._poses: dict[str, list[Pose]] = {}
@@ -250,9 +348,12 @@ class FrameRenderer:
 
     def scene_renderer(self, scene: str) -> SceneRenderer:
         if scene not in self._renderers:
-            self._renderers[scene] = SceneRenderer(self.scene_cache(scene).scene, self.size)
+            self._renderers[scene] = renderer = SceneRenderer(self.scene_cache(scene).scene, self.size)
+            self._moved[scene] = MovedObjects(renderer)
             while len(self._renderers) > self._scenes_kept:
-                self._renderers.popitem(last=False)[1].close()
+                old, closed = self._renderers.popitem(last=False)
+                self._moved.pop(old, None)
+                closed.close()
         self._renderers.move_to_end(scene)
         return self._renderers[scene]
 
@@ -278,6 +379,14 @@ class FrameRenderer:
             seed = self._suite_seeds[record.suite] = suite_seed(record.suite)
         return episode_seed(record.id, seed)
 
+    def place_objects(self, record: EpisodeRecord, step: int) -> None:
+        """Put the bodies the record's agent pushed where they were at `step` in the scene's
+        renderer (and every other body at home: a record without tracks shows the scene as
+        built)."""
+        self.scene_renderer(record.scene)
+        poses = object_poses_at(record_objects(record), step)
+        self._moved[record.scene].place(poses, f"episode {record.id}")
+
     def observe(self, record: EpisodeRecord, step: int,
                 pose: Pose | None = None) -> tuple[ViewDetections, ViewDetections]:
         """(observed, truth) of step `step`: the ground-truth detections of the view packed as
@@ -289,6 +398,7 @@ class FrameRenderer:
         if pose is None:
             instance, boxes, pixels, distance = cache.detections(state)
         else:
+            self.place_objects(record, step)
             det = self.scene_renderer(record.scene).detect(pose)
             # Distances as the cache stores them (float32), as the env's online mode does.
             instance, boxes, pixels, distance = (det.instance, det.boxes, det.pixels,
@@ -326,6 +436,7 @@ class FrameRenderer:
             raise CirnError(f"step {step} is outside episode {record.id}, which has steps 0..{record.steps}")
         pose = self.poses(record)[step]
         continuous = getattr(record, "poses", None) is not None
+        self.place_objects(record, step)  # before the RGB render too, for every record
         observed, truth = self.observe(record, step, pose if continuous else None)
         rgb = self.scene_renderer(record.scene).render_rgb(pose)
         return Frame(step, pose, rgb, observed, truth, CLASS_ID[record.target], self._similarity,
@@ -335,6 +446,7 @@ class FrameRenderer:
         for renderer in self._renderers.values():
             renderer.close()
         self._renderers.clear()
+        self._moved.clear()
 
 
 class RenderThread:

@@ -15,8 +15,12 @@ group (record id `<group>-<iiii>`) of a suite with seed `seed` got
 A record of a run under a continuous motion model (`run.json`'s `"motion"`: "noisy" or
 "physics") carries `poses`, one `[x, y, heading_deg, horizon_deg]` per state; its views are
 rendered at those poses instead of being read from the navigation cache (`record_poses`).
+A physics run's record also carries `objects`, the track of each body the agent could push:
+`{body: ((step, x, y, z, qw, qx, qy, qz), ...)}`, an entry at step 0 and one whenever the
+body moved; the body's world pose at step k is its latest entry with step <= k
+(`object_poses_at`). The viewer draws the body there, in the ego views and in the room.
 
-The record's run settings are read with `getattr` (`perception`, `poses`), so records without
+The record's run settings are read with `getattr` (`perception`, `poses`, `objects`), so records without
 them (ground-truth, grid runs) are what they always were.
 """
 
@@ -55,6 +59,48 @@ def record_poses(record) -> list[Pose] | None:
     if not np.isfinite([(p.x, p.y, p.heading_deg, p.horizon_deg) for p in out]).all():
         raise CirnError(f"episode {record.id} has a pose that is not finite")
     return out
+
+
+ObjectPose = tuple[np.ndarray, np.ndarray]  # world position (3,), quaternion w, x, y, z (4,)
+
+
+def record_objects(record) -> dict[str, np.ndarray] | None:
+    """The record's object tracks, body -> (m, 8) array of [step, x, y, z, qw, qx, qy, qz] rows in
+    step order, or None when it has none (grid and noisy motion)."""
+    objects = getattr(record, "objects", None)
+    if not objects:
+        return None
+    out = {}
+    for body, track in objects.items():
+        try:
+            rows = np.array([[float(v) for v in entry] for entry in track], dtype=np.float64)
+        except (TypeError, ValueError):
+            rows = np.empty((0, 0))
+        if rows.ndim != 2 or rows.shape[1] != 8 or len(rows) == 0:
+            raise CirnError(f"episode {record.id} has a malformed track of object {body!r}; each "
+                            "entry must be [step, x, y, z, qw, qx, qy, qz]")
+        if not np.isfinite(rows).all() or np.any(np.linalg.norm(rows[:, 4:], axis=1) < 1e-6):
+            raise CirnError(f"episode {record.id} has a pose of object {body!r} that is not finite "
+                            "or not a rotation")
+        steps = rows[:, 0]
+        if steps[0] != 0 or np.any(np.diff(steps) < 0) or np.any(steps != np.round(steps)):
+            raise CirnError(f"episode {record.id} has a track of object {body!r} whose steps are not "
+                            "whole numbers rising from 0")
+        out[str(body)] = rows
+    return out
+
+
+def object_poses_at(tracks: dict[str, np.ndarray] | None, step: int) -> dict[str, ObjectPose]:
+    """Each tracked body's pose at `step`: its latest entry with step <= `step` ({} without
+    tracks)."""
+    if not tracks:
+        return {}
+    poses = {}
+    for body, rows in tracks.items():
+        k = int(np.searchsorted(rows[:, 0], step, side="right")) - 1
+        row = rows[max(k, 0)]
+        poses[body] = (row[1:4].copy(), row[4:8].copy())
+    return poses
 
 
 def episode_index(record_id: str) -> int:
@@ -127,5 +173,6 @@ class ViewDetections:
         return self.rows(~np.isin(self.instance, observed.instance[observed.instance >= 0]))
 
 
-__all__ = ["FALSE_POSITIVE", "GROUND_TRUTH", "ViewDetections", "episode_index", "episode_seed",
-           "record_perception", "record_poses", "suite_seed"]
+__all__ = ["FALSE_POSITIVE", "GROUND_TRUTH", "ObjectPose", "ViewDetections", "episode_index",
+           "episode_seed", "object_poses_at", "record_objects", "record_perception", "record_poses",
+           "suite_seed"]

@@ -11,6 +11,12 @@ step's messages only inside a redraw: merged, a slider step in headless Chromium
 WebGL) took about a fifth less time here (`cirn-mj bench-view`), and the picture is the same.
 Nothing in the viewer picks or highlights single objects, which would need them apart.
 
+The exception is what the agent can push under physics motion (`motion.PUSHABLE` classes
+standing on the floor, at most a few a room): each such body is kept out of the merged meshes
+as its own small mesh under a frame node `/room/objects/<body>` at the body's pose, and
+`RoomView.place` moves those frames to where a record's track says the body was at the
+step shown (`observed.object_poses_at`); every other record shows them where they stand.
+
 Two edits are made to a copy of the model first, for looking in from outside:
 
 - the ceiling is hidden (its alpha set to 0, which `room_meshes` skips): the generator names it
@@ -38,6 +44,7 @@ from cirn_mj.scene import Scene
 if TYPE_CHECKING:
     import trimesh
 
+OBJECTS = "/room/objects"  # movable bodies' frames: OBJECTS/<body>
 CEILING_PREFIX = "shell_ceiling"  # the generator's name for the ceiling geom
 SHELL_PREFIX = "shell_"  # floor, walls, lintels, doors, handles: the room's shell
 ROOT = "/room"  # the room's meshes on the viser scene
@@ -124,17 +131,17 @@ def _cut_down(model: mujoco.MjModel, g: int) -> None:
     model.geom_pos[g, 2] = bottom + half
 
 
-def room_meshes(model: mujoco.MjModel) -> dict[str, trimesh.Trimesh]:
-    """The visible geoms of `model` (alpha above 0, groups `VISIBLE_GROUPS`, no planes) merged
-    in world coordinates, by name: `opaque` (every untextured geom drawn opaque), `alpha_<a>`
-    (the untextured geoms of opacity a), `texture_<t>_<body>` (a body's geoms of texture t,
-    whose images cannot share one mesh)."""
-    import trimesh
-    import viser.transforms as vtf
-    from mjviser.conversions import get_geom_texture_id, merge_geoms
+def pushable_bodies(scene: Scene) -> tuple[str, ...]:
+    """The bodies that physics motion lets the agent push (`motion.physics_spec` frees them)."""
+    from cirn_mj.motion import PUSHABLE
 
-    data = mujoco.MjData(model)
-    mujoco.mj_kinematics(model, data)
+    return tuple(i.body for i in scene.instances if i.cls in PUSHABLE and i.support == "floor")
+
+
+def _shown_geoms(model: mujoco.MjModel) -> dict[str, list[int]]:
+    """The visible geoms (alpha above 0, groups `VISIBLE_GROUPS`, no planes) by mesh name."""
+    from mjviser.conversions import get_geom_texture_id
+
     groups: dict[str, list[int]] = {}
     for g in range(model.ngeom):
         if (model.geom_rgba[g, 3] == 0 or int(model.geom_group[g]) not in VISIBLE_GROUPS
@@ -148,6 +155,25 @@ def room_meshes(model: mujoco.MjModel) -> dict[str, trimesh.Trimesh]:
             alpha = float(model.mat_rgba[matid, 3] if 0 <= matid < model.nmat else model.geom_rgba[g, 3])
             key = "opaque" if alpha >= 1.0 else f"alpha_{round(alpha * 255)}"
         groups.setdefault(key, []).append(g)
+    return groups
+
+
+def _transform(pos, quat) -> np.ndarray:
+    import viser.transforms as vtf
+
+    out = np.eye(4)
+    out[:3, :3] = vtf.SO3(np.asarray(quat, dtype=np.float64)).as_matrix()
+    out[:3, 3] = pos
+    return out
+
+
+def _merged(model: mujoco.MjModel, data: mujoco.MjData, groups: dict[str, list[int]],
+            frame: np.ndarray) -> dict[str, trimesh.Trimesh]:
+    """Each group's geoms merged into one mesh, in the coordinates of `frame` (a world pose)."""
+    import trimesh
+    from mjviser.conversions import merge_geoms
+
+    to_frame = np.linalg.inv(frame)
     meshes = {}
     for key, geoms in groups.items():
         parts = []
@@ -156,36 +182,95 @@ def room_meshes(model: mujoco.MjModel) -> dict[str, trimesh.Trimesh]:
             # One geom at a time when untextured, so that no vertices merge across geoms.
             for part in ([mine] if key.startswith("texture_") else [[g] for g in mine]):
                 mesh = merge_geoms(model, part)  # in the body's frame
-                to_world = np.eye(4)
-                to_world[:3, :3] = vtf.SO3(data.xquat[body]).as_matrix()
-                to_world[:3, 3] = data.xpos[body]
-                mesh.apply_transform(to_world)
+                mesh.apply_transform(to_frame @ _transform(data.xpos[body], data.xquat[body]))
                 parts.append(mesh)
         meshes[key] = parts[0] if len(parts) == 1 else trimesh.util.concatenate(parts)
     return meshes
 
 
+def room_meshes(model: mujoco.MjModel, apart: tuple[str, ...] = ()) -> dict[str, trimesh.Trimesh]:
+    """The visible geoms of `model` (alpha above 0, groups `VISIBLE_GROUPS`, no planes) merged
+    in world coordinates, by name: `opaque` (every untextured geom drawn opaque), `alpha_<a>`
+    (the untextured geoms of opacity a), `texture_<t>_<body>` (a body's geoms of texture t,
+    whose images cannot share one mesh). The geoms of the bodies named in `apart` (and of
+    bodies under them) are left out: `body_meshes` makes those."""
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    roots = {model.body(b).id for b in apart}
+    groups = {key: [g for g in geoms if model.body_rootid[model.geom_bodyid[g]] not in roots]
+              for key, geoms in _shown_geoms(model).items()}
+    return _merged(model, data, {k: g for k, g in groups.items() if g}, np.eye(4))
+
+
+def body_meshes(model: mujoco.MjModel,
+                body: str) -> tuple[np.ndarray, np.ndarray, dict[str, trimesh.Trimesh]]:
+    """The world position and quaternion (w, x, y, z) of `body`, and its visible geoms (with
+    the bodies under it) merged by name as `room_meshes` merges them, in the body's frame."""
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    root = model.body(body).id
+    groups = {key: [g for g in geoms if model.body_rootid[model.geom_bodyid[g]] == root]
+              for key, geoms in _shown_geoms(model).items()}
+    pos, quat = data.xpos[root].copy(), data.xquat[root].copy()
+    meshes = _merged(model, data, {k: g for k, g in groups.items() if g}, _transform(pos, quat))
+    return pos, quat, meshes
+
+
+@dataclass
+class _Movable:
+    """A body of the room drawn on its own: its frame node, its home pose and the pose shown."""
+
+    handle: object  # viser FrameHandle
+    home: tuple[np.ndarray, np.ndarray]
+    shown: tuple[np.ndarray, np.ndarray]
+
+
 class RoomView:
-    """The room shown on a viser server; `show(scene)` swaps it when the scene changes."""
+    """The room shown on a viser server; `show(scene)` swaps it when the scene changes, and
+    `place(poses)` moves the pushable bodies."""
 
     def __init__(self, server):
         self.server = server
         self.scene_name: str | None = None
+        self.movable: dict[str, _Movable] = {}  # body -> its frame on the server
 
     def show(self, scene: Scene) -> bool:
         """Put `scene`'s room on the server; False when it is already there."""
         if scene.name == self.scene_name:
             return False
-        meshes = room_meshes(room_model(scene))
+        model = room_model(scene)
+        apart = pushable_bodies(scene)
+        meshes = room_meshes(model, apart)
+        bodies = {body: body_meshes(model, body) for body in apart}
+        s = self.server.scene
         with self.server.atomic():
-            self.server.scene.remove_by_name(ROOT)
-            self.server.scene.add_frame(ROOT, show_axes=False)
+            s.remove_by_name(ROOT)
+            s.add_frame(ROOT, show_axes=False)
             for key, mesh in meshes.items():
-                self.server.scene.add_mesh_trimesh(f"{ROOT}/{key}", mesh, cast_shadow=False,
-                                                   receive_shadow=False)
+                s.add_mesh_trimesh(f"{ROOT}/{key}", mesh, cast_shadow=False, receive_shadow=False)
+            self.movable = {}
+            for body, (pos, quat, parts) in bodies.items():
+                handle = s.add_frame(f"{OBJECTS}/{body}", show_axes=False, position=tuple(pos),
+                                     wxyz=tuple(quat))
+                for key, mesh in parts.items():
+                    s.add_mesh_trimesh(f"{OBJECTS}/{body}/{key}", mesh, cast_shadow=False,
+                                       receive_shadow=False)
+                self.movable[body] = _Movable(handle, (pos, quat), (pos, quat))
             light_without_environment_map(self.server)
         self.scene_name = scene.name
         return True
+
+    def place(self, poses: dict) -> None:
+        """Show each movable body at its pose in `poses` (body -> world position, quaternion
+        w, x, y, z), the others at home. Only the frames that move are sent."""
+        for body, movable in self.movable.items():
+            pos, quat = poses.get(body, movable.home)
+            pos, quat = np.asarray(pos, dtype=np.float64), np.asarray(quat, dtype=np.float64)
+            if np.array_equal(pos, movable.shown[0]) and np.array_equal(quat, movable.shown[1]):
+                continue
+            movable.handle.position = tuple(float(v) for v in pos)
+            movable.handle.wxyz = tuple(float(v) for v in quat)
+            movable.shown = (pos, quat)
 
 
 def light_without_environment_map(server) -> None:

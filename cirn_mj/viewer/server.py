@@ -23,6 +23,7 @@ from cirn_mj.errors import CirnError
 from cirn_mj.scene import Scene
 from cirn_mj.viewer import panel
 from cirn_mj.viewer.frames import RenderThread
+from cirn_mj.viewer.observed import object_poses_at, record_objects
 from cirn_mj.viewer.overlay import EpisodeOverlay
 from cirn_mj.eval.records import RUNNING, EpisodeRecord
 from cirn_mj.viewer.room import RoomView, opening_camera
@@ -94,6 +95,7 @@ class EpisodeViewer:
         self._playing = False
         self._closed = threading.Event()
         self._by_label: dict[str, EpisodeRecord] = {}
+        self._tracks: tuple[EpisodeRecord | None, dict | None] = (None, None)  # the record's, parsed
         self._build_gui()
         self._refresh_picker()
         self._player = threading.Thread(target=self._play_loop, name="cirn-mj-playback", daemon=True)
@@ -178,6 +180,7 @@ class EpisodeViewer:
         with self._lock:
             scene = self._scene(record)
             poses = self.frames.poses(record)
+            self._object_tracks(record)  # a malformed track is told here, as malformed poses are
             with self.server.atomic():
                 if self.room.show(scene):
                     self._frame_cameras(scene)
@@ -222,12 +225,19 @@ class EpisodeViewer:
             start = time.perf_counter()
             frame = self.frames.frame(record, step)
             with self.server.atomic():
+                self.room.place(object_poses_at(self._object_tracks(record), step))
                 self.overlay.show_step(record, step, frame.pose, frame.rgb)
                 self.g_image.image = frame.annotated()
                 self.g_step.content = panel.step_markdown(record, frame)
                 self.g_state.content = panel.state_html(frame)
             self.step = step
             self.last_step_seconds = time.perf_counter() - start
+
+    def _object_tracks(self, record: EpisodeRecord) -> dict | None:
+        """The tracks of the bodies the record's agent pushed (physics motion), parsed once."""
+        if self._tracks[0] is not record:
+            self._tracks = (record, record_objects(record))
+        return self._tracks[1]
 
     def step_by(self, delta: int) -> None:
         with self._lock:
