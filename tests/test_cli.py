@@ -138,6 +138,6 @@ def test_the_parser_is_built_without_torch():
     help_text = subprocess.run([sys.executable, "-m", "cirn_mj.cli", "--help"], capture_output=True,
                                text=True).stdout
     commands = ["generate", "scene-sets", "render", "contact-sheet", "bench", "build-cache", "episodes", "suites",
-                "train", "curves", "checkpoints", "eval", "eval-runs", "analyse", "report", "benchmark",
+                "train", "curves", "checkpoints", "eval", "eval-runs", "analyse", "robustness", "report", "benchmark",
                 "reproduce", "view", "video", "bench-view"]
     assert "{" + ",".join(commands) + "}" in help_text
