@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cirn_mj.viewer.frames import Frame
-from cirn_mj.viewer.observed import GROUND_TRUTH, record_perception
+from cirn_mj.viewer.observed import GROUND_TRUTH, object_poses_at, record_objects, record_perception
 from cirn_mj.viewer.overlay import action_text
 from cirn_mj.eval.records import EpisodeRecord
 
@@ -37,6 +37,29 @@ def episode_markdown(record: EpisodeRecord, live: bool = False) -> str:
     return "  \n".join(lines)
 
 
+def pushed_text(record: EpisodeRecord, step: int) -> str | None:
+    """For a physics record (one with object tracks): which objects the agent has pushed by
+    `step` and how far each is from where it stood at step 0, on the floor (and by how much it
+    turned, from a degree on), e.g. "pushed: GarbageCan_0 0.12 m"; "pushed: nothing yet"
+    before the first push. None for a record without tracks."""
+    tracks = record_objects(record)
+    if not tracks:
+        return None
+    start, now = object_poses_at(tracks, 0), object_poses_at(tracks, step)
+    moved = []
+    for body in sorted(tracks):
+        (p0, q0), (p1, q1) = start[body], now[body]
+        if np.array_equal(p0, p1) and np.array_equal(q0, q1):
+            continue
+        text = f"{html.escape(body)} {float(np.hypot(*(p1[:2] - p0[:2]))):.2f} m"
+        dot = abs(float(q0 @ q1) / float(np.linalg.norm(q0) * np.linalg.norm(q1)))
+        turned = np.degrees(2 * np.arccos(min(dot, 1.0)))
+        if turned >= 1:
+            text += f", turned {turned:.0f}°"
+        moved.append(text)
+    return "pushed: " + ("; ".join(moved) if moved else "nothing yet")
+
+
 def step_markdown(record: EpisodeRecord, frame: Frame) -> str:
     p = frame.pose
     sees = "yes" if frame.sees_target else "no"
@@ -48,6 +71,9 @@ def step_markdown(record: EpisodeRecord, frame: Frame) -> str:
         text += (f"  \nobserved through `{frame.perception}`: {len(frame.class_id) - spurious} of "
                  f"{len(frame.truth)} objects seen, {len(frame.missed)} missed (dashed), "
                  f"{spurious} false positive{'s' if spurious != 1 else ''} (cyan, FP)")
+    pushed = pushed_text(record, frame.step)
+    if pushed is not None:
+        text += f"  \n{pushed}"
     return text
 
 

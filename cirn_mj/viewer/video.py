@@ -20,7 +20,7 @@ import numpy as np
 
 from cirn_mj.errors import CirnError
 from cirn_mj.viewer.frames import ANNOTATION_SCALE, FrameRenderer
-from cirn_mj.viewer.observed import GROUND_TRUTH, record_perception
+from cirn_mj.viewer.observed import GROUND_TRUTH, record_objects, record_perception
 from cirn_mj.viewer.overlay import action_text
 from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.topdown import RoomMap
@@ -76,10 +76,12 @@ def _caption(record: EpisodeRecord, step: int, width: int) -> np.ndarray:
 
 
 def video_frames(record: EpisodeRecord, renderer: FrameRenderer):
-    """RGB frames of the video, one per step: ego view | map, caption below."""
+    """RGB frames of the video, one per step: ego view | map (a physics run's pushed objects
+    where they were at the step), caption below."""
     scene = renderer.scene_cache(record.scene).scene
     poses = renderer.poses(record)
-    room = RoomMap(scene, record.target, size=renderer.size * ANNOTATION_SCALE)
+    room = RoomMap(scene, record.target, size=renderer.size * ANNOTATION_SCALE,
+                   tracks=record_objects(record))
     for step in range(record.steps + 1):
         ego = renderer.frame(record, step).annotated()
         top = np.concatenate([ego, room.draw(poses, step)], axis=1)
