@@ -31,6 +31,10 @@ def finished_run(run_dir: Path) -> dict:
     if not (run_dir / "done.json").is_file() or not (run_dir / "best.pt").is_file():
         raise CirnError(f"training run {str(run_dir)!r} has not finished (no done.json or best.pt); "
                         "resume it with its queue or `cirn-mj train --resume`")
+    done = json.loads((run_dir / "done.json").read_text())
+    if "stopped_early" in done:
+        raise CirnError(f"training run {str(run_dir)!r} was stopped early ({done['stopped_early']}); "
+                        "it is a tuning record, not a model to evaluate")
     return json.loads((run_dir / "config.json").read_text())
 
 

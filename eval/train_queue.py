@@ -9,6 +9,11 @@ folder's name under `--runs-dir`. A run whose folder holds `done.json` is skippe
 `last.pt` is resumed (`cirn-mj train --resume`: the same weights as an uninterrupted run), any
 other is started. `done.json` records the result and the wall time. Kill the queue at any
 moment and start it again with the same command.
+
+A tuning run that has plainly lost (its val SR collapsed, its episodes running to the step
+limit) can be ended by adding `stopped_early = "why"` to its table: the queue then writes
+`done.json` from the run's log so far (best val SR, episodes reached, the reason) instead of
+training on. Such a run is a tuning record, never an evaluated model (`eval-runs` refuses it).
 """
 
 from __future__ import annotations
@@ -35,8 +40,20 @@ def read_queue(path: Path) -> list[dict]:
     if None in names or len(set(names)) != len(names):
         raise CirnError(f"every run in {str(path)!r} needs a unique name; got {names}")
     for run in runs:  # a bad setting fails before any run starts
-        TrainConfig(**{k: v for k, v in run.items() if k != "name"})
+        TrainConfig(**{k: v for k, v in run.items() if k not in QUEUE_ONLY_KEYS})
     return runs
+
+
+QUEUE_ONLY_KEYS = ("name", "stopped_early")
+
+
+def stop_early(out: Path, reason: str) -> dict:
+    """The result of a run ended by hand: its last logged evaluation and best val SR so far."""
+    log = out / "log.jsonl"
+    rows = [json.loads(line) for line in log.read_text().splitlines() if line.strip()] if log.is_file() else []
+    if not rows:
+        raise CirnError(f"run {str(out)!r} is marked stopped_early but has no evaluations in log.jsonl")
+    return {"stopped_early": reason, "best_val_SR": max(r["val_SR"] for r in rows), **rows[-1], "out": str(out)}
 
 
 def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
@@ -48,7 +65,11 @@ def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
         if (out / "done.json").is_file():
             print(f"[{i}/{len(runs)}] {run['name']}: done")
             continue
-        settings = {k: v for k, v in run.items() if k != "name"}
+        if "stopped_early" in run:
+            atomic_write(out / "done.json", (json.dumps(stop_early(out, run["stopped_early"]), indent=1) + "\n").encode())
+            print(f"[{i}/{len(runs)}] {run['name']}: stopped early ({run['stopped_early']})")
+            continue
+        settings = {k: v for k, v in run.items() if k not in QUEUE_ONLY_KEYS}
         settings.setdefault("threads", threads)
         cfg = TrainConfig(**settings)
         resume = (out / "last.pt").is_file()

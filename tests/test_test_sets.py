@@ -67,6 +67,28 @@ def test_queue_files_are_checked_before_any_run(tmp_path):
         read_queue(bad)
 
 
+def test_a_run_stopped_early_is_recorded_from_its_log_and_never_evaluated(tmp_path):
+    import json
+
+    from cirn_mj.eval.runs import finished_run
+    from cirn_mj.eval.train_queue import run_queue
+
+    run = tmp_path / "runs" / "a"
+    run.mkdir(parents=True)
+    (run / "config.json").write_text("{}")
+    (run / "best.pt").write_bytes(b"")
+    rows = [{"episodes": 10, "val_SR": 16.8}, {"episodes": 20, "val_SR": 0.0}]
+    (run / "log.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+    queue = tmp_path / "q.toml"
+    queue.write_text('[[run]]\nname = "a"\nagent = "ssnet"\nsuite = "zs-18-4"\nstopped_early = "val SR fell to 0"\n')
+    run_queue(queue, tmp_path / "runs")  # must not train: the run is closed from its log
+    done = json.loads((run / "done.json").read_text())
+    assert done["stopped_early"] == "val SR fell to 0"
+    assert done["best_val_SR"] == 16.8 and done["episodes"] == 20
+    with pytest.raises(CirnError, match="stopped early .*val SR fell to 0.*tuning record"):
+        finished_run(run)
+
+
 def test_eval_runs_refuses_a_run_that_has_not_finished(tmp_path, capsys):
     from conftest import run_cli
 
