@@ -41,10 +41,12 @@ changes only what the agent is shown.
 
 All noise is a pure function of (episode seed, step, view state id, instance id, false
 positive index): a counter-based hash (splitmix64 in wrapping uint64 arithmetic) turns the
-integer keys into uniforms, Box-Muller into Gaussians. No generator is built or carried, so
-the single env (one view) and the vector env (N views) observe the same thing given the same
-keys, and a replay is exact. Callers must pass the same state id in both (e.g. the scene's
-own state id, not the vector env's global one) and count steps alike (0 at reset).
+integer keys into uniforms, and a table of 2^16 normal quantiles into Gaussians (truncated at
++-4.3 sigma; four from each hash). No generator is built or carried, so the single env (one
+view) and the vector env (N views) observe the same thing given the same keys, and a replay
+is exact. Callers must pass the same state id in both (e.g. the scene's own state id, not the
+vector env's global one) and count steps alike (0 at reset). The per-view work is one compiled
+loop, `cirn_mj.noise_kernel.apply_noise`.
 """
 
 from __future__ import annotations
@@ -73,79 +75,25 @@ def is_false_positive(instance) -> np.ndarray:
     return np.asarray(instance) == FALSE_POSITIVE
 
 
-# --- counter-based noise -----------------------------------------------------------------------
-_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
-_M1 = np.uint64(0xBF58476D1CE4E5B9)
-_M2 = np.uint64(0x94D049BB133111EB)
-_S30, _S27, _S31, _S32, _S40 = (np.uint64(s) for s in (30, 27, 31, 32, 40))
-_LOW32 = np.uint64(0xFFFFFFFF)
-_LOW24 = np.uint64(0xFFFFFF)
-_TWO_M32 = 2.0 ** -32
-
-# One stream per use, so that no two draws share a key.
-_PHASE, _KNOT, _BOX_CENTRE, _BOX_SIZE, _FP_COUNT, _FP_PICK, _FP_PLACE, _FP_SIZE = range(1, 9)
-
-
-def _u64(key) -> np.ndarray:
-    """An integer key (any signed or unsigned integer array or scalar) as uint64 bits."""
-    a = np.asarray(key)
-    if a.dtype == np.uint64:
-        return a
-    return a.astype(np.int64).view(np.uint64) if a.ndim else np.uint64(int(a) % 2 ** 64)
-
-
-def _mix(x: np.ndarray) -> np.ndarray:
-    """splitmix64: a bijective, well-mixing map of uint64 (wraps, as uint64 arithmetic does)."""
-    if not isinstance(x, np.ndarray) or x.ndim == 0:  # scalars warn on wrapping; arrays do not
-        with np.errstate(over="ignore"):
-            return _mix(np.atleast_1d(np.uint64(x)))[0]
-    z = x + _GOLDEN
-    z ^= z >> _S30
-    z *= _M1
-    z ^= z >> _S27
-    z *= _M2
-    z ^= z >> _S31
-    return z
-
-
+# --- counter-based noise (compiled in cirn_mj.noise_kernel) ------------------------------------
 def hash_keys(stream: int, *keys) -> np.ndarray:
     """uint64 hash of integer keys (broadcast together), one per element: pure, vectorised."""
-    h = _STREAM[stream] if stream in _STREAM else _mix(np.uint64(stream))
-    for key in keys:
-        h = _mix(h ^ _u64(key))
-    return h
+    from cirn_mj.noise_kernel import hash_array
+
+    arrays = np.broadcast_arrays(*(np.asarray(k) for k in keys))
+    shape = arrays[0].shape
+    stacked = np.stack([_int64_bits(a).reshape(-1) for a in arrays]) if arrays else np.zeros((0, 1), np.int64)
+    out = hash_array(int(stream), stacked)
+    return out.reshape(shape) if shape else out[0]
 
 
-def _unit(h: np.ndarray) -> np.ndarray:
-    """One uniform in (0, 1) (float64, 2^-53 resolution) from each hash."""
-    return ((h >> _S11).astype(np.float64) + 0.5) * 2.0 ** -53
-
-
-def _unit32(h: np.ndarray) -> np.ndarray:
-    """One uniform in (0, 1) (float32, 2^-24 resolution) from each hash."""
-    return ((h >> _S40).astype(np.float32) + np.float32(0.5)) * np.float32(2.0 ** -24)
-
-
-_ONE = np.uint64(1)
-_BOX_STREAMS = np.array([0, _BOX_SIZE], dtype=np.uint64)
-_S11 = np.uint64(11)
-_STREAM = {s: _mix(np.uint64(s)) for s in range(1, 9)}
-
-
-def uniforms(h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Two independent uniforms in (0, 1) (float64, 2^-32 resolution) from each hash."""
-    hi = (h >> _S32).astype(np.float64)
-    lo = (h & _LOW32).astype(np.float64)
-    return (hi + 0.5) * _TWO_M32, (lo + 0.5) * _TWO_M32
-
-
-def gaussians(h: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Two independent standard normals (float32) from each hash (Box-Muller on two 24-bit
-    uniforms: float32 is plenty for box errors and twice as fast)."""
-    u1 = ((h >> _S40).astype(np.float32) + np.float32(0.5)) * np.float32(2.0 ** -24)
-    angle = (h & _LOW24).astype(np.float32) * np.float32(2.0 * np.pi * 2.0 ** -24)
-    r = np.sqrt(np.float32(-2.0) * np.log(u1))
-    return r * np.cos(angle), r * np.sin(angle)
+def _int64_bits(a: np.ndarray) -> np.ndarray:
+    """Integer keys as int64 with the same 64 bits (uint64 keys past 2^63 wrap)."""
+    if a.dtype == np.uint64:
+        return a.view(np.int64)
+    if a.dtype == object or (a.size and (a.max() >= 2 ** 63 or a.min() < -2 ** 63)):
+        return np.array([int(x) % 2 ** 64 for x in a.reshape(-1)], dtype=np.uint64).reshape(a.shape).view(np.int64)
+    return a.astype(np.int64)
 
 
 def flicker_uniform(seed, instance, step, flicker_steps: float) -> np.ndarray:
@@ -154,27 +102,11 @@ def flicker_uniform(seed, instance, step, flicker_steps: float) -> np.ndarray:
     interpolated linearly and mapped through the exact CDF of the interpolation
     `(1 - f) U0 + f U1`, so that it is uniform at every step. Steps `2 * flicker_steps` or
     more apart are independent. Arguments broadcast together."""
-    return _flicker(hash_keys(_PHASE, seed, instance), np.asarray(step), flicker_steps)
+    from cirn_mj.noise_kernel import flicker_array
 
-
-def _flicker(base: np.ndarray, step: np.ndarray, flicker_steps: float) -> np.ndarray:
-    """`flicker_uniform` from the hash of (seed, instance) (float32, 24-bit resolution)."""
-    t = step * (1.0 / flicker_steps) + (base >> _S40).astype(np.float64) * 2.0 ** -24
-    knot = np.floor(t)
-    f = (t - knot).astype(np.float32)
-    knot = _u64(knot.astype(np.int64))
-    u0 = _unit32(_mix(base ^ knot))
-    u1 = _unit32(_mix(base ^ (knot + _ONE)))
-    x = u0 + f * (u1 - u0)
-    # the CDF of x = (1 - f) U0 + f U1: density x / (lo hi) on [0, lo], 1 / hi on [lo, hi],
-    # (1 - x) / (lo hi) on [hi, 1], with lo = min(f, 1 - f), hi = 1 - lo; integrated piece
-    # by piece
-    lo = np.minimum(f, 1 - f)
-    hi = 1 - lo
-    inv = np.float32(0.5) / np.maximum(lo * hi, np.float32(1e-30))
-    a = np.minimum(x, lo)
-    c = 1 - np.maximum(x, hi)
-    return (a * a + lo * lo - c * c) * inv + (np.clip(x, lo, hi) - lo) / hi
+    seed, instance, step = (np.ascontiguousarray(a, dtype=np.int64) for a in np.broadcast_arrays(seed, instance, step))
+    out = flicker_array(seed.reshape(-1), instance.reshape(-1), step.reshape(-1), float(flicker_steps))
+    return out.reshape(seed.shape)
 
 
 # --- parameters --------------------------------------------------------------------------------
@@ -273,10 +205,12 @@ class PerceptionModel:
         number at most n needs only n + this many slots (never more than MAX_DETECTIONS)."""
         return 0
 
-    def apply(self, obs: dict, episode_seed, step, state) -> dict:
+    def apply(self, obs: dict, episode_seed, step, state, width: int | None = None) -> dict:
         """Observations stacked over N views (detection arrays (N, K), `count` (N,)), with
         per-view `episode_seed`, `step` and `state` (each (N,) integers). Returns a dict of
-        the same keys; keys other than the detections' pass through."""
+        the same keys; keys other than the detections' pass through. `width`: the output's
+        slots per view (default K; a noisy model may need more than its input's, for false
+        positives: `max_false_positives`). The identity returns `obs` itself."""
         return obs
 
     def apply_one(self, obs: dict, episode_seed: int, step: int, state: int) -> dict:
@@ -362,122 +296,29 @@ class NoisyPerception(PerceptionModel):
         out["count"] = int(seen["count"][0])
         return out
 
-    def apply(self, obs, episode_seed, step, state):
+    def apply(self, obs, episode_seed, step, state, width=None):
         if self.severity == 0:
             return obs
+        from cirn_mj.noise_kernel import apply_noise, gaussian_table
+
         P = self.parameters
-        class_id, instance = np.asarray(obs["class_id"]), np.asarray(obs["instance"])
-        boxes, pixels = np.asarray(obs["boxes"]), np.asarray(obs["pixels"])
-        distance, count = np.asarray(obs["distance"]), np.asarray(obs["count"])
-        n, k = class_id.shape
-        seed = _u64(np.broadcast_to(np.asarray(episode_seed, dtype=np.int64), (n,)))
-        step = np.broadcast_to(np.asarray(step, dtype=np.int64), (n,))
-        state = np.broadcast_to(np.asarray(state, dtype=np.int64), (n,))
-        valid = np.arange(k) < count[:, None]
-        flat = np.flatnonzero(valid)
-        rows = flat // k
-        inst, pix = instance.reshape(-1)[flat], pixels.reshape(-1)[flat]
-
-        # misses and flicker: v(seed, instance, step) < p(pixels)
-        p = self._detect_table[np.minimum(pix, len(self._detect_table) - 1)]
-        base = _mix(hash_keys(_PHASE, seed)[rows] ^ _u64(inst))
-        seen = _flicker(base, step[rows], P.flicker_steps) < p
-        flat, rows, inst, pix = flat[seen], rows[seen], inst[seen], pix[seen]
-        box = boxes.reshape(-1, 4)[flat]
-        cls, dist = class_id.reshape(-1)[flat], distance.reshape(-1)[flat]
-
-        # box error on the detections still seen
-        if P.center_std or P.size_std:
-            key = hash_keys(_BOX_CENTRE, seed, step, state)  # per view
-            key = _mix(key[rows, None] ^ _u64(inst)[:, None] ^ _BOX_STREAMS)  # (M, 2)
-            g_centre, g_size = gaussians(key)  # (M, 2) each: x and y, width and height
-            box = box.astype(np.float32)
-            lo, hi = box[:, :2], box[:, 2:]
-            wh = hi - lo
-            centre = 0.5 * (lo + hi) + np.float32(P.center_std) * wh * g_centre
-            half = np.maximum(wh * (1 + np.float32(P.size_std) * g_size), 1) * np.float32(0.5)
-            lo = np.clip(np.rint(centre - half), 0, self.size - 1)
-            hi = np.clip(np.rint(centre + half), lo + 1, self.size)
-            box = np.concatenate([lo, hi], axis=1)
-        real = (rows, None, cls, inst, box.astype(np.int32, copy=False), pix, dist)
-
-        fps = self._false_positives(seed, step, state, class_id, boxes, pixels, distance, count)
-        return self._assemble(obs, n, k, real, fps)
-
-    def _false_positives(self, seed, step, state, class_id, boxes, pixels, distance, count):
-        """(view, index within the view's false positives, class, box, pixels, distance)."""
-        P, s = self.parameters, self.size
-        if P.fp_rate == 0:
-            return None
-        view_key = hash_keys(_FP_COUNT, seed, step, state)
-        u, _ = uniforms(view_key)
-        n_fp = np.searchsorted(self._poisson_cdf, u, side="right")
-        n_fp[count <= 0] = 0
-        total = int(n_fp.sum())
-        if total == 0:
-            return None
-        rows = np.repeat(np.arange(len(n_fp)), n_fp)
-        j = np.arange(total) - np.repeat(np.cumsum(n_fp) - n_fp, n_fp)
-        key = _mix(view_key[rows] ^ _u64(j))
-        u_src, u_cls = uniforms(_mix(key ^ np.uint64(_FP_PICK)))
-        u_x, u_y = uniforms(_mix(key ^ np.uint64(_FP_PLACE)))
-        g_w, g_h = gaussians(_mix(key ^ np.uint64(_FP_SIZE)))
-        src = np.minimum((u_src * count[rows]).astype(np.int64), count[rows] - 1)
-        src_class = class_id[rows, src]
-        cls = (self._confusion_cdf[src_class] <= u_cls[:, None]).sum(axis=1)
-        src_box = boxes[rows, src].astype(np.float64)
-        sw = np.maximum(src_box[:, 2] - src_box[:, 0], 1.0)
-        sh = np.maximum(src_box[:, 3] - src_box[:, 1], 1.0)
-        w = np.clip(np.rint(sw * np.exp(P.fp_size_std * g_w)), 4, s)
-        h = np.clip(np.rint(sh * np.exp(P.fp_size_std * g_h)), 4, s)
-        x1 = np.floor(u_x * (s - w + 1))
-        y1 = np.floor(u_y * (s - h + 1))
-        box = np.stack([x1, y1, x1 + w, y1 + h], axis=-1).astype(np.int32)
-        pix = np.rint(pixels[rows, src] * (w * h) / (sw * sh))
-        pix = np.clip(pix, MIN_PIXELS, w * h).astype(pixels.dtype)
-        return rows, j, cls.astype(class_id.dtype), box, pix, distance[rows, src]
-
-    def _assemble(self, obs, n, k, real, fps) -> dict:
-        """Output arrays: per view its detections still seen (in their order, which is
-        instance order), then its false positives; cut to `k` by fewest pixels."""
-        rows, _, cls, inst, box, pix, dist = real
-        n_real = np.bincount(rows, minlength=n)
-        pos = np.arange(len(rows)) - (np.cumsum(n_real) - n_real)[rows]
-        if fps is not None:
-            f_rows, f_j, f_cls, f_box, f_pix, f_dist = fps
-            rows = np.concatenate([rows, f_rows])
-            pos = np.concatenate([pos, n_real[f_rows] + f_j])
-            cls = np.concatenate([cls, f_cls])
-            inst = np.concatenate([inst, np.full(len(f_rows), FALSE_POSITIVE, inst.dtype)])
-            box = np.concatenate([box, f_box])
-            pix = np.concatenate([pix, f_pix])
-            dist = np.concatenate([dist, f_dist])
-            over = pos >= k
-            if over.any():  # rare: false positives overflow the width
-                keep = np.ones(len(rows), dtype=bool)
-                for view in np.unique(rows[over]):
-                    mine = np.flatnonzero(rows == view)
-                    mine = mine[np.argsort(pos[mine], kind="stable")]  # the view's order
-                    drop = mine[np.argsort(-pix[mine].astype(np.int64), kind="stable")[k:]]
-                    keep[drop] = False
-                    kept = mine[keep[mine]]
-                    pos[kept] = np.arange(len(kept))
-                rows, pos, cls, inst, box, pix, dist = (
-                    a[keep] for a in (rows, pos, cls, inst, box, pix, dist))
-        out = dict(obs)
         src = {key: np.asarray(obs[key]) for key in DETECTION_KEYS}
-        out["class_id"] = np.full((n, k), -1, src["class_id"].dtype)
-        out["instance"] = np.full((n, k), -1, src["instance"].dtype)
-        out["boxes"] = np.zeros((n, k, 4), src["boxes"].dtype)
-        out["pixels"] = np.zeros((n, k), src["pixels"].dtype)
-        out["distance"] = np.zeros((n, k), src["distance"].dtype)
-        at = rows * k + pos
-        out["class_id"].reshape(-1)[at] = cls
-        out["instance"].reshape(-1)[at] = inst
-        out["boxes"].reshape(-1, 4)[at] = box
-        out["pixels"].reshape(-1)[at] = pix
-        out["distance"].reshape(-1)[at] = dist
-        out["count"] = np.bincount(rows, minlength=n).astype(np.asarray(obs["count"]).dtype)
+        count = np.asarray(obs["count"])
+        n, k = src["class_id"].shape
+        keys = [np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=np.int64), (n,)))
+                for a in (episode_seed, step, state)]
+        k = k if width is None else int(width)
+        out = dict(obs)
+        for key in DETECTION_KEYS:  # the kernel writes every slot, padding included
+            out[key] = np.empty((n, k, *src[key].shape[2:]), src[key].dtype)
+        out["count"] = np.empty(n, count.dtype)
+        fp_cdf = self._poisson_cdf if P.fp_rate else np.zeros(0)
+        apply_noise(*(np.ascontiguousarray(src[key]) for key in DETECTION_KEYS),
+                    np.ascontiguousarray(count), *keys, self._detect_table, gaussian_table(),
+                    float(P.flicker_steps), float(P.center_std), float(P.size_std), fp_cdf,
+                    self._confusion_cdf, float(P.fp_size_std), self.size, MIN_PIXELS,
+                    FALSE_POSITIVE, out["class_id"], out["instance"], out["boxes"],
+                    out["pixels"], out["distance"], out["count"])
         return out
 
 
@@ -526,10 +367,8 @@ __all__ = [
     "PerceptionModel",
     "default_parameters_file",
     "flicker_uniform",
-    "gaussians",
     "hash_keys",
     "is_false_positive",
     "load_perception",
     "parse_noise_parameters",
-    "uniforms",
 ]

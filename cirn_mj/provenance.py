@@ -19,7 +19,7 @@ from importlib import metadata
 # Keep in step with pyproject.toml (a test checks the two agree).
 PINNED = {"mujoco": "4.0.1", "dm-control": "1.0.52"}
 # Versions that bear on results without being pinned exactly: recorded beside results.
-RESULT_PACKAGES = ("mujoco", "dm-control", "numpy", "torch")
+RESULT_PACKAGES = ("mujoco", "dm-control", "numpy", "numba", "torch")
 
 
 def installed_version(package: str) -> str | None:

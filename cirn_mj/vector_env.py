@@ -187,12 +187,14 @@ class VectorObjectNavEnv:
         parts.clear()
         self._pad_row = shift
         # Observations are as wide as the busiest view of these scenes (at most
-        # MAX_DETECTIONS, as in ObjectNavEnv); slots past `count` are padding in both.
-        # As wide as the busiest view, plus room for the most false positives a noisy perception
-        # model can add to it: then no view is ever cut, exactly as ObjectNavEnv's 48 wide.
+        # MAX_DETECTIONS, as in ObjectNavEnv), plus room for the most false positives a noisy
+        # perception model can add to it: then no view is ever cut that ObjectNavEnv's 48
+        # slots would keep. Slots past `count` are padding in both. The ground truth is
+        # gathered only as wide as the busiest view; the perception model widens it.
         busiest = max(1, int(self.det_count.max(initial=0)))
         self.max_detections = int(min(MAX_DETECTIONS, busiest + self.perception.max_false_positives))
-        self._arange_k = np.arange(self.max_detections)
+        self._gather_width = int(min(MAX_DETECTIONS, busiest))
+        self._arange_k = np.arange(self._gather_width)
 
     # --- API ----------------------------------------------------------------------------------
     def reset(self, seed: int | None = None):
@@ -255,7 +257,7 @@ class VectorObjectNavEnv:
         return self._observe()
 
     def _observe(self) -> dict:
-        count = np.minimum(self.det_count[self.state], self.max_detections)
+        count = np.minimum(self.det_count[self.state], self._gather_width)
         slot = self.det_offset[self.state][:, None] + self._arange_k
         slot[self._arange_k >= count[:, None]] = self._pad_row
         rec = np.take(self._records, slot, axis=0)  # (N, K, ROW) int16
@@ -268,7 +270,7 @@ class VectorObjectNavEnv:
         if self.perception.identity:
             return obs
         local = self.state - self.state_offsets[self.scene]  # the scene's own state id, as ObjectNavEnv's
-        return self.perception.apply(obs, self.episode_seed, self.steps, local)
+        return self.perception.apply(obs, self.episode_seed, self.steps, local, width=self.max_detections)
 
     def _info(self, success: np.ndarray) -> dict:
         return {"success": success, "scene": self.scene.copy(), "state": self.state.copy(),
