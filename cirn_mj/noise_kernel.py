@@ -171,9 +171,10 @@ def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, 
     top = np.float32(size - 1)
     for v in range(n):
         m = 0
+        real = min(count[v], k_in)
         seed_phase = mix(phase ^ as_bits(seed[v]))
         box_key = chain(BOX, seed[v], step[v], state[v])
-        for i in range(min(count[v], k_in)):
+        for i in range(real):
             inst = instance[v, i]
             p = detect_table[min(max(pixels[v, i], 0), n_table - 1)]
             if not flicker(mix(seed_phase ^ as_bits(inst)), step[v], flicker_steps) < p:
@@ -194,7 +195,7 @@ def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, 
             c_class[m], c_inst[m] = class_id[v, i], inst
             c_pix[m], c_dist[m] = pixels[v, i], distance[v, i]
             m += 1
-        if len(poisson_cdf) and count[v] > 0:
+        if len(poisson_cdf) and real > 0:
             view_key = chain(FP_COUNT, seed[v], step[v], state[v])
             u, _ = two_uniforms(view_key)
             for j in range(_count_at_most(poisson_cdf, u)):
@@ -202,7 +203,7 @@ def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, 
                 u_src, u_cls = two_uniforms(mix(key ^ np.uint64(FP_PICK)))
                 u_x, u_y = two_uniforms(mix(key ^ np.uint64(FP_PLACE)))
                 g = mix(key ^ np.uint64(FP_SIZE))
-                src = min(int(u_src * count[v]), count[v] - 1)
+                src = min(int(u_src * real), real - 1)
                 sw = max(np.float64(boxes[v, src, 2] - boxes[v, src, 0]), 1.0)
                 sh = max(np.float64(boxes[v, src, 3] - boxes[v, src, 1]), 1.0)
                 fw = min(max(np.rint(sw * np.exp(fp_size_std * gauss[g >> _S48])), 4.0), size)
@@ -233,11 +234,12 @@ def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, 
             out_pixels[v, out], out_distance[v, out] = c_pix[a], c_dist[a]
             out += 1
         out_count[v] = out
-        for pad in range(out, k):  # as the envs pad: class and instance -1, zeros
-            out_class[v, pad], out_instance[v, pad] = -1, -1
-            for d in range(4):
-                out_boxes[v, pad, d] = 0
-            out_pixels[v, pad], out_distance[v, pad] = 0, 0
+        # padding as the envs pad (class and instance -1, zeros), one contiguous run per array
+        out_class[v, out:] = -1
+        out_instance[v, out:] = -1
+        out_boxes[v, out:, :] = 0
+        out_pixels[v, out:] = 0
+        out_distance[v, out:] = 0
 
 
 __all__ = ["apply_noise", "flicker_array", "gaussian_table", "hash_array"]

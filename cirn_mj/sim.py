@@ -138,6 +138,119 @@ def _render_option() -> mujoco.MjvOption:
     return option
 
 
+class _FrustumCull:
+    """Leaves the scene geoms that lie wholly outside a view's frustum out of mjr_render.
+
+    The segmentation pass draws every geom whose segid is >= 0; each costs a few
+    microseconds of GL calls and vertex work on llvmpipe's calling thread, though from one
+    pose only about a third of a room's geoms are in view. A geom whose bounding sphere lies
+    wholly outside one of the frustum's four side planes (they meet at the eye, so they
+    also bound what is behind it) has no fragment in the image: setting its segid to -1 for
+    that render changes no pixel. The geoms drawn keep their order, so depth ties resolve
+    as before, and their segids (the id colours) are untouched. The spheres are padded so
+    that float32 rounding in GL cannot matter.
+
+    It writes the `segid` field of the scene's mjvGeom structs in place, through a strided
+    view: a Python loop over geoms per view would cost more than culling saves. `of` checks
+    that layout against the bindings and returns None (no culling) if it does not hold.
+    """
+
+    PAD_RELATIVE, PAD_METRES = 1e-3, 1e-2
+
+    def __init__(self, segid: np.ndarray, centers: np.ndarray, radii: np.ndarray,
+                 tangents: np.ndarray):
+        self._segid = segid  # (n,) int32 view of the scene's geoms' segid fields
+        self._shown = segid.copy()  # their values as mjv_updateScene set them
+        self._centers = np.hstack([centers, np.ones((len(centers), 1))])  # (n, 4): x, y, z, 1
+        # A centre this far outside a plane (or farther) is out of view; columns: planes.
+        self._limit = np.repeat(-radii[:, None], 4, axis=1)
+        self._tangents = [float(t) for t in tangents]  # right, left, top, bottom half-angles
+
+    @classmethod
+    def of(cls, model: mujoco.MjModel, scn: mujoco.MjvScene) -> _FrustumCull | None:
+        n = scn.ngeom
+        cam = scn.camera[0]
+        if n < 2 or cam.orthographic or cam.frustum_near <= 0:
+            return None
+        geoms = scn.geoms
+        # mjvisualize.h: `int segid; float size[3];`, so segid is the 4 bytes before size.
+        first = geoms[0].size.ctypes.data
+        stride = geoms[1].size.ctypes.data - first
+        if stride <= 0 or any(geoms[i].size.ctypes.data != first + i * stride for i in range(n)):
+            return None
+        raw = (ctypes.c_char * (stride * (n - 1) + 4)).from_address(first - 4)
+        segid = np.ndarray((n,), dtype=np.int32, buffer=raw, strides=(stride,))
+        if any(int(segid[i]) != geoms[i].segid for i in range(n)):
+            return None
+        probe = int(segid[0])  # a write through the view must reach the struct
+        segid[0] = -7
+        reached = geoms[0].segid == -7
+        segid[0] = probe
+        if not reached:
+            return None
+        centers = np.array([geoms[i].pos for i in range(n)], dtype=np.float64)
+        radii = np.array([cls._radius(model, geoms[i]) for i in range(n)])
+        radii = radii * (1 + cls.PAD_RELATIVE) + cls.PAD_METRES
+        # The frustum as mjr_render sets it (render_gl3.c setView) for a square viewport.
+        half = cam.frustum_width or 0.5 * (cam.frustum_top - cam.frustum_bottom)
+        tangents = np.array([cam.frustum_center + half, half - cam.frustum_center,
+                             cam.frustum_top, -cam.frustum_bottom]) / cam.frustum_near
+        return cls(segid, centers, radii, tangents)
+
+    @staticmethod
+    def _radius(model: mujoco.MjModel, geom) -> float:
+        """A sphere about the geom's position holding everything renderGeom draws for it;
+        inf (never culled) for kinds not listed (planes, height fields, flex, skins...)."""
+        g, s = mujoco.mjtGeom, np.asarray(geom.size, dtype=np.float64)
+        kind = geom.type
+        if kind == g.mjGEOM_BOX:
+            r = float(np.linalg.norm(s))
+        elif kind in (g.mjGEOM_SPHERE, g.mjGEOM_ELLIPSOID):
+            r = float(s.max())
+        elif kind == g.mjGEOM_CYLINDER:
+            r = math.hypot(max(s[0], s[1]), s[2])
+        elif kind == g.mjGEOM_CAPSULE:
+            r = math.hypot(max(s[0], s[1]), s[2] + max(s[0], s[1]))
+        elif kind == g.mjGEOM_MESH and geom.dataid >= 0:  # dataid: 2 * mesh id (+1: hull)
+            mesh = geom.dataid // 2
+            adr, num = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+            r = float(np.linalg.norm(model.mesh_vert[adr:adr + num], axis=1).max(initial=0.0))
+        else:
+            return math.inf
+        return max(r, float(geom.modelrbound))
+
+    def hide_outside(self, pos: np.ndarray, forward: np.ndarray, up: np.ndarray) -> None:
+        """Set segid -1 on the geoms outside the view from `pos` (the rest as they were)."""
+        # Plain floats: a dozen numpy calls on 3-vectors would cost more than the culling
+        # saves. The camera frame as mjr_lookAt builds it: forward, side = forward x up,
+        # then the true up = side x forward.
+        fx, fy, fz = (float(v) for v in forward)
+        ux, uy, uz = (float(v) for v in up)
+        n = math.sqrt(fx * fx + fy * fy + fz * fz)
+        fx, fy, fz = fx / n, fy / n, fz / n
+        sx, sy, sz = fy * uz - fz * uy, fz * ux - fx * uz, fx * uy - fy * ux
+        n = math.sqrt(sx * sx + sy * sy + sz * sz)
+        sx, sy, sz = sx / n, sy / n, sz / n
+        vx, vy, vz = sy * fz - sz * fy, sz * fx - sx * fz, sx * fy - sy * fx
+        px, py, pz = (float(v) for v in pos)
+        # Inward unit normals of the right, left, top and bottom planes (tan * forward -+
+        # side or up), with the offset that makes each column a signed distance.
+        planes = []
+        for t, (ax, ay, az) in zip(self._tangents, ((-sx, -sy, -sz), (sx, sy, sz),
+                                                     (-vx, -vy, -vz), (vx, vy, vz))):
+            nx, ny, nz = t * fx + ax, t * fy + ay, t * fz + az
+            n = math.sqrt(nx * nx + ny * ny + nz * nz)
+            nx, ny, nz = nx / n, ny / n, nz / n
+            planes.append((nx, ny, nz, -(nx * px + ny * py + nz * pz)))
+        distance = self._centers @ np.array(planes).T  # (n, 4)
+        outside = (distance < self._limit).any(axis=1)
+        self._segid[:] = np.where(outside, -1, self._shown)
+
+    def restore(self) -> None:
+        """Every segid as mjv_updateScene set it (for anyone reading the scene later)."""
+        self._segid[:] = self._shown
+
+
 class SceneRenderer:
     """Off-screen renderer of a scene's ego views: RGB, instance segmentation, detections.
 
@@ -147,7 +260,7 @@ class SceneRenderer:
 
     def __init__(self, scene: Scene | str | os.PathLike, size: int = IMAGE_SIZE,
                  min_pixels: int = MIN_PIXELS, model: mujoco.MjModel | None = None,
-                 data: mujoco.MjData | None = None):
+                 data: mujoco.MjData | None = None, optimise: bool = True):
         if int(size) < 1:
             raise CirnError(f"image size {size!r} must be a positive number of pixels")
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
@@ -162,7 +275,23 @@ class SceneRenderer:
         self.instances = self.scene.instances
 
         self._gl = make_context(self.size, self.size)
-        self._con = mujoco.MjrContext(self.model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        # `optimise` (the default) turns on the speed-ups that leave every pixel as it was:
+        # an offscreen buffer of exactly the image's size and frustum culling (see
+        # `_FrustumCull`). False renders as before them; the tests compare the two.
+        self.optimise = bool(optimise)
+        off = self.model.vis.global_
+        offsize = (off.offwidth, off.offheight)
+        if self.optimise:
+            # mjr_render clears the viewport with the scissor test on; when the viewport is
+            # the whole buffer, Mesa clears its tiles directly, otherwise llvmpipe draws a
+            # full-screen quad, about 0.3 ms a view (half the rasteriser's time in an empty
+            # room). The viewport, projection and clear values are the same, so are the
+            # pixels. MjrContext reads the size only when made: restore the model's own.
+            off.offwidth = off.offheight = self.size
+        try:
+            self._con = mujoco.MjrContext(self.model, mujoco.mjtFontScale.mjFONTSCALE_150)
+        finally:
+            off.offwidth, off.offheight = offsize
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._con)
         self._rect = mujoco.MjrRect(0, 0, self.size, self.size)
         self._option = _render_option()
@@ -188,6 +317,7 @@ class SceneRenderer:
         # the same pose gives a mono view. The frustum (fovy, near, far) stays as computed.
         self._eyes = (self._seg_scene.camera[0], self._seg_scene.camera[1])
         self._segid_to_shifted = self._segment_lookup()
+        self._cull = _FrustumCull.of(self.model, self._seg_scene) if self.optimise else None
         self._rgb_scene = mujoco.MjvScene(self.model, maxgeom)
 
         n_pixels = self.size * self.size
@@ -242,6 +372,8 @@ class SceneRenderer:
                                mujoco.mjtCatBit.mjCAT_ALL, self._seg_scene)
         if self._seg_scene.ngeom != ngeom:  # the segment lookup is by position in the scene
             raise CirnError(f"scene {self.scene.name!r} changed its number of visible geoms")
+        if self._cull is not None:  # geoms moved, and the update restored every segid
+            self._cull = _FrustumCull.of(self.model, self._seg_scene)
         for index, box in (aabbs or {}).items():
             self._extract.aabbs[index] = box
 
@@ -255,7 +387,12 @@ class SceneRenderer:
             eye.pos[:] = pos
             eye.forward[:] = forward
             eye.up[:] = up
-        mujoco.mjr_render(self._rect, self._seg_scene, self._con)
+        if self._cull is not None:
+            self._cull.hide_outside(pos, forward, up)
+            mujoco.mjr_render(self._rect, self._seg_scene, self._con)
+            self._cull.restore()
+        else:
+            mujoco.mjr_render(self._rect, self._seg_scene, self._con)
         # IDCOLOR writes id = r | g << 8 | b << 16 (alpha above it: consumers mask with
         # SEGMENT_ID_MASK). Ids are < 2**16 (checked in __init__).
         if self._read_rgba is not None:
