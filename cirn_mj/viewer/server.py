@@ -33,6 +33,30 @@ DEFAULT_PORT = 8080
 NO_MATCH = "(no episode matches the filters)"
 CHOOSE = "(choose an episode)"
 
+# The arrow keys of a focused slider move the slider only, not the 3D camera as well.
+# viser's keyboard camera controls (client/src/CameraControls.tsx) listen on `document` for
+# WASD/QE and the arrow keys and let only <input>, <textarea> and <select> targets type in
+# peace; a Mantine slider's thumb is a <div role="slider">, so every arrow-key step of the
+# timeline also rotated the camera (50 deg/s for as long as the key was down: about 0.6 m of
+# camera travel per step in `living_room_test_00`) and asked for redraws until the key came
+# up. Without a GPU each redraw is SwiftShader rasterising the whole canvas (about 100 ms
+# here, the main thread blocked in the readback), and the step's reply from the server had
+# to wait behind those redraws: the median slider step was about 220 ms with the camera
+# moving and about 37 ms without (A/B in one process; `cirn-mj bench-view --json` 215 -> 38
+# ms back to back, 2-core VM, SwiftShader). viser has no
+# setting for this, so the panel carries a listener on <body> (React handles the key on
+# #root, below it, first) that stops an arrow keydown from a slider before it reaches
+# `document`. Only keydown: a key that went down elsewhere still comes up for the camera.
+# An <img> that fails to load runs its onerror, which is how a GUI HTML element (set as
+# innerHTML) can run code; a flag keeps it to one listener per page.
+SLIDER_KEYS_HTML = (
+    '<img alt="" style="display:none" src="data:image/gif;base64,AA" onerror="'
+    "if(!window.__cirnSliderKeys){window.__cirnSliderKeys=true;"
+    "document.body.addEventListener('keydown',function(e){"
+    "if(e.key.indexOf('Arrow')===0&amp;&amp;e.target.closest&amp;&amp;e.target.closest('[role=slider]'))"
+    'e.stopPropagation();});}">'
+)
+
 
 def check_port(host: str, port: int) -> None:
     """Fail with one sentence when `host:port` cannot be listened on."""
@@ -106,6 +130,7 @@ class EpisodeViewer:
     def _build_gui(self) -> None:
         gui = self.server.gui
         gui.configure_theme(control_width="large", show_logo=False)
+        self.g_keys = gui.add_html(SLIDER_KEYS_HTML)
         tabs = gui.add_tab_group()
         with tabs.add_tab("Episode"):
             self.g_episode = gui.add_markdown("No episode open.")
