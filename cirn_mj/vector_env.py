@@ -7,8 +7,16 @@ flat tables over all states of all its scenes when it is built:
 
 - `next_state` (all states x 5), scenes' state ids shifted to one global range;
 - every state's detections, flat with offsets (observations are gathered per step);
-- per (state, target): the best similarity to the target among the classes in view, whether
-  Done succeeds, and the distance to the nearest goal.
+- per (state, target the scene can be asked for): the distance to the nearest goal (Done
+  succeeds exactly where it is 0) and which class in view is the most similar to the target
+  (the best similarity is looked up from it). These columns are the scene's own: a room uses
+  the few targets of its room type, not all of the suite's, and `_column` maps (scene,
+  target) to its column. A target without one (another room type's, or absent from the
+  room) is never a goal there, and its best similarity is taken from the view's detections.
+
+Over thousands of rooms the tables take gigabytes, so they are filled room by room into
+arrays grown in place (no per-room pieces that would be resident beside the whole), and the
+env keeps no `NavGraph`s: `graph(k)` rebuilds one exactly from the tables when asked.
 
 Finished episodes are reset in the same `step` call (gymnasium's "same-step" autoreset):
 `terminated` / `truncated` / `info["success"]` describe the step that ended the old
@@ -27,8 +35,8 @@ import numpy as np
 from cirn_mj import rules
 from cirn_mj.embeddings import load_embeddings
 from cirn_mj.errors import CirnError
-from cirn_mj.navcache import load_scene_cache
-from cirn_mj.navgraph import DEFAULT_START_RULE, UNREACHABLE, check_start_rule
+from cirn_mj.navcache import load_scene_cache, visible_instances
+from cirn_mj.navgraph import DEFAULT_START_RULE, UNREACHABLE, NavGraph, check_start_rule
 from cirn_mj.perception import as_perception
 from cirn_mj.rules import MAX_DETECTIONS, episode_length
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
@@ -68,53 +76,68 @@ class VectorObjectNavEnv:
         t_index = {c: i for i, c in enumerate(self.target_classes)}
         sim = np.stack([embeddings.similarities(VOCABULARY[c], VOCABULARY)
                         for c in self.target_classes]).astype(np.float32)  # (T, V)
-        n_t = len(self.target_classes)
+        # (T, V + 1): the last column, -inf, is the best similarity of an empty view (and
+        # what a padding detection's class -1 reads).
+        self._sim = np.concatenate([sim, np.full((len(sim), 1), rules.NOTHING_IN_VIEW, np.float32)], axis=1)
+        lookups = [_exact_lookup(row) for row in sim]
+        # A room's columns are its room type's distinct targets: as wide as the widest type.
+        n_columns = max(len({CLASS_ID[c] for c in cs}) for cs in targets.values())
+        self._column = np.full((len(self.scenes), len(self.target_classes)), -1, dtype=np.int8)
+        best_dtype = _index_dtype(len(VOCABULARY))
 
-        offsets, nxt, det_parts, view_sim, goal, dist = [0], [], [], [], [], []
-        scene_targets, start_lists, self.graphs = [], [], []
+        offsets, draw = [0], []
+        self._cells, self._instance_class, self._n_instances = [], [], []
+        next_state = _Rows((5,), np.int32)
+        # Goal distances fit int8 in today's rooms (at most 30 actions); a room needing more
+        # widens the table.
+        per_target = _Rows((n_columns,), np.dtype([("dist", np.int8), ("best", best_dtype)]))
+        records, counts_rows, starts = _Rows((self.ROW,), np.int16), _Rows((), np.uint8), _Rows((), np.int32)
         self.scene_max_steps = np.empty(len(self.scenes), dtype=np.int32)
         # One cache at a time, kept only as the compact rows below: thousands of rooms fit.
         for k, name in enumerate(self.scenes):
             cache = load_scene_cache(name, cache_directory)
             g = cache.graph
-            self.graphs.append(g)  # per scene, in `scenes` order
-            base = offsets[-1]
-            nxt.append((g.next_state + base).astype(self._state_dtype(base + g.n_states)))
-            offsets.append(base + g.n_states)
+            base, n = offsets[-1], g.n_states
+            next_state.add((g.next_state.astype(np.int64) + base).astype(self._state_dtype(base + n)))
+            offsets.append(base + n)
+            # What `graph(k)` needs beyond the tables (a few bytes a state).
+            self._cells.append(np.array(g.cells))
+            self._instance_class.append(np.array(g.instance_class))
+            self._n_instances.append(g.visible.shape[1])
             inst, boxes, pixels, distance, det_offsets = self._truncated_detections(cache)
             counts = np.diff(det_offsets)
             cls = g.instance_class[inst]
-            det_parts.append((self._detection_rows(cls, inst, boxes, pixels, distance), counts))
-            # Best similarity in view, per state and target (-inf: nothing in view).
-            vs = np.stack([rules.best_similarity(sim[ti], cls, det_offsets) for ti in range(n_t)],
-                          axis=1) if n_t else np.zeros((g.n_states, 0), np.float32)
-            view_sim.append(vs)
-            gl = np.zeros((g.n_states, n_t), dtype=bool)
-            dd = np.full((g.n_states, n_t), UNREACHABLE, dtype=np.int32)
+            records.add(self._detection_rows(cls, inst, boxes, pixels, distance))
+            counts_rows.add(counts.astype(np.uint8))  # at most MAX_DETECTIONS (48) a view
             allowed = [t for t in targets.get(cache.scene.room_type, ()) if CLASS_ID[t] in g.instance_class]
-            rows = np.repeat(np.arange(g.n_states), counts)  # the state of each detection
-            for c in allowed:
-                ti = t_index[CLASS_ID[c]]
-                gl[:, ti] = rules.views_seeing(cls, distance, rows, g.n_states, CLASS_ID[c])
-                dd[:, ti] = g.distances_to(gl[:, ti])
-            goal.append(gl)
-            dist.append(dd.astype(np.int16) if dd.max(initial=0) < np.iinfo(np.int16).max else dd)
-            valid = [(t_index[CLASS_ID[c]],
-                      g.start_states(dd[:, t_index[CLASS_ID[c]]], self.start_rule) + base)
-                     for c in allowed]
-            valid = [(ti, s) for ti, s in valid if len(s)]
-            scene_targets.append([ti for ti, _ in valid])
-            start_lists.append([s for _, s in valid])
+            dist = np.full((n, n_columns), UNREACHABLE, dtype=np.int32)
+            best = np.full((n, n_columns), len(VOCABULARY), dtype=best_dtype)
+            rows = np.repeat(np.arange(n), counts)  # the state of each detection
+            for c in dict.fromkeys(CLASS_ID[t] for t in allowed):  # distinct, in order
+                ti, j = t_index[c], int((self._column[k] >= 0).sum())
+                self._column[k, ti] = j
+                dist[:, j] = g.distances_to(rules.views_seeing(cls, distance, rows, n, c))
+                # Best similarity in view (-inf: nothing in view), kept as the class giving it.
+                best[:, j] = lookups[ti](rules.best_similarity(sim[ti], cls, det_offsets))
+            rows_of = np.empty((n, n_columns), dtype=[("dist", _signed_dtype(dist.max(initial=0))),
+                                                       ("best", best_dtype)])
+            rows_of["dist"], rows_of["best"] = dist, best
+            per_target.add(rows_of)
+            draw.append([])
+            for t in allowed:  # as drawn before: repeated targets count twice
+                ti = t_index[CLASS_ID[t]]
+                s = g.start_states(dist[:, self._column[k, ti]], self.start_rule) + base
+                if len(s):
+                    draw[-1].append((ti, starts.n, len(s)))
+                    starts.add(s.astype(self._state_dtype(base + n)))
             self.scene_max_steps[k] = episode_length(max_steps, cache.scene.room_type)
 
         self.state_offsets = np.array(offsets, dtype=np.int64)
-        self.next_state = _concatenate(nxt)
-        self.view_sim = _concatenate(view_sim)
-        self.goal = _concatenate(goal)
-        self.dist = _concatenate(dist)
-        self._flatten_detections(det_parts)
+        self.next_state = next_state.array()
+        self._per_target = per_target.array()
+        self._flatten_detections(records, counts_rows)
         # Episode draws: per scene its targets; per (scene, target) its starts, flat.
-        self._n_targets = np.array([len(t) for t in scene_targets], dtype=np.int64)
+        self._n_targets = np.array([len(d) for d in draw], dtype=np.int64)
         self._drawable = np.flatnonzero(self._n_targets > 0)
         if not len(self._drawable):
             raise CirnError(f"none of the {len(self.scenes)} scenes holds a findable target among "
@@ -123,14 +146,10 @@ class VectorObjectNavEnv:
         self._targets_of = np.zeros((len(self.scenes), width), dtype=np.int64)
         self._start_off = np.zeros((len(self.scenes), width), dtype=np.int64)
         self._start_cnt = np.zeros((len(self.scenes), width), dtype=np.int64)
-        flat, pos = [], 0
-        for k, (ts, ss) in enumerate(zip(scene_targets, start_lists)):
-            for j, (ti, s) in enumerate(zip(ts, ss)):
-                self._targets_of[k, j] = ti
-                self._start_off[k, j], self._start_cnt[k, j] = pos, len(s)
-                flat.append(s)
-                pos += len(s)
-        self._starts = _concatenate(flat)
+        for k, d in enumerate(draw):
+            for j, (ti, off, cnt) in enumerate(d):
+                self._targets_of[k, j], self._start_off[k, j], self._start_cnt[k, j] = ti, off, cnt
+        self._starts = starts.array()
         self._target_ids = np.array(self.target_classes, dtype=np.int32)
         self._target_names = np.array([VOCABULARY[c] for c in self.target_classes])
 
@@ -176,16 +195,16 @@ class VectorObjectNavEnv:
         rows[:, 8:10] = np.ascontiguousarray(distance, dtype=np.float32).view(np.int16).reshape(-1, 2)
         return rows
 
-    def _flatten_detections(self, parts) -> None:
-        counts = [c for _, c in parts]
-        shift = int(sum(int(c.sum()) for c in counts))
-        self.det_count = _concatenate(counts).astype(np.int32)
-        self.det_offset = np.concatenate([[0], np.cumsum(self.det_count[:-1], dtype=np.int64)])
+    def _flatten_detections(self, records: "_Rows", counts: "_Rows") -> None:
+        shift = records.n
         # A last all-padding row (class and instance -1) is what every empty slot reads.
-        pad = self._detection_rows(np.array([-1]), np.array([-1]), np.zeros((1, 4)), np.zeros(1), np.zeros(1))
-        self._records = _concatenate([rows for rows, _ in parts] + [pad])
-        parts.clear()
+        records.add(self._detection_rows(np.array([-1]), np.array([-1]), np.zeros((1, 4)), np.zeros(1), np.zeros(1)))
+        self._records = records.array()
         self._pad_row = shift
+        self.det_count = counts.array()
+        # Where each state's rows start: int32 while the rows fit (half of int64's bytes).
+        self.det_offset = np.zeros(len(self.det_count), dtype=self._state_dtype(shift + 1))
+        np.cumsum(self.det_count[:-1], dtype=self.det_offset.dtype, out=self.det_offset[1:])
         # Observations are as wide as the busiest view of these scenes (at most
         # MAX_DETECTIONS, as in ObjectNavEnv), plus room for the most false positives a noisy
         # perception model can add to it: then no view is ever cut that ObjectNavEnv's 48
@@ -195,6 +214,21 @@ class VectorObjectNavEnv:
         self.max_detections = int(min(MAX_DETECTIONS, busiest + self.perception.max_false_positives))
         self._gather_width = int(min(MAX_DETECTIONS, busiest))
         self._arange_k = np.arange(self._gather_width)
+
+    def _lookup(self, state, scene, target):
+        """(distance to the nearest goal, best similarity in view) of each (state, scene,
+        target), as the wide per-target tables held them: one gather of the scene's column
+        (dist int8, best class); a target without a column in its scene is never a goal
+        there (UNREACHABLE) and its best similarity is read off the view's detections."""
+        col = self._column[scene, target]
+        row = self._per_target[state, col]
+        dist, best = row["dist"], self._sim[target, row["best"]]
+        missing = col < 0
+        if missing.any():
+            dist = np.where(missing, UNREACHABLE, dist)
+            classes = self._records[self._detection_slots(state[missing]), 0]  # padding: -1
+            best[missing] = self._sim[target[missing, None], classes].max(axis=1)
+        return dist, best
 
     # --- API ----------------------------------------------------------------------------------
     def reset(self, seed: int | None = None):
@@ -207,11 +241,11 @@ class VectorObjectNavEnv:
         actions = rules.check_actions(actions, self.num_envs)
         self.steps += 1
         self.state[:] = rules.next_states(self.next_state, self.state, actions)
-        here = (self.state, self.target)
+        dist, view_best = self._lookup(self.state, self.scene, self.target)
         reward, success, terminated, truncated, self.best_sim = rules.judge_steps(
-            actions, self.goal[here], self.view_sim[here], self.best_sim, self.steps,
+            actions, dist == 0, view_best, self.best_sim, self.steps,
             self.scene_max_steps[self.scene])
-        info = self._info(success)
+        info = self._info(success, dist)
         ended = terminated | truncated
         if self.autoreset and ended.any():
             self._new_episodes(ended)
@@ -228,10 +262,14 @@ class VectorObjectNavEnv:
         self.target[idx] = self._targets_of[scene, j]
         self.state[idx] = self._starts[self._start_off[scene, j] + pick]
         self.steps[idx] = 0
-        self.best_sim[idx] = self.view_sim[self.state[idx], self.target[idx]]
-        self.optimal[idx] = self.dist[self.state[idx], self.target[idx]] + 1
+        self._start_values(idx)
         if not self.perception.identity:  # drawn only then: gt runs keep their random stream
             self.episode_seed[idx] = self.rng.integers(2**31, size=n)
+
+    def _start_values(self, slots) -> None:
+        dist, best = self._lookup(self.state[slots], self.scene[slots], self.target[slots])
+        self.best_sim[slots] = best
+        self.optimal[slots] = dist.astype(np.int64) + 1
 
     def set_episodes(self, scene, target_class, state, slots=None, episode_seed=None) -> None:
         """Start episodes at given (scene index, target class id, global state) in `slots`
@@ -249,12 +287,18 @@ class VectorObjectNavEnv:
         self.state[slots] = state
         self.steps[slots] = 0
         self.episode_seed[slots] = 0 if episode_seed is None else episode_seed
-        self.best_sim[slots] = self.view_sim[self.state[slots], self.target[slots]]
-        self.optimal[slots] = self.dist[self.state[slots], self.target[slots]] + 1
+        self._start_values(slots)
 
     def observe(self) -> dict:
         """The current observations of every slot (what `reset` and `step` return)."""
         return self._observe()
+
+    def _detection_slots(self, state) -> np.ndarray:
+        """(len(state), gather width) rows of `_records`: each view's, then the padding row."""
+        count = np.minimum(self.det_count[state], self._gather_width)
+        slot = self.det_offset[state][:, None] + self._arange_k
+        slot[self._arange_k >= count[:, None]] = self._pad_row
+        return slot
 
     def _observe(self) -> dict:
         count = np.minimum(self.det_count[self.state], self._gather_width)
@@ -272,10 +316,45 @@ class VectorObjectNavEnv:
         local = self.state - self.state_offsets[self.scene]  # the scene's own state id, as ObjectNavEnv's
         return self.perception.apply(obs, self.episode_seed, self.steps, local, width=self.max_detections)
 
-    def _info(self, success: np.ndarray) -> dict:
+    def _info(self, success: np.ndarray, dist: np.ndarray | None = None) -> dict:
+        if dist is None:
+            dist, _ = self._lookup(self.state, self.scene, self.target)
         return {"success": success, "scene": self.scene.copy(), "state": self.state.copy(),
                 "steps": self.steps.copy(), "optimal_length": self.optimal.copy(),
-                "distance_to_goal": self.dist[self.state, self.target].astype(np.int32)}
+                "distance_to_goal": dist.astype(np.int32)}
+
+    def distance_to_goal(self, slots=None) -> np.ndarray:
+        """int32 per slot of `slots` (default: all): the fewest actions (without Done) to a
+        goal of its target, UNREACHABLE where none can be reached (`info["distance_to_goal"]`)."""
+        slots = np.arange(self.num_envs) if slots is None else np.atleast_1d(np.asarray(slots, dtype=np.int64))
+        return self._lookup(self.state[slots], self.scene[slots], self.target[slots])[0].astype(np.int32)
+
+    def goal_states(self, k: int, target_id: int) -> np.ndarray:
+        """(states of scene k,) bool, by the scene's own state ids: where Done succeeds for
+        class `target_id` in this env (never, for a target the scene has no column for)."""
+        a, b = self.state_offsets[k], self.state_offsets[k + 1]
+        col = self._column[k, self.target_classes.index(int(target_id))] \
+            if int(target_id) in self.target_classes else -1
+        if col < 0:
+            return np.zeros(b - a, dtype=bool)
+        return self._per_target[a:b, col]["dist"] == 0
+
+    def graph(self, k: int) -> NavGraph:
+        """Scene k's `NavGraph`, rebuilt from the tables (equal to its cache's): the env keeps
+        none, as their transitions and visibility tables would double the env's memory.
+        A new object at each call; keep it while it is needed."""
+        k = int(k)
+        a, b = int(self.state_offsets[k]), int(self.state_offsets[k + 1])
+        counts = self.det_count[a:b].astype(np.int64)
+        offsets = np.concatenate([[0], np.cumsum(counts)])
+        first = int(self.det_offset[a]) if b > a else 0
+        rows = self._records[first:first + int(offsets[-1])]
+        pixels = np.ascontiguousarray(rows[:, 6:8]).view(np.int32)[:, 0]
+        distance = np.ascontiguousarray(rows[:, 8:10]).view(np.float32)[:, 0]
+        # The success rule's visibility, from the views as cut (the cache's is judged on them).
+        visible = visible_instances(offsets, rows[:, 1], pixels, distance, self._n_instances[k])
+        return NavGraph(self._cells[k], (self.next_state[a:b] - a).astype(np.int32), visible,
+                        self._instance_class[k])
 
     def local_state(self, global_state: int) -> tuple[int, int]:
         """(scene index, the scene's own state id) of a global state id."""
@@ -283,18 +362,61 @@ class VectorObjectNavEnv:
         return k, int(global_state - self.state_offsets[k])
 
 
-def _concatenate(parts: list) -> np.ndarray:
-    """`np.concatenate(parts)`, emptying `parts` as it copies, so that the pieces and the
-    whole are not held at once (over thousands of rooms the tables take gigabytes)."""
-    if not parts:
-        return np.zeros(0)
-    first = parts[0]
-    out = np.empty((sum(len(p) for p in parts), *first.shape[1:]), dtype=np.result_type(*parts))
-    at = 0
-    for i in range(len(parts)):
-        piece, parts[i] = parts[i], None
-        out[at:at + len(piece)] = piece
-        at += len(piece)
-        del piece
-    parts.clear()
-    return out
+class _Rows:
+    """A table filled room by room: one array grown in place by `ndarray.resize` (a realloc,
+    which for big arrays remaps pages instead of copying), at most 1/8 over its final size.
+    Per-room pieces concatenated at the end were resident twice over: the allocator kept the
+    freed pieces' memory beside the whole (0.4 GiB of 1.3 at 800 rooms). Rows of a wider
+    dtype than the table's widen the table."""
+
+    GROWTH = 1.125
+
+    def __init__(self, shape: tuple, dtype):
+        self._a = np.zeros((0, *shape), dtype=dtype)
+        self.n = 0
+
+    def add(self, rows: np.ndarray) -> None:
+        if not np.can_cast(rows.dtype, self._a.dtype):
+            self._a = self._a.astype(np.promote_types(rows.dtype, self._a.dtype))
+        need = self.n + len(rows)
+        if need > len(self._a):
+            self._a.resize((max(need, int(len(self._a) * self.GROWTH) + 4096), *self._a.shape[1:]),
+                           refcheck=False)
+        self._a[self.n:need] = rows
+        self.n = need
+
+    def array(self) -> np.ndarray:
+        """The rows, as one array of exactly `n` (the table is handed over)."""
+        a, self._a = self._a, None
+        a.resize((self.n, *a.shape[1:]), refcheck=False)
+        return a
+
+
+def _index_dtype(n: int):
+    """The smallest unsigned integer holding 0..n."""
+    return np.uint8 if n <= np.iinfo(np.uint8).max else np.uint16 if n <= np.iinfo(np.uint16).max else np.uint32
+
+
+def _signed_dtype(largest: int):
+    """The smallest signed integer holding -1..largest."""
+    return next(t for t in (np.int8, np.int16, np.int32, np.int64) if largest <= np.iinfo(t).max)
+
+
+def _exact_lookup(row: np.ndarray):
+    """A function from float32 values taken from `row` (or -inf) to the index of an entry of
+    `row` holding exactly those bits (len(row) for -inf): `row[index]` gives the value back
+    bit for bit, so a class index (one byte) can stand for a similarity (four)."""
+    bits = row.view(np.int32)
+    order = np.argsort(bits, kind="stable")
+    keys = bits[order]
+    empty = np.array([rules.NOTHING_IN_VIEW], dtype=np.float32).view(np.int32)[0]
+
+    def lookup(values: np.ndarray) -> np.ndarray:
+        want = np.ascontiguousarray(values, dtype=np.float32).view(np.int32)
+        pos = np.minimum(np.searchsorted(keys, want), len(keys) - 1)
+        found = keys[pos] == want
+        if not (found | (want == empty)).all():
+            raise CirnError("a best similarity that is not one of the class similarities")
+        return np.where(found, order[pos], len(row))
+
+    return lookup

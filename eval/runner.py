@@ -221,12 +221,18 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
     pending = iter(specs)
     first = np.zeros(n, dtype=bool)
     geodesic: dict[tuple[int, int], np.ndarray] = {}
+    graphs: dict[int, object] = {}
+
+    def graph(k: int):
+        """Scene k's NavGraph, rebuilt by the env once (it keeps none, to stay small)."""
+        if k not in graphs:
+            graphs[k] = env.graph(k)
+        return graphs[k]
 
     def metres(k: int, target_id: int) -> np.ndarray:
         """Geodesic metres to the target from each state of scene k (as `ObjectNavEnv`'s)."""
         if (k, target_id) not in geodesic:
-            graph = env.graphs[k]
-            geodesic[(k, target_id)] = graph.metres_to(graph.goal_states(target_id))
+            geodesic[(k, target_id)] = graph(k).metres_to(graph(k).goal_states(target_id))
         return geodesic[(k, target_id)]
 
     def start(slots: list[int]) -> list[int]:
@@ -239,7 +245,7 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
                 continue
             e = spec.episode
             k = scene_index[e.scene]
-            local = env.graphs[k].state_at(*e.start)
+            local = graph(k).state_at(*e.start)
             if local is None:
                 raise ValueError(f"episode {spec.id}: start {e.start} is not a state of {e.scene!r}")
             filled.append(slot)
@@ -262,8 +268,8 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
         base = env.state_offsets[env.scene[slot]]
         playing.actions = act_buf[slot, :t].tolist()
         playing.states = (state_buf[slot, :t + 1] - base).tolist()
-        playing.path_m = env.graphs[env.scene[slot]].path_metres(playing.states)
-        emit(playing.record(end, success, int(env.dist[env.state[slot], env.target[slot]]), error))
+        playing.path_m = graph(int(env.scene[slot])).path_metres(playing.states)
+        emit(playing.record(end, success, int(env.distance_to_goal([slot])[0]), error))
 
     first[start(list(range(n)))] = True
     obs = env.observe()

@@ -117,7 +117,7 @@ def test_single_env_vector_env_cache_and_viewer_agree(crafted, monkeypatch):
             assert done and single["success"] == succeeds, f"single env, {name}"
             assert reward == (rules.SUCCESS_REWARD if succeeds else rules.STEP_PENALTY)
             assert bool(info["success"][k]) == succeeds, f"vector env, {name}"
-            assert bool(vec.goal[state, 0]) == succeeds, f"vector env table, {name}"
+            assert bool(vec.goal_states(0, tid)[state]) == succeeds, f"vector env table, {name}"
             assert bool(env.graph.goal_states(tid)[state]) == succeeds, f"cache goal states, {name}"
             record = EpisodeRecord.finished(f"edge-{k}", SCENE, "bathroom", target, _start(cache.graph, state),
                                             1, [], [state], "running", False, -1)

@@ -139,7 +139,7 @@ def test_vector_env_tables_are_compact_and_exact(cache_dir):
     wide = states * (5 * 8 + n_t * (4 + 1 + 4) + 8 + 8) + len(vec._records) * 32
     tables = sum(v.nbytes for v in vars(vec).values() if isinstance(v, np.ndarray))
     assert tables < 0.75 * wide
-    assert vec.next_state.dtype == np.int32 and vec.dist.dtype == np.int16
+    assert vec.next_state.dtype == np.int32 and vec._per_target["dist"].dtype == np.int8
     cache = load_scene_cache(SCENES[1], cache_dir)
     base = int(vec.state_offsets[1])
     for local in range(0, cache.graph.n_states, 97):
