@@ -118,7 +118,9 @@ class DetectionExtractor:
         neighbours in a strided array is much slower.
         """
         starts = self._run_starts(ids)
-        segment = ids[starts] & SEGMENT_ID_MASK
+        segment = ids[starts]
+        if segment.dtype.itemsize > 3:  # whole RGBA pixels: alpha above the id bits
+            segment &= SEGMENT_ID_MASK
         return self._from_runs(starts, np.take(lookup, segment, mode="clip"), camera_pos)
 
     def _run_starts(self, values: np.ndarray) -> np.ndarray:

@@ -99,15 +99,17 @@ def visible_instances(offsets, det_instance, det_pixels, det_distance, n_instanc
     return visible
 
 
-def build_scene_cache(scene: Scene | str, size: int = IMAGE_SIZE) -> SceneCache:
-    """Build (without saving) the cache of one scene: graph, detections, visibility."""
+def build_scene_cache(scene: Scene | str, size: int = IMAGE_SIZE,
+                      optimise: bool = True) -> SceneCache:
+    """Build (without saving) the cache of one scene: graph, detections, visibility.
+    `optimise=False` renders without `SceneRenderer`'s speed-ups (same bytes; for tests)."""
     scene = scene if isinstance(scene, Scene) else load_scene(scene)
     start = time.perf_counter()
     cells, next_state = build_transitions(scene)
     graph_stub = NavGraph(cells, next_state, np.zeros((0, 0), bool), scene.class_ids)
     offsets = np.zeros(graph_stub.n_states + 1, dtype=np.int64)
     parts = []
-    with SceneRenderer(scene, size) as renderer:
+    with SceneRenderer(scene, size, optimise=optimise) as renderer:
         for s in range(graph_stub.n_states):
             det = renderer.detect(Pose(*graph_stub.pose_of(s)))
             parts.append(det)

@@ -16,7 +16,10 @@ camera machinery (`mujoco.Renderer`, collision checks).
 `SceneRenderer.detect` is the fast path used by the environment. The scene is static, so
 `mjv_updateScene` runs once; each view then only overwrites the scene's GL camera, renders
 segment ids with `mjr_render`, reads the pixels into a preallocated buffer and maps ids to
-instance indices through a lookup table, without `MjData` or kinematics.
+instance indices through a lookup table, without `MjData` or kinematics. Two speed-ups
+leave every id as it was (`optimise=False` turns them off, for the tests that say so):
+geoms wholly outside the view are left out of the render (`_FrustumCull`), and the pass
+draws into a framebuffer of its own, sized and formatted for ids (`_SegmentTarget`).
 """
 
 from __future__ import annotations
@@ -157,14 +160,19 @@ class _FrustumCull:
 
     PAD_RELATIVE, PAD_METRES = 1e-3, 1e-2
 
-    def __init__(self, segid: np.ndarray, centers: np.ndarray, radii: np.ndarray,
+    def __init__(self, segid: np.ndarray, pos: np.ndarray, radii: np.ndarray,
                  tangents: np.ndarray):
-        self._segid = segid  # (n,) int32 view of the scene's geoms' segid fields
-        self._shown = segid.copy()  # their values as mjv_updateScene set them
-        self._centers = np.hstack([centers, np.ones((len(centers), 1))])  # (n, 4): x, y, z, 1
+        self._segid, self._pos = segid, pos  # views of the geoms' segid and pos fields
+        self._centers = np.ones((len(pos), 4))  # x, y, z, 1: one product gives distances
         # A centre this far outside a plane (or farther) is out of view; columns: planes.
         self._limit = np.repeat(-radii[:, None], 4, axis=1)
         self._tangents = [float(t) for t in tangents]  # right, left, top, bottom half-angles
+        self.refresh()
+
+    def refresh(self) -> None:
+        """Read the geoms' positions and segids again (after mjv_updateScene)."""
+        self._shown = self._segid.copy()
+        self._centers[:, :3] = self._pos
 
     @classmethod
     def of(cls, model: mujoco.MjModel, scn: mujoco.MjvScene) -> _FrustumCull | None:
@@ -172,30 +180,33 @@ class _FrustumCull:
         cam = scn.camera[0]
         if n < 2 or cam.orthographic or cam.frustum_near <= 0:
             return None
-        geoms = scn.geoms
-        # mjvisualize.h: `int segid; float size[3];`, so segid is the 4 bytes before size.
+        geoms = [scn.geoms[i] for i in range(n)]
+        # mjvisualize.h: `int segid; float size[3]; float pos[3];`: segid is the 4 bytes
+        # before size, pos the 12 after it. Checked here, value by value, write included.
         first = geoms[0].size.ctypes.data
         stride = geoms[1].size.ctypes.data - first
-        if stride <= 0 or any(geoms[i].size.ctypes.data != first + i * stride for i in range(n)):
+        if stride <= 0 or any(g.size.ctypes.data != first + i * stride
+                              for i, g in enumerate(geoms)):
             return None
-        raw = (ctypes.c_char * (stride * (n - 1) + 4)).from_address(first - 4)
+        raw = (ctypes.c_char * (stride * (n - 1) + 28)).from_address(first - 4)
         segid = np.ndarray((n,), dtype=np.int32, buffer=raw, strides=(stride,))
-        if any(int(segid[i]) != geoms[i].segid for i in range(n)):
+        pos = np.ndarray((n, 3), dtype=np.float32, buffer=raw, offset=16, strides=(stride, 4))
+        if any(int(segid[i]) != g.segid or not np.array_equal(pos[i], g.pos)
+               for i, g in enumerate(geoms)):
             return None
-        probe = int(segid[0])  # a write through the view must reach the struct
+        probe = int(segid[0])
         segid[0] = -7
         reached = geoms[0].segid == -7
         segid[0] = probe
         if not reached:
             return None
-        centers = np.array([geoms[i].pos for i in range(n)], dtype=np.float64)
-        radii = np.array([cls._radius(model, geoms[i]) for i in range(n)])
+        radii = np.array([cls._radius(model, g) for g in geoms])
         radii = radii * (1 + cls.PAD_RELATIVE) + cls.PAD_METRES
         # The frustum as mjr_render sets it (render_gl3.c setView) for a square viewport.
         half = cam.frustum_width or 0.5 * (cam.frustum_top - cam.frustum_bottom)
         tangents = np.array([cam.frustum_center + half, half - cam.frustum_center,
                              cam.frustum_top, -cam.frustum_bottom]) / cam.frustum_near
-        return cls(segid, centers, radii, tangents)
+        return cls(segid, pos, radii, tangents)
 
     @staticmethod
     def _radius(model: mujoco.MjModel, geom) -> float:
@@ -251,6 +262,78 @@ class _FrustumCull:
         self._segid[:] = self._shown
 
 
+class _SegmentTarget:
+    """The segmentation pass's own framebuffer: colour GL_RG8, depth GL_DEPTH_COMPONENT32F,
+    exactly the image's size. mjr_render draws into whatever framebuffer is bound (and
+    binds MuJoCo's offscreen one again when done, which the RGB path keeps using).
+
+    MuJoCo's offscreen buffer (RGBA8, 32-bit float depth with 8-bit stencil, the model's
+    offwidth x offheight, 640 x 640 for 300-pixel views) costs llvmpipe more than the ids
+    need, for the same coverage and depths:
+
+    - its scissored glClear covers only part of a larger buffer, so llvmpipe clears by
+      drawing a full-screen quad; over the whole buffer it clears its tiles directly
+      (about 0.3 ms a view);
+    - the same float32 depths without the stencil the segmentation pass never uses halve
+      the depth buffer's memory traffic (about 0.1 ms a view);
+    - ids are r | g << 8 (b is 0: `_segment_lookup` checks there are < 2**16; alpha is
+      never read), so two channels, read back as one little-endian uint16 per pixel.
+    """
+
+    _RG, _RG8, _DEPTH32F = 0x8227, 0x822B, 0x8CAC
+    _FRAMEBUFFER, _READ_FRAMEBUFFER, _RENDERBUFFER = 0x8D40, 0x8CA8, 0x8D41
+    _COLOR0, _DEPTH, _COMPLETE, _PACK_ALIGNMENT = 0x8CE0, 0x8D00, 0x8CD5, 0x0D05
+
+    def __init__(self, gl, size: int, mujoco_fbo: int, ids: np.ndarray):
+        self._gl, self._size, self._mujoco_fbo = gl, size, mujoco_fbo
+        self._ids, self._pointer = ids, ctypes.c_void_p(ids.ctypes.data)
+        self._fbo = int(gl.glGenFramebuffers(1))
+        self._buffers = [int(b) for b in gl.glGenRenderbuffers(2)]
+        gl.glBindFramebuffer(self._FRAMEBUFFER, self._fbo)
+        for buffer, fmt, attachment in zip(self._buffers, (self._RG8, self._DEPTH32F),
+                                           (self._COLOR0, self._DEPTH)):
+            gl.glBindRenderbuffer(self._RENDERBUFFER, buffer)
+            gl.glRenderbufferStorage(self._RENDERBUFFER, fmt, size, size)
+            gl.glFramebufferRenderbuffer(self._FRAMEBUFFER, attachment, self._RENDERBUFFER, buffer)
+        complete = gl.glCheckFramebufferStatus(self._FRAMEBUFFER) == self._COMPLETE
+        gl.glBindFramebuffer(self._FRAMEBUFFER, mujoco_fbo)
+        if not complete:
+            self.free()
+            raise RuntimeError("segmentation framebuffer incomplete")
+        # Rows of 2 * size bytes, unpadded (MuJoCo's context sets the same for its RGB rows).
+        gl.glPixelStorei(self._PACK_ALIGNMENT, 1)
+        # Per view: PyOpenGL's raw entry points, without its argument conversion.
+        from OpenGL.raw.GL.VERSION.GL_1_0 import glReadPixels
+        from OpenGL.raw.GL.VERSION.GL_3_0 import glBindFramebuffer
+        self._bind_fbo, self._read_pixels = glBindFramebuffer, glReadPixels
+
+    @classmethod
+    def make(cls, size: int, mujoco_fbo: int, ids: np.ndarray) -> _SegmentTarget | None:
+        """The target in the current GL context, or None where PyOpenGL or the formats are
+        missing (then MuJoCo's own buffer is used)."""
+        try:
+            from OpenGL import GL
+            return cls(GL, size, mujoco_fbo, ids)
+        except Exception:  # no PyOpenGL, no GL platform, or an incomplete framebuffer
+            return None
+
+    def bind(self) -> None:
+        self._bind_fbo(self._FRAMEBUFFER, self._fbo)
+
+    def read(self) -> np.ndarray:
+        """The ids of the last render (flat uint16, bottom row first); MuJoCo's offscreen
+        framebuffer bound again afterwards, as mjr_render leaves it, for any GL call after."""
+        self._bind_fbo(self._READ_FRAMEBUFFER, self._fbo)
+        self._read_pixels(0, 0, self._size, self._size, self._RG, _GL_UNSIGNED_BYTE,
+                          self._pointer)
+        self._bind_fbo(self._FRAMEBUFFER, self._mujoco_fbo)
+        return self._ids
+
+    def free(self) -> None:
+        self._gl.glDeleteRenderbuffers(2, self._buffers)
+        self._gl.glDeleteFramebuffers(1, [self._fbo])
+
+
 class SceneRenderer:
     """Off-screen renderer of a scene's ego views: RGB, instance segmentation, detections.
 
@@ -275,23 +358,7 @@ class SceneRenderer:
         self.instances = self.scene.instances
 
         self._gl = make_context(self.size, self.size)
-        # `optimise` (the default) turns on the speed-ups that leave every pixel as it was:
-        # an offscreen buffer of exactly the image's size and frustum culling (see
-        # `_FrustumCull`). False renders as before them; the tests compare the two.
-        self.optimise = bool(optimise)
-        off = self.model.vis.global_
-        offsize = (off.offwidth, off.offheight)
-        if self.optimise:
-            # mjr_render clears the viewport with the scissor test on; when the viewport is
-            # the whole buffer, Mesa clears its tiles directly, otherwise llvmpipe draws a
-            # full-screen quad, about 0.3 ms a view (half the rasteriser's time in an empty
-            # room). The viewport, projection and clear values are the same, so are the
-            # pixels. MjrContext reads the size only when made: restore the model's own.
-            off.offwidth = off.offheight = self.size
-        try:
-            self._con = mujoco.MjrContext(self.model, mujoco.mjtFontScale.mjFONTSCALE_150)
-        finally:
-            off.offwidth, off.offheight = offsize
+        self._con = mujoco.MjrContext(self.model, mujoco.mjtFontScale.mjFONTSCALE_150)
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._con)
         self._rect = mujoco.MjrRect(0, 0, self.size, self.size)
         self._option = _render_option()
@@ -317,6 +384,10 @@ class SceneRenderer:
         # the same pose gives a mono view. The frustum (fovy, near, far) stays as computed.
         self._eyes = (self._seg_scene.camera[0], self._seg_scene.camera[1])
         self._segid_to_shifted = self._segment_lookup()
+        # `optimise` (the default) turns on the speed-ups that leave every id as it was:
+        # frustum culling and a framebuffer of the segmentation pass's own (`_FrustumCull`,
+        # `_SegmentTarget`). False renders as before them; the tests compare the two.
+        self.optimise = bool(optimise)
         self._cull = _FrustumCull.of(self.model, self._seg_scene) if self.optimise else None
         self._rgb_scene = mujoco.MjvScene(self.model, maxgeom)
 
@@ -332,6 +403,8 @@ class SceneRenderer:
         self._ids32 = self._rgba.reshape(-1).view("<u4")
         self._read_rgba = _raw_read_pixels() if self.model.vis.quality.offsamples == 0 else None
         self._rgba_pointer = ctypes.c_void_p(self._rgba.ctypes.data)
+        self._target = (_SegmentTarget.make(self.size, self._con.offFBO, self._ids)
+                        if self.optimise and self._read_rgba is not None else None)
         self._extract = DetectionExtractor(self.scene.class_ids, self.scene.aabbs, self.size,
                                            self.size, min_pixels, flip_rows=True)
 
@@ -372,8 +445,8 @@ class SceneRenderer:
                                mujoco.mjtCatBit.mjCAT_ALL, self._seg_scene)
         if self._seg_scene.ngeom != ngeom:  # the segment lookup is by position in the scene
             raise CirnError(f"scene {self.scene.name!r} changed its number of visible geoms")
-        if self._cull is not None:  # geoms moved, and the update restored every segid
-            self._cull = _FrustumCull.of(self.model, self._seg_scene)
+        if self._cull is not None:  # geoms moved (the update wrote every segid as well)
+            self._cull.refresh()
         for index, box in (aabbs or {}).items():
             self._extract.aabbs[index] = box
 
@@ -387,12 +460,16 @@ class SceneRenderer:
             eye.pos[:] = pos
             eye.forward[:] = forward
             eye.up[:] = up
+        if self._target is not None:
+            self._target.bind()
         if self._cull is not None:
             self._cull.hide_outside(pos, forward, up)
             mujoco.mjr_render(self._rect, self._seg_scene, self._con)
             self._cull.restore()
         else:
             mujoco.mjr_render(self._rect, self._seg_scene, self._con)
+        if self._target is not None:
+            return self._target.read()  # into self._ids
         # IDCOLOR writes id = r | g << 8 | b << 16 (alpha above it: consumers mask with
         # SEGMENT_ID_MASK). Ids are < 2**16 (checked in __init__).
         if self._read_rgba is not None:
@@ -421,7 +498,9 @@ class SceneRenderer:
         return det, self._labels(ids)
 
     def _labels(self, ids: np.ndarray) -> np.ndarray:
-        shifted = np.take(self._segid_to_shifted, ids & SEGMENT_ID_MASK, mode="clip")
+        if ids.dtype.itemsize > 3:  # whole RGBA pixels: alpha above the id bits
+            ids = ids & SEGMENT_ID_MASK
+        shifted = np.take(self._segid_to_shifted, ids, mode="clip")
         shifted = shifted.reshape(self.size, self.size)
         return (shifted[::-1] - 1).astype(np.int32)
 
@@ -441,6 +520,9 @@ class SceneRenderer:
     def close(self) -> None:
         if self._con is not None:
             self._gl.make_current()
+            if self._target is not None:
+                self._target.free()
+                self._target = None
             self._con.free()
             self._con = None
             self._gl.free()
