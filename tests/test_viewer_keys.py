@@ -11,7 +11,7 @@ import pytest
 
 from cirn_mj.viewer import browser
 from cirn_mj.viewer.bench import random_walk
-from cirn_mj.viewer.server import EpisodeViewer, free_port, start_server, stop_server
+from cirn_mj.viewer.server import loopback_viewer
 
 from conftest import SCENES
 
@@ -30,30 +30,23 @@ def test_slider_arrow_keys_step_the_episode_and_leave_the_camera_alone(scene_cac
         pytest.skip(why)
     scene_cache(SCENES["bathroom"])
     record = random_walk(SCENES["bathroom"], 6)
-    port = free_port()
-    server = start_server("127.0.0.1", port)
-    viewer = EpisodeViewer(server, [record])
-    try:
+    with loopback_viewer([record]) as (viewer, url), browser.headless_chromium() as context:
         viewer.open(record)
-        with browser.headless_chromium() as context:
-            page = browser.open_viewer(context, f"http://127.0.0.1:{port}")
-            browser.wait_for_scene(page)
-            page.wait_for_function("() => window.__viserMutable && window.__viserMutable.cameraControl")
-            before = camera(page)
-            for k in (1, 2, 3):
-                browser.move_slider(page, "ArrowRight", k)
-            browser.move_slider(page, "ArrowLeft", 2)
-            assert viewer.step == 2
-            after = camera(page)
-            assert np.allclose(before, after, atol=1e-6), f"the camera moved by {after - before}"
+        page = browser.open_viewer(context, url)
+        browser.wait_for_scene(page)
+        page.wait_for_function("() => window.__viserMutable && window.__viserMutable.cameraControl")
+        before = camera(page)
+        for k in (1, 2, 3):
+            browser.move_slider(page, "ArrowRight", k)
+        browser.move_slider(page, "ArrowLeft", 2)
+        assert viewer.step == 2
+        after = camera(page)
+        assert np.allclose(before, after, atol=1e-6), f"the camera moved by {after - before}"
 
-            page.evaluate("() => document.activeElement && document.activeElement.blur()")
-            page.keyboard.down("ArrowRight")
-            time.sleep(0.5)
-            page.keyboard.up("ArrowRight")
-            moved = np.linalg.norm(camera(page) - after)
-            assert moved > 1e-3, "off the slider the arrow keys still turn the camera"
-            assert viewer.step == 2
-    finally:
-        viewer.close()
-        stop_server(server)
+        page.evaluate("() => document.activeElement && document.activeElement.blur()")
+        page.keyboard.down("ArrowRight")
+        time.sleep(0.5)
+        page.keyboard.up("ArrowRight")
+        moved = np.linalg.norm(camera(page) - after)
+        assert moved > 1e-3, "off the slider the arrow keys still turn the camera"
+        assert viewer.step == 2

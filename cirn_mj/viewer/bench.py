@@ -102,28 +102,21 @@ def _video_rate(record: EpisodeRecord) -> dict:
 
 def _browser_timings(record: EpisodeRecord, slider_steps: int = 20) -> dict:
     from cirn_mj.viewer import browser
-    from cirn_mj.viewer.server import EpisodeViewer, free_port, start_server, stop_server
+    from cirn_mj.viewer.server import loopback_viewer
 
-    port = free_port()
-    server = start_server("127.0.0.1", port)
-    viewer = EpisodeViewer(server, [record])
-    try:
+    with loopback_viewer([record]) as (viewer, url), browser.headless_chromium() as context:
         viewer.open(record)
-        with browser.headless_chromium() as context:
-            start = time.perf_counter()
-            page = browser.open_viewer(context, f"http://127.0.0.1:{port}")
-            page_s = time.perf_counter() - start
-            browser.wait_for_scene(page)
-            open_s = time.perf_counter() - start
-            for future in viewer.frames.prefetch(record):
-                future.result()
-            in_page, server_ms = [], []
-            for k in range(1, min(slider_steps, record.steps) + 1):
-                in_page.append(browser.move_slider(page, "ArrowRight", k))
-                server_ms.append(1000 * viewer.last_step_seconds)
-    finally:
-        viewer.close()
-        stop_server(server)
+        start = time.perf_counter()
+        page = browser.open_viewer(context, url)
+        page_s = time.perf_counter() - start
+        browser.wait_for_scene(page)
+        open_s = time.perf_counter() - start
+        for future in viewer.frames.prefetch(record):
+            future.result()
+        in_page, server_ms = [], []
+        for k in range(1, min(slider_steps, record.steps) + 1):
+            in_page.append(browser.move_slider(page, "ArrowRight", k))
+            server_ms.append(1000 * viewer.last_step_seconds)
     return {"open_panel_s": page_s, "open_s": open_s,
             "slider_ms_median": 1000 * statistics.median(in_page), "slider_ms_max": 1000 * max(in_page),
             "server_step_ms": statistics.mean(server_ms)}

@@ -10,7 +10,7 @@ import argparse
 from cirn_mj.files import atomic_write
 from cirn_mj.viewer import browser
 from cirn_mj.eval.records import find_episode, load_records
-from cirn_mj.viewer.server import EpisodeViewer, free_port, start_server, stop_server
+from cirn_mj.viewer.server import loopback_viewer
 
 SIZE = {"width": 1440, "height": 1020}
 
@@ -19,24 +19,17 @@ def screenshot(path: str, episode: str, step: int | None, out: str) -> None:
     records = load_records(path)
     record = find_episode(records, episode)
     step = record.steps * 2 // 3 if step is None else step
-    port = free_port()
-    server = start_server("127.0.0.1", port)
-    viewer = EpisodeViewer(server, records)
-    try:
+    with loopback_viewer(records) as (viewer, url), browser.headless_chromium() as context:
         viewer.open(record, step=step)
-        with browser.headless_chromium() as context:
-            page = context.pages[0]
-            page.set_viewport_size(SIZE)
-            page.goto(f"http://127.0.0.1:{port}/?fixedDpr=1")
-            browser.wait_for_step(page, step, 30)
-            browser.wait_for_scene(page)
-            for toast in page.locator(".mantine-Notification-closeButton").all():
-                toast.click()  # "software WebGL" notices: true here, noise in a picture
-            browser.settled_canvas(page, wait_s=1.5)
-            atomic_write(out, page.screenshot())
-    finally:
-        viewer.close()
-        stop_server(server)
+        page = context.pages[0]
+        page.set_viewport_size(SIZE)
+        page.goto(f"{url}/?fixedDpr=1")
+        browser.wait_for_step(page, step, 30)
+        browser.wait_for_scene(page)
+        for toast in page.locator(".mantine-Notification-closeButton").all():
+            toast.click()  # "software WebGL" notices: true here, noise in a picture
+        browser.settled_canvas(page, wait_s=1.5)
+        atomic_write(out, page.screenshot())
     print(f"wrote {out} ({record.key}, step {step})")
 
 

@@ -102,6 +102,20 @@ def stop_server(server) -> None:
         server.stop()
 
 
+@contextlib.contextmanager
+def loopback_viewer(records: list[EpisodeRecord], live: bool = False):
+    """An `EpisodeViewer` of `records` on a free loopback port, closed and stopped on exit:
+    yields (viewer, its URL). For the screenshot, the bench and the tests."""
+    port = free_port("127.0.0.1")
+    server = start_server("127.0.0.1", port)
+    viewer = EpisodeViewer(server, records, live=live)
+    try:
+        yield viewer, f"http://127.0.0.1:{port}"
+    finally:
+        viewer.close()
+        stop_server(server)
+
+
 class EpisodeViewer:
     """The viewer's state and GUI on `server`: `records` to pick from, one open at a time."""
 
