@@ -28,7 +28,7 @@ from cirn_mj.viewer import browser, panel
 from cirn_mj.viewer.frames import FrameRenderer
 from cirn_mj.viewer.live import LiveRun, live_specs
 from cirn_mj.viewer.room import opening_camera, room_model
-from cirn_mj.viewer.server import EpisodeViewer, free_port, start_server, stop_server
+from cirn_mj.viewer.server import free_port, loopback_viewer
 
 from conftest import SCENES, run_cli, write_small_suite
 
@@ -163,9 +163,7 @@ def test_picker_filters_and_labels(results):
 
 def test_viewer_opens_steps_plays_and_picks(results):
     records = load_records(results)
-    server = start_server("127.0.0.1", free_port())
-    viewer = EpisodeViewer(server, records)
-    try:
+    with loopback_viewer(records) as (viewer, _):
         record = longest(records)
         viewer.open(record)
         assert viewer.step == 0 and viewer.g_slider.max == record.steps
@@ -174,9 +172,9 @@ def test_viewer_opens_steps_plays_and_picks(results):
         assert viewer.step == record.steps and "end: " in viewer.g_step.content
         viewer.step_by(-1)
         assert viewer.step == record.steps - 1
-        assert server.scene.get_handle_by_name("/episode/path/line") is not None
-        assert server.scene.get_handle_by_name("/episode/goals/0") is not None
-        assert server.scene.get_handle_by_name("/room/opaque") is not None
+        assert viewer.server.scene.get_handle_by_name("/episode/path/line") is not None
+        assert viewer.server.scene.get_handle_by_name("/episode/goals/0") is not None
+        assert viewer.server.scene.get_handle_by_name("/room/opaque") is not None
         # The picker: filter, then choose an episode of another run.
         viewer.g_filters["agent"].value = "random"
         options = viewer.g_pick.options
@@ -189,9 +187,6 @@ def test_viewer_opens_steps_plays_and_picks(results):
         while viewer.step < viewer.record.steps and time.monotonic() < deadline:
             time.sleep(0.05)
         assert viewer.step == viewer.record.steps
-    finally:
-        viewer.close()
-        stop_server(server)
 
 
 def test_runner_on_step_sees_every_step_and_changes_nothing(suite_file):
@@ -213,12 +208,10 @@ def test_live_mode_streams_steps_and_keeps_finished_episodes(suite_file):
     suite = load_suite(str(suite_file))
     specs = live_specs(suite, 3)
     assert len({s.episode.scene for s in specs}) == 3, "room types in turn"
-    server = start_server("127.0.0.1", free_port())
-    viewer = EpisodeViewer(server, [], live=True)
     shown = []
-    original = viewer.show_step
-    viewer.show_step = lambda step: (shown.append((viewer.record.key, step)), original(step))
-    try:
+    with loopback_viewer([], live=True) as (viewer, _):
+        original = viewer.show_step
+        viewer.show_step = lambda step: (shown.append((viewer.record.key, step)), original(step))
         run = LiveRun(viewer, make_agent("oracle"), specs, suite, "oracle", pace=False)
         run.run()
         assert [r.id for r in run.finished] == [s.id for s in specs]
@@ -229,9 +222,6 @@ def test_live_mode_streams_steps_and_keeps_finished_episodes(suite_file):
         assert "all 3 episodes done" in viewer.g_live.content
         viewer.g_pick.value = panel.option_label(run.finished[0])  # finished ones stay browsable
         assert viewer.record.key == run.finished[0].key and not viewer.following()
-    finally:
-        viewer.close()
-        stop_server(server)
 
 
 # --- bad input: one sentence, exit 2 --------------------------------------------------------------

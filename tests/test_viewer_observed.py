@@ -167,21 +167,16 @@ def test_continuous_poses_drive_the_frames_and_the_paths(scene_cache, renderer):
     np.testing.assert_array_equal(room.draw(poses, k), room.draw([Pose(*p) for p in shifted], k))
     assert not np.array_equal(room.draw(poses, k), room.draw(renderer.poses(grid), k))
 
-    from cirn_mj.viewer.server import EpisodeViewer, free_port, start_server, stop_server
+    from cirn_mj.viewer.server import loopback_viewer
 
-    server = start_server("127.0.0.1", free_port())
-    viewer = EpisodeViewer(server, [record])
-    try:
+    with loopback_viewer([record]) as (viewer, _):
         viewer.open(record)
-        line = server.scene.get_handle_by_name("/episode/path/line")
+        line = viewer.server.scene.get_handle_by_name("/episode/path/line")
         np.testing.assert_allclose(line.points[:, 0, :2], [p[:2] for p in shifted[:-1]], atol=1e-6)
         np.testing.assert_allclose(line.points[:, 1, :2], [p[:2] for p in shifted[1:]], atol=1e-6)
         viewer.g_slider.value = k
         assert viewer.step == k and f"x {shifted[k][0]:.2f} y {shifted[k][1]:.2f}" in viewer.g_step.content
         assert "continuous motion" in viewer.g_episode.content
-    finally:
-        viewer.close()
-        stop_server(server)
     with pytest.raises(CirnError, match="poses for"):
         record_poses(replace(grid, poses=shifted[:-1]))
 
@@ -351,14 +346,12 @@ def test_the_3d_room_moves_pushed_objects_with_the_slider(pushed, scene_cache, t
     corners = parts["opaque"].vertices @ vtf.SO3(quat).as_matrix().T + pos
     np.testing.assert_allclose(np.concatenate([corners.min(0), corners.max(0)]), can.aabb, atol=1e-6)
 
-    from cirn_mj.viewer.server import EpisodeViewer, free_port, start_server, stop_server
+    from cirn_mj.viewer.server import loopback_viewer
 
     grid = replace(record, id="push-0003", poses=None, objects=None)
-    server = start_server("127.0.0.1", free_port())
-    viewer = EpisodeViewer(server, [record, grid])
-    try:
+    with loopback_viewer([record, grid]) as (viewer, _):
         viewer.open(record)
-        handle = server.scene.get_handle_by_name(f"{OBJECTS}/{CAN}")
+        handle = viewer.server.scene.get_handle_by_name(f"{OBJECTS}/{CAN}")
         np.testing.assert_allclose(handle.position, pos)
         viewer.g_slider.value = record.steps
         assert viewer.step == record.steps
@@ -368,9 +361,6 @@ def test_the_3d_room_moves_pushed_objects_with_the_slider(pushed, scene_cache, t
         viewer.open(grid)
         np.testing.assert_allclose(handle.position, pos)
         np.testing.assert_allclose(handle.wxyz, quat)
-    finally:
-        viewer.close()
-        stop_server(server)
     from cirn_mj.viewer import export
 
     moves = []
