@@ -108,3 +108,8 @@ def test_bench_scenes_command_prints_json_and_a_summary(capsys, monkeypatch):
     assert "Ray: n/a (Ray is not installed)" in text and "procedural-10k is not generated" in text
     bad = run_cli(capsys, "bench", "scenes", "--train-set", "nope")
     assert bad.returncode != 0 and "nope" in bad.stderr
+    only_train = json.loads(run_cli(capsys, "bench", "scenes", "--json", "--rooms", "0").stdout)
+    assert only_train["rooms"] == 0 and "generate_s_per_scene" not in only_train and TRAIN_KEYS <= set(only_train)
+    assert run_cli(capsys, "bench", "scenes", "--rooms", "0").stdout.startswith("training on procedural-10k: n/a")
+    bad = run_cli(capsys, "bench", "scenes", "--rooms", "-1")
+    assert bad.returncode == 2 and "--rooms must be 0" in bad.stderr and "-1" in bad.stderr

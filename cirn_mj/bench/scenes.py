@@ -317,7 +317,8 @@ def bench_scenes(rooms: int = 4, train_set: SceneSet | str = DEFAULT_TRAIN_SET,
     """`bench_generation` and `bench_train_sets` in one result, with the machine and its load
     average (1, 5, 15 minutes) read before the run: other jobs on the cores bend every rate."""
     load = os.getloadavg() if hasattr(os, "getloadavg") else None
-    out = bench_generation(rooms, ray=ray)
+    # rooms=0: the training part alone (measuring a big set need not generate throwaway rooms)
+    out = bench_generation(rooms, ray=ray) if rooms else {"rooms": 0}
     out.update(bench_train_sets(train_set, suite=suite, **train))
     out["machine"] = {**machine(), "load_average": [round(x, 2) for x in load] if load else None}
     return out
@@ -329,17 +330,7 @@ def summary(result: dict) -> str:
         return none if value is None or (isinstance(value, float) and math.isnan(value)) else format(value, fmt)
 
     r = result
-    lines = [f"generation, {r['rooms']} room(s) ({', '.join(r['room_types'])}) on one worker:"]
-    lines.append(f"  generate {num(r['generate_s_per_scene'])} s + cache {num(r['cache_s_per_scene'])} "
-                 f"s per room; {num(r['single_rooms_per_s'])} rooms/s")
-    lines.append(f"  {r['workers']} local workers, {r['local_rooms']} rooms: "
-                 f"{num(r['local_rooms_per_s'])} rooms/s, speedup {num(r['local_speedup'], '.2f')}")
-    if r["ray_speedup"] is None:
-        lines.append(f"  Ray: n/a ({r['ray_note']})")
-    else:
-        lines.append(f"  Ray, {r['workers']} CPUs, {r['ray_rooms']} rooms: {num(r['ray_rooms_per_s'])} "
-                     f"rooms/s, speedup {num(r['ray_speedup'], '.2f')} (target >= "
-                     f"{r['ray_speedup_target']}; Ray started in {num(r['ray_start_s'], '.1f')} s)")
+    lines = [] if not r["rooms"] else _generation_lines(r, num)
     if r["train_steps_ratio"] is None:
         lines.append(f"training on {r['train_set']}: n/a ({r['train_note']})")
     else:
@@ -354,3 +345,18 @@ def summary(result: dict) -> str:
     lines.append(f"machine: {m.get('cpu_count')} cores, load average before the run "
                  f"{m.get('load_average')}")
     return "\n".join(lines)
+
+
+def _generation_lines(r: dict, num) -> list[str]:
+    lines = [f"generation, {r['rooms']} room(s) ({', '.join(r['room_types'])}) on one worker:"]
+    lines.append(f"  generate {num(r['generate_s_per_scene'])} s + cache {num(r['cache_s_per_scene'])} "
+                 f"s per room; {num(r['single_rooms_per_s'])} rooms/s")
+    lines.append(f"  {r['workers']} local workers, {r['local_rooms']} rooms: "
+                 f"{num(r['local_rooms_per_s'])} rooms/s, speedup {num(r['local_speedup'], '.2f')}")
+    if r["ray_speedup"] is None:
+        lines.append(f"  Ray: n/a ({r['ray_note']})")
+    else:
+        lines.append(f"  Ray, {r['workers']} CPUs, {r['ray_rooms']} rooms: {num(r['ray_rooms_per_s'])} "
+                     f"rooms/s, speedup {num(r['ray_speedup'], '.2f')} (target >= "
+                     f"{r['ray_speedup_target']}; Ray started in {num(r['ray_start_s'], '.1f')} s)")
+    return lines

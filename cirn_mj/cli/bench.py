@@ -17,7 +17,8 @@ def add_commands(sub) -> None:
     b.add_argument("--views", type=int, default=200, help="views (render) or steps (env) per scene")
     b.add_argument("--size", type=int, default=300)
     b.add_argument("--rooms", type=int, default=4,
-                   help="scenes: rooms generated on one worker (2x that on 2 workers, local and Ray)")
+                   help="scenes: rooms generated on one worker (2x that on 2 workers, local and Ray); "
+                        "0: only the training part")
     b.add_argument("--train-set", default="procedural-10k",
                    help="scenes: the big set whose train rooms are trained on (must be generated)")
     b.add_argument("--json", action="store_true", help="print one JSON object")
@@ -67,8 +68,8 @@ def _scenes(args) -> dict:
     from cirn_mj.scene_sets import load_scene_set
     from cirn_mj.tasks import load_suite
 
-    if args.rooms < 1:
-        raise CirnError(f"--rooms must be at least 1, got {args.rooms}")
+    if args.rooms < 0:
+        raise CirnError(f"--rooms must be 0 (the training part only) or more, got {args.rooms}")
     load_scene_set(args.train_set), load_suite(args.suite)  # unknown names fail before the run
     return bench_scenes(rooms=args.rooms, train_set=args.train_set, suite=args.suite)
 
