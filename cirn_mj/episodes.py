@@ -43,7 +43,8 @@ def sample_episodes(scenes, count: int, seed: int, targets: dict | None = None,
     check_start_rule(start_rule)
     targets = TARGETS if targets is None else targets
     rng = np.random.default_rng(seed)
-    pools = []  # per scene: [(target, dist, starts)]
+    pools = []  # per scene: (name, graph, [(target, dist, starts)]); the graph, not the whole
+    # cache, so that hundreds of val rooms do not hold all their detections at once
     for name in scenes:
         cache = load_scene_cache(name, cache_directory)
         g = cache.graph
@@ -56,7 +57,7 @@ def sample_episodes(scenes, count: int, seed: int, targets: dict | None = None,
             if len(starts):
                 options.append((cls, dist, starts))
         if options:
-            pools.append((cache, options))
+            pools.append((cache.scene.name, g, options))
     if not pools:
         raise CirnError(f"no episodes possible: none of the scenes holds a reachable target of {targets}")
     episodes, seen = [], set()
@@ -65,15 +66,15 @@ def sample_episodes(scenes, count: int, seed: int, targets: dict | None = None,
         tries += 1
         if tries > 50 * count + 1000:
             raise CirnError(f"could only draw {len(episodes)} distinct episodes of {count}")
-        cache, options = pools[int(rng.integers(len(pools)))]
+        name, graph, options = pools[int(rng.integers(len(pools)))]
         cls, dist, starts = options[int(rng.integers(len(options)))]
         state = int(starts[int(rng.integers(len(starts)))])
-        key = (cache.scene.name, cls, state)
+        key = (name, cls, state)
         if distinct and key in seen:
             continue
         seen.add(key)
-        path = cache.graph.shortest_path(state, dist)
-        episodes.append(Episode(cache.scene.name, cls, cache.graph.pose_of(state), len(path), tuple(path)))
+        path = graph.shortest_path(state, dist)
+        episodes.append(Episode(name, cls, graph.pose_of(state), len(path), tuple(path)))
     return episodes
 
 
