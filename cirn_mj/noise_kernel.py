@@ -9,9 +9,11 @@ implementation of every draw.
 Every draw is a pure function of integer keys: splitmix64 (wrapping uint64 arithmetic) chains
 the keys, `unit32` and `two_uniforms` turn hash bits into uniforms, and Gaussians are
 read from a table of 2^16 normal quantiles, four per hash (16 bits each): no transcendental
-function is evaluated per draw, so the noise is the same on every CPU that numpy and numba
-support (the quantiles are computed once, in float64, by `statistics.NormalDist`), and the
-Gaussians are truncated at +-4.3 sigma (the quantile of 1 - 2^-17).
+function is evaluated per detection (the quantiles are computed once, in float64, by
+`statistics.NormalDist`; the Gaussians are truncated at +-4.3 sigma, the quantile of
+1 - 2^-17), so the noise does not hang on numpy's CPU-specific SIMD log/sin/cos. A false
+positive's size still goes through one `exp` (libm), so a 1-ulp libm difference on another
+platform could move one such box by a pixel.
 """
 
 from __future__ import annotations

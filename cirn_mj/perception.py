@@ -80,10 +80,11 @@ def hash_keys(stream: int, *keys) -> np.ndarray:
     """uint64 hash of integer keys (broadcast together), one per element: pure, vectorised."""
     from cirn_mj.noise_kernel import hash_array
 
+    if not keys:  # the stream's own hash
+        return hash_array(int(stream), np.zeros((0, 1), np.int64))[0]
     arrays = np.broadcast_arrays(*(np.asarray(k) for k in keys))
     shape = arrays[0].shape
-    stacked = np.stack([_int64_bits(a).reshape(-1) for a in arrays]) if arrays else np.zeros((0, 1), np.int64)
-    out = hash_array(int(stream), stacked)
+    out = hash_array(int(stream), np.stack([_int64_bits(a).reshape(-1) for a in arrays]))
     return out.reshape(shape) if shape else out[0]
 
 

@@ -290,15 +290,19 @@ class _SegmentTarget:
         self._fbo = int(gl.glGenFramebuffers(1))
         self._buffers = [int(b) for b in gl.glGenRenderbuffers(2)]
         gl.glBindFramebuffer(self._FRAMEBUFFER, self._fbo)
-        for buffer, fmt, attachment in zip(self._buffers, (self._RG8, self._DEPTH32F),
-                                           (self._COLOR0, self._DEPTH)):
-            gl.glBindRenderbuffer(self._RENDERBUFFER, buffer)
-            gl.glRenderbufferStorage(self._RENDERBUFFER, fmt, size, size)
-            gl.glFramebufferRenderbuffer(self._FRAMEBUFFER, attachment, self._RENDERBUFFER, buffer)
-        complete = gl.glCheckFramebufferStatus(self._FRAMEBUFFER) == self._COMPLETE
-        gl.glBindFramebuffer(self._FRAMEBUFFER, mujoco_fbo)
+        complete = False
+        try:  # a context without these formats raises here: MuJoCo's buffer must come back
+            for buffer, fmt, attachment in zip(self._buffers, (self._RG8, self._DEPTH32F),
+                                               (self._COLOR0, self._DEPTH)):
+                gl.glBindRenderbuffer(self._RENDERBUFFER, buffer)
+                gl.glRenderbufferStorage(self._RENDERBUFFER, fmt, size, size)
+                gl.glFramebufferRenderbuffer(self._FRAMEBUFFER, attachment, self._RENDERBUFFER, buffer)
+            complete = gl.glCheckFramebufferStatus(self._FRAMEBUFFER) == self._COMPLETE
+        finally:
+            gl.glBindFramebuffer(self._FRAMEBUFFER, mujoco_fbo)
+            if not complete:
+                self.free()
         if not complete:
-            self.free()
             raise RuntimeError("segmentation framebuffer incomplete")
         # Rows of 2 * size bytes, unpadded (MuJoCo's context sets the same for its RGB rows).
         gl.glPixelStorei(self._PACK_ALIGNMENT, 1)
@@ -319,6 +323,10 @@ class _SegmentTarget:
 
     def bind(self) -> None:
         self._bind_fbo(self._FRAMEBUFFER, self._fbo)
+
+    def unbind(self) -> None:
+        """MuJoCo's offscreen framebuffer bound again (after a failed render)."""
+        self._bind_fbo(self._FRAMEBUFFER, self._mujoco_fbo)
 
     def read(self) -> np.ndarray:
         """The ids of the last render (flat uint16, bottom row first); MuJoCo's offscreen
@@ -462,12 +470,17 @@ class SceneRenderer:
             eye.up[:] = up
         if self._target is not None:
             self._target.bind()
-        if self._cull is not None:
-            self._cull.hide_outside(pos, forward, up)
+        try:
+            if self._cull is not None:
+                self._cull.hide_outside(pos, forward, up)
             mujoco.mjr_render(self._rect, self._seg_scene, self._con)
-            self._cull.restore()
-        else:
-            mujoco.mjr_render(self._rect, self._seg_scene, self._con)
+        except BaseException:  # a failed render leaves MuJoCo's buffer bound, as it found it
+            if self._target is not None:
+                self._target.unbind()
+            raise
+        finally:  # and every culled geom back
+            if self._cull is not None:
+                self._cull.restore()
         if self._target is not None:
             return self._target.read()  # into self._ids
         # IDCOLOR writes id = r | g << 8 | b << 16 (alpha above it: consumers mask with

@@ -28,13 +28,13 @@ def finished_run(run_dir: Path) -> dict:
     run_dir = Path(run_dir)
     if not (run_dir / "config.json").is_file():
         raise CirnError(f"{str(run_dir)!r} is not a training run folder (no config.json)")
-    if not (run_dir / "done.json").is_file() or not (run_dir / "best.pt").is_file():
-        raise CirnError(f"training run {str(run_dir)!r} has not finished (no done.json or best.pt); "
-                        "resume it with its queue or `cirn-mj train --resume`")
-    done = json.loads((run_dir / "done.json").read_text())
-    if "stopped_early" in done:
+    done = json.loads((run_dir / "done.json").read_text()) if (run_dir / "done.json").is_file() else None
+    if done is not None and "stopped_early" in done:
         raise CirnError(f"training run {str(run_dir)!r} was stopped early ({done['stopped_early']}); "
                         "it is a tuning record, not a model to evaluate")
+    if done is None or not (run_dir / "best.pt").is_file():
+        raise CirnError(f"training run {str(run_dir)!r} has not finished (no done.json or best.pt); "
+                        "resume it with its queue or `cirn-mj train --resume`")
     return json.loads((run_dir / "config.json").read_text())
 
 

@@ -41,6 +41,9 @@ def read_queue(path: Path) -> list[dict]:
         raise CirnError(f"every run in {str(path)!r} needs a unique name; got {names}")
     for run in runs:  # a bad setting fails before any run starts
         TrainConfig(**{k: v for k, v in run.items() if k not in QUEUE_ONLY_KEYS})
+        if "stopped_early" in run and not isinstance(run["stopped_early"], str):
+            raise CirnError(f"run {run['name']!r} in {str(path)!r}: stopped_early must be a "
+                            f"string saying why, got {run['stopped_early']!r}")
     return runs
 
 
@@ -66,7 +69,12 @@ def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
             print(f"[{i}/{len(runs)}] {run['name']}: done")
             continue
         if "stopped_early" in run:
-            atomic_write(out / "done.json", (json.dumps(stop_early(out, run["stopped_early"]), indent=1) + "\n").encode())
+            try:
+                result = stop_early(out, run["stopped_early"])
+            except CirnError as error:  # the other runs still go ahead
+                print(f"[{i}/{len(runs)}] {run['name']}: not stopped early: {error}", flush=True)
+                continue
+            atomic_write(out / "done.json", (json.dumps(result, indent=1) + "\n").encode())
             print(f"[{i}/{len(runs)}] {run['name']}: stopped early ({run['stopped_early']})")
             continue
         settings = {k: v for k, v in run.items() if k not in QUEUE_ONLY_KEYS}

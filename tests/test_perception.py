@@ -354,3 +354,4 @@ def test_hash_is_counter_based():
     np.testing.assert_array_equal(a[4:5], hash_keys(3, 4, 5).reshape(1))
     assert hash_keys(3, -1, 5) != hash_keys(3, 2 ** 64 - 2, 5)  # negative keys differ
     assert not np.array_equal(a, hash_keys(4, np.arange(10), 5))
+    assert hash_keys(3) == hash_keys(3) and hash_keys(3) != hash_keys(4)  # a stream's own hash

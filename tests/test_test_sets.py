@@ -80,8 +80,11 @@ def test_a_run_stopped_early_is_recorded_from_its_log_and_never_evaluated(tmp_pa
     rows = [{"episodes": 10, "val_SR": 16.8}, {"episodes": 20, "val_SR": 0.0}]
     (run / "log.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
     queue = tmp_path / "q.toml"
-    queue.write_text('[[run]]\nname = "a"\nagent = "ssnet"\nsuite = "zs-18-4"\nstopped_early = "val SR fell to 0"\n')
+    # a run with nothing logged cannot be closed, and does not hold up the queue's other runs
+    queue.write_text('[[run]]\nname = "empty"\nagent = "ssnet"\nsuite = "zs-18-4"\nstopped_early = "why"\n\n'
+                     '[[run]]\nname = "a"\nagent = "ssnet"\nsuite = "zs-18-4"\nstopped_early = "val SR fell to 0"\n')
     run_queue(queue, tmp_path / "runs")  # must not train: the run is closed from its log
+    assert not (tmp_path / "runs" / "empty" / "done.json").exists()
     done = json.loads((run / "done.json").read_text())
     assert done["stopped_early"] == "val SR fell to 0"
     assert done["best_val_SR"] == 16.8 and done["episodes"] == 20

@@ -48,8 +48,10 @@ def _rate(n: int, seconds: float) -> float:
 
 
 def time_limit(renderer: SceneRenderer, poses: Sequence[Pose]) -> float:
-    """Seconds for `mjr_render` + `mjr_readPixels` alone of `poses` (camera vectors are
-    prepared before the clock; one untimed view first, as for every path)."""
+    """Seconds for the plain `mjr_render` + `mjr_readPixels` of `poses` into MuJoCo's own
+    buffer, every geom drawn (camera vectors are prepared before the clock; one untimed view
+    first, as for every path). The renderer's segmentation pass culls and draws into its own
+    smaller buffer, so this is the plain MuJoCo baseline, no longer a lower bound for it."""
     r = renderer
     scn, con, rect, pixels, eyes = r._seg_scene, r._con, r._rect, r._pixels, r._eyes
     frames = [(p.camera_pos, p.forward, p.up) for p in poses]

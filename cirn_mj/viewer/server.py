@@ -108,11 +108,13 @@ def loopback_viewer(records: list[EpisodeRecord], live: bool = False):
     yields (viewer, its URL). For the screenshot, the bench and the tests."""
     port = free_port("127.0.0.1")
     server = start_server("127.0.0.1", port)
-    viewer = EpisodeViewer(server, records, live=live)
     try:
-        yield viewer, f"http://127.0.0.1:{port}"
+        viewer = EpisodeViewer(server, records, live=live)
+        try:
+            yield viewer, f"http://127.0.0.1:{port}"
+        finally:
+            viewer.close()
     finally:
-        viewer.close()
         stop_server(server)
 
 
