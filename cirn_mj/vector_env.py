@@ -226,7 +226,7 @@ class VectorObjectNavEnv:
         missing = col < 0
         if missing.any():
             dist = np.where(missing, UNREACHABLE, dist)
-            classes = self._records[self._detection_slots(state[missing]), 0]  # padding: -1
+            classes = self._records[self._detection_slots(state[missing])[0], 0]  # padding: -1
             best[missing] = self._sim[target[missing, None], classes].max(axis=1)
         return dist, best
 
@@ -293,17 +293,16 @@ class VectorObjectNavEnv:
         """The current observations of every slot (what `reset` and `step` return)."""
         return self._observe()
 
-    def _detection_slots(self, state) -> np.ndarray:
-        """(len(state), gather width) rows of `_records`: each view's, then the padding row."""
+    def _detection_slots(self, state) -> tuple[np.ndarray, np.ndarray]:
+        """(rows of `_records`, (len(state), gather width): each view's, then the padding
+        row; each view's count of detections)."""
         count = np.minimum(self.det_count[state], self._gather_width)
         slot = self.det_offset[state][:, None] + self._arange_k
         slot[self._arange_k >= count[:, None]] = self._pad_row
-        return slot
+        return slot, count
 
     def _observe(self) -> dict:
-        count = np.minimum(self.det_count[self.state], self._gather_width)
-        slot = self.det_offset[self.state][:, None] + self._arange_k
-        slot[self._arange_k >= count[:, None]] = self._pad_row
+        slot, count = self._detection_slots(self.state)
         rec = np.take(self._records, slot, axis=0)  # (N, K, ROW) int16
         obs = {"count": count.astype(np.int64), "class_id": rec[..., 0].astype(np.int32),
                "instance": rec[..., 1].astype(np.int32), "boxes": rec[..., 2:6].astype(np.int32),
