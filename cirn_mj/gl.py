@@ -29,14 +29,18 @@ def _loads(names) -> bool:
 
 
 def limit_rasteriser_threads() -> None:
-    """Let Mesa's software rasteriser (llvmpipe) use one worker thread unless told otherwise.
+    """Let Mesa's software rasteriser (llvmpipe) rasterise in the calling thread unless told
+    otherwise (`LP_NUM_THREADS=0`: no rasteriser threads at all).
 
-    On the 2-core machines this benchmark targets, one rasteriser thread leaves the other
-    core to the Python side of each step (detections, the policy), and parallel processes
-    (cache building, evaluation) do not oversubscribe the cores: `cirn-mj bench render`
-    measured ratio 0.82 with one thread against 0.74 with two. Hardware GL ignores it.
+    Every view is read back right after it is drawn, so a rasteriser thread never overlaps
+    with anything: the caller only waits for it, and pays the hand-over. Measured on the
+    2-core machines this benchmark targets (2026-12-16, same run, jobs paused): `cirn-mj bench
+    render` 998 views/s with 0 against 807 with 1 thread (1 thread had beaten 2: 0.82 against
+    0.74 of the raster limit), and a cache build 20-30% faster, byte-identical; parallel
+    processes (cache building, evaluation) get one core each without oversubscribing them.
+    Hardware GL ignores it.
     """
-    os.environ.setdefault("LP_NUM_THREADS", "1")
+    os.environ.setdefault("LP_NUM_THREADS", "0")
 
 
 def select_backend() -> str:

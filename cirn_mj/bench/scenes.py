@@ -133,7 +133,7 @@ def _start_ray() -> tuple[object | None, float | None, str | None]:
     return ray, time.perf_counter() - start, None
 
 
-def bench_generation(rooms: int = 4, ray: bool = True, local: bool = True) -> dict:
+def bench_generation(rooms: int = 12, ray: bool = True, local: bool = True) -> dict:
     """Generation and caching rates on one worker, two local workers and two Ray workers (see
     the module docstring). `ray=False` skips Ray (reported null with a note); `local=False`
     skips the local pool (its fields null)."""
@@ -312,7 +312,7 @@ def bench_train_sets(train_set: SceneSet | str = DEFAULT_TRAIN_SET, suite: str =
 
 # --- both -----------------------------------------------------------------------------------------
 
-def bench_scenes(rooms: int = 4, train_set: SceneSet | str = DEFAULT_TRAIN_SET,
+def bench_scenes(rooms: int = 12, train_set: SceneSet | str = DEFAULT_TRAIN_SET,
                  suite: str = "zs-18-4", ray: bool = True, **train) -> dict:
     """`bench_generation` and `bench_train_sets` in one result, with the machine and its load
     average (1, 5, 15 minutes) read before the run: other jobs on the cores bend every rate."""

@@ -16,7 +16,7 @@ def add_commands(sub) -> None:
     b.add_argument("--scenes", nargs="+", help="scene names or paths (default: the canonical test scenes)")
     b.add_argument("--views", type=int, default=200, help="views (render) or steps (env) per scene")
     b.add_argument("--size", type=int, default=300)
-    b.add_argument("--rooms", type=int, default=4,
+    b.add_argument("--rooms", type=int, default=12,
                    help="scenes: rooms generated on one worker (2x that on 2 workers, local and Ray); "
                         "0: only the training part")
     b.add_argument("--train-set", default="procedural-10k",
