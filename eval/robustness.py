@@ -9,7 +9,11 @@ Two sweeps on a suite's committed episodes, each point one `cirn-mj eval` run:
   run on the same subset, so the three bars compare like with like).
 
 Agents: random, SSNet, CIRN and the (replanning) oracle by default, plus the noise-aware CIRN
-(trained under `noisy:3`, `NOISE_TRAINED`) where its checkpoint is shipped. Runs go to
+(trained under `noisy:3`, `NOISE_TRAINED`) where its checkpoint is shipped. CIRN and the
+noise-aware CIRN also run the perception sweep from each extra training seed whose checkpoint
+`cirn-mj eval-runs` wrote (`agents/checkpoints/seeds/`, same training config as the shipped
+model but the seed: `seed_checkpoints`), so that what noise-aware training buys is read
+against the seed spread; the motion sweep stays on the shipped checkpoints. Runs go to
 `OUT/robustness/<variant>/...` (`cirn-mj eval`'s layout below that, so an interrupted sweep
 continues), the summary to `OUT/robustness/<suite>.json`; `robustness_plot` draws
 `eval/robustness.png` and `robustness_section` is the report's section.
@@ -67,6 +71,41 @@ def variants(suite: str, agents) -> list[Variant]:
     return out
 
 
+SEEDED = ("cirn", NOISE_TRAINED)  # the variants whose extra training seeds are swept too
+_NOT_COMPARED = ("seed", "threads")  # config fields a seed's run may change
+
+
+def _training_config(path: Path) -> dict:
+    from cirn_mj.agents.learned import read_checkpoint
+
+    return dict(read_checkpoint(path).get("training", {}).get("config", {}))
+
+
+def seed_checkpoints(variant: Variant, suite: str, folder: Path | None = None) -> list[tuple[int, Path]]:
+    """(seed, checkpoint) of the extra training seeds of a `SEEDED` variant, ordered by seed:
+    the checkpoints in `folder` (default: `seeds/` beside the shipped ones) trained with the
+    shipped checkpoint's config except the seed."""
+    from cirn_mj.agents.learned import shipped_checkpoint
+    from cirn_mj.shipping import ship_folders
+
+    shipped = Path(variant.checkpoint) if variant.checkpoint else shipped_checkpoint(variant.agent, suite)
+    if variant.label not in SEEDED or not shipped.is_file():
+        return []
+    folder = ship_folders()[0] / "seeds" if folder is None else Path(folder)
+    reference = _training_config(shipped)
+    same = {k: v for k, v in reference.items() if k not in _NOT_COMPARED}
+    found = {}
+    for path in sorted(folder.glob(f"{variant.agent}-{suite}-*.pt")):
+        config = _training_config(path)
+        seed = config.get("seed")
+        others = {k: v for k, v in config.items() if k not in _NOT_COMPARED}
+        # A field the shipped run's config predates (perception) must hold its default.
+        others = {k: v for k, v in others.items() if k in same or v not in (None, "gt")}
+        if seed not in (None, reference.get("seed")) and others == same:
+            found[int(seed)] = path
+    return sorted(found.items())
+
+
 def run_robustness(suite: str, agents=None, out: str | Path = "results", backend: str = "local",
                    workers: int = 2, address: str | None = None,
                    motion_episodes: int = MOTION_EPISODES, perception_episodes: int | None = None,
@@ -99,15 +138,26 @@ def run_robustness(suite: str, agents=None, out: str | Path = "results", backend
                 # The motion sweep's folder names its subset, so that another size starts afresh.
                 folder = f"motion-{motion_episodes}-per-room" if online else axis
                 metrics = evaluate(request, out=root / v.label / folder, progress=progress)
-                for group in ("test_class", "train_class"):
-                    m = metrics[group]["L>=1"]
-                    rows.append({"axis": axis, "condition": condition, "agent": v.label, "group": group,
-                                 "SR": m["SR"], "SPL": m["SPL"], "SPL_geo": m.get("SPL_geo"),
-                                 "SR_ci_rooms": m.get("SR_ci_rooms"), "n": m["n"]})
+                rows += _rows(metrics, axis, condition, v.label)
         timings[f"{axis}_minutes"] = round((time.perf_counter() - t0) / 60, 2)
+    # The perception sweep again from the extra seeds of CIRN and the noise-aware CIRN.
+    t0, seeds = time.perf_counter(), {}
+    for v in chosen:
+        for seed, path in seed_checkpoints(v, suite_name):
+            seeds.setdefault(v.label, []).append(seed)
+            for condition in PERCEPTION_SWEEP:
+                if progress:
+                    print(f"perception {condition}: {v.label}, training seed {seed}", flush=True)
+                request = EvalRequest(suite=suite, agent=v.agent, checkpoint=path and str(path),
+                                      episodes=perception_episodes, mode="cached", backend=backend,
+                                      address=address, workers=1, perception=condition)
+                metrics = evaluate(request, out=root / f"{v.label}-seed{seed}" / "perception", progress=progress)
+                rows += _rows(metrics, "perception", condition, v.label, seed)
+    timings["seeds_minutes"] = round((time.perf_counter() - t0) / 60, 2)
     from cirn_mj.provenance import machine
 
-    summary = {"suite": suite_name, "agents": [v.label for v in chosen], "motion_episodes": motion_episodes,
+    summary = {"suite": suite_name, "agents": [v.label for v in chosen], "extra_seeds": seeds,
+               "motion_episodes": motion_episodes,
                "rows": rows, "minutes": round((time.perf_counter() - started) / 60, 2), **timings,
                "backend": backend, "workers": workers, "machine": machine(),
                "command": f"cirn-mj robustness --suite {suite_name} --agents {' '.join(agents)} --out {out}"}
@@ -120,11 +170,56 @@ def load_summaries(results_dir: str | Path) -> list[dict]:
     return [json.loads(p.read_text()) for p in sorted((Path(results_dir) / ROBUSTNESS_DIR).glob("*.json"))]
 
 
-def _value(rows, axis, condition, agent, group, key="SR"):
+def _rows(metrics: dict, axis: str, condition: str, label: str, seed: int | None = None) -> list[dict]:
+    """The summary's rows of one evaluation: L≥1 figures per group; `seed` for an extra
+    training seed's (the shipped checkpoint's rows carry none)."""
+    out = []
+    for group in ("test_class", "train_class"):
+        m = metrics[group]["L>=1"]
+        row = {"axis": axis, "condition": condition, "agent": label, "group": group, "SR": m["SR"],
+               "SPL": m["SPL"], "SPL_geo": m.get("SPL_geo"), "SR_ci_rooms": m.get("SR_ci_rooms"), "n": m["n"]}
+        out.append(row if seed is None else {**row, "seed": seed})
+    return out
+
+
+def _value(rows, axis, condition, agent, group, key="SR", seed=None):
+    """The shipped checkpoint's figure (or an extra training seed's, with `seed`)."""
     for r in rows:
-        if (r["axis"], r["condition"], r["agent"], r["group"]) == (axis, condition, agent, group):
+        if (r["axis"], r["condition"], r["agent"], r["group"], r.get("seed")) == (axis, condition, agent, group, seed):
             return r.get(key)
     return None
+
+
+def seed_values(summary: dict, agent: str, condition: str, group: str, key: str = "SR") -> list[float]:
+    """`key` under a perception condition from the shipped checkpoint and each extra seed."""
+    seeds = [None] + list(summary.get("extra_seeds", {}).get(agent, []))
+    values = [_value(summary["rows"], "perception", condition, agent, group, key, s) for s in seeds]
+    return [v for v in values if v is not None]
+
+
+def _mean_std(values: list[float]) -> str:
+    import numpy as np
+
+    if len(values) < 2:
+        return "–"
+    return f"{np.mean(values):.1f} ± {np.std(values, ddof=1):.1f}"
+
+
+def seeds_table(summary: dict, group: str = "test_class") -> str:
+    """Mean ± std over training seeds (the shipped one and the extra ones) of SR and SPL per
+    perception condition, for the agents swept from several seeds; '' when none was."""
+    agents = [a for a in summary["agents"] if summary.get("extra_seeds", {}).get(a)]
+    if not agents:
+        return ""
+    head = ["agent", "seeds"] + [f"{c}: SR / SPL" for c in PERCEPTION_SWEEP]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for agent in agents:
+        n = len(seed_values(summary, agent, "gt", group))
+        cells = [agent, str(n)] + [f"{_mean_std(seed_values(summary, agent, c, group))} / "
+                                   f"{_mean_std(seed_values(summary, agent, c, group, 'SPL'))}"
+                                   for c in PERCEPTION_SWEEP]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
 
 
 def robustness_table(summary: dict, group: str = "test_class") -> str:
@@ -164,7 +259,12 @@ def robustness_plot(summaries: list[dict], path: str | Path, group: str = "test_
             ax = row[k]
             for agent in agents:
                 ys = [_value(rows, "perception", c, agent, group, key) for c in PERCEPTION_SWEEP]
-                ax.plot(range(len(ys)), [np.nan if y is None else y for y in ys], marker="o", label=agent)
+                line, = ax.plot(range(len(ys)), [np.nan if y is None else y for y in ys], marker="o", label=agent)
+                spread = [seed_values(summary, agent, c, group, key) for c in PERCEPTION_SWEEP]
+                if all(len(v) > 1 for v in spread):  # the range over training seeds
+                    ax.fill_between(range(len(ys)), [min(v) for v in spread], [max(v) for v in spread],
+                                    color=line.get_color(), alpha=0.15, linewidth=0,
+                                    label=f"{agent}: range over {len(spread[0])} seeds")
             ax.set_xticks(range(len(PERCEPTION_SWEEP)), ["gt"] + [str(s) for s in range(1, 6)])
             success_axes(ax, f"{summary['suite']}: {key} vs perception noise", f"{key} (%)", "severity")
             ax = row[2 + k]
@@ -197,4 +297,10 @@ def robustness_section(summaries: list[dict], png_name: str = "robustness.png") 
                   f"`{s['command']}`).", "",
                   "Test classes:", "", robustness_table(s, "test_class"), "",
                   "Train classes:", "", robustness_table(s, "train_class"), ""]
+        for group, name in (("test_class", "Test"), ("train_class", "Train")):
+            table = seeds_table(s, group)
+            if table:
+                parts += [f"{name} classes, the perception sweep over training seeds (the shipped "
+                          "checkpoint and the extra seeds' from `cirn-mj eval-runs`; mean ± std, n − 1; "
+                          "the plot's band is their range):", "", table, ""]
     return parts
