@@ -10,7 +10,10 @@ from a file that can be committed. That file is evaluated on its suite's committ
 of every `--test-sets` (default: the canonical rooms and test-400) into
 `<out>/runs/<run name>/[<test set>/]<suite>/<agent>/`; `metrics.json` records the run's
 training seed and scene set, which is how the report groups them. A run still training (no
-`done.json`) is refused, so that no half-trained checkpoint enters a table.
+`done.json`) is refused, so that no half-trained checkpoint enters a table. A run trained under
+noisy perception (a noise-aware model's extra seed) gets its checkpoint only: it is compared
+with the others under the noise, by `cirn-mj robustness`, which sweeps the extra seeds it finds
+beside the shipped checkpoints, not in the clean tables where it would stand for a clean seed.
 """
 
 from __future__ import annotations
@@ -38,6 +41,11 @@ def finished_run(run_dir: Path) -> dict:
     return json.loads((run_dir / "config.json").read_text())
 
 
+def noise_trained(config: dict) -> bool:
+    """Whether a run's config trained it under noisy perception."""
+    return config.get("perception") not in (None, "gt")
+
+
 def half_checkpoint(run_dir: Path, folder: Path | None = None) -> Path:
     """A run's `best.pt` as float16 weights in `folder` (default: `seeds/` beside the shipped
     checkpoints), named after the run."""
@@ -63,6 +71,12 @@ def evaluate_runs(run_dirs, out: str | Path = "results", test_sets=DEFAULT_TEST_
     done = []
     for run_dir, config in configs:
         checkpoint = half_checkpoint(run_dir, checkpoints)
+        if noise_trained(config):
+            if progress:
+                print(f"{run_dir.name}: trained under {config['perception']} perception; wrote "
+                      f"{checkpoint} for `cirn-mj robustness --suite {config['suite']}`, which "
+                      "sweeps it with the shipped noise-aware model", flush=True)
+            continue
         for test_set in test_sets:
             request = EvalRequest(suite=config["suite"], agent=config["agent"],
                                   checkpoint=str(checkpoint), test_set=test_set)

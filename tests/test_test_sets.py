@@ -3,6 +3,8 @@ and the resumable training queue's file."""
 
 from __future__ import annotations
 
+import json
+
 import shutil
 
 import pytest
@@ -103,6 +105,28 @@ def test_eval_runs_refuses_a_run_that_has_not_finished(tmp_path, capsys):
     (run / "last.pt").write_bytes(b"")
     result = run_cli(capsys, "eval-runs", str(run))
     assert result.returncode == 2 and "has not finished (no done.json or best.pt)" in result.stderr
+
+
+def test_eval_runs_gives_a_noise_trained_run_its_checkpoint_only(tmp_path):
+    """A noise-aware model's extra seed is not evaluated into the clean tables (where it would
+    pass for CIRN's clean seed of the same number); its checkpoint is written for the
+    robustness sweep."""
+    from cirn_mj.agents.learned import read_checkpoint, save_checkpoint
+    from cirn_mj.eval.runs import evaluate_runs
+
+    run = tmp_path / "cirn-zs-18-4-noisy3-seed1"
+    run.mkdir()
+    config = {"agent": "cirn", "suite": "zs-18-4", "seed": 1, "perception": "noisy:3"}
+    (run / "config.json").write_text(json.dumps(config))
+    (run / "done.json").write_text("{}")
+    save_checkpoint(run / "best.pt", {"agent": "cirn", "suite": "zs-18-4", "weights": {},
+                                      "training": {"config": config}})
+    out, seeds = tmp_path / "results", tmp_path / "seeds"
+    assert evaluate_runs([run], out=out, progress=False, checkpoints=seeds) == []
+    written = read_checkpoint(seeds / "cirn-zs-18-4-noisy3-seed1.pt")
+    assert written["training"]["config"]["perception"] == "noisy:3"
+    assert written["training"]["run"] == run.name
+    assert not out.exists()  # nothing evaluated
 
 
 def test_eval_under_noisy_perception_is_deterministic_and_kept_apart(tmp_path, capsys, scene_cache):
