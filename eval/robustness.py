@@ -252,18 +252,36 @@ def robustness_plot(summaries: list[dict], path: str | Path, group: str = "test_
 
     from cirn_mj.plots import save_png, success_axes
 
-    fig, axes = plt.subplots(len(summaries), 4, figsize=(15, 3.6 * len(summaries)), dpi=100, squeeze=False)
+    seeded = any(summary.get("extra_seeds") for summary in summaries)
+    cols = 5 if seeded else 4
+    fig, axes = plt.subplots(len(summaries), cols, figsize=(3.75 * cols, 3.6 * len(summaries)), dpi=100,
+                             squeeze=False)
     for row, summary in zip(axes, summaries):
         rows, agents = summary["rows"], summary["agents"]
+        if seeded:  # the seeded agents' SR, mean and std over training seeds, on its own scale
+            ax, row = row[2], [row[0], row[1], *row[3:]]
+            for agent in agents:
+                spread = [seed_values(summary, agent, c, group) for c in PERCEPTION_SWEEP]
+                if all(len(v) > 1 for v in spread):
+                    ax.errorbar(range(len(spread)), [np.mean(v) for v in spread],
+                                yerr=[np.std(v, ddof=1) for v in spread], marker="o", capsize=3,
+                                color=f"C{agents.index(agent)}", label=f"{agent} ({len(spread[0])} seeds)")
+            ax.set_xticks(range(len(PERCEPTION_SWEEP)), ["gt"] + [str(s) for s in range(1, 6)])
+            ax.set_title(f"{summary['suite']}: SR over training seeds")
+            ax.set_xlabel("severity")
+            ax.set_ylabel("SR (%), mean ± std")
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=7)
         for k, key in enumerate(("SR", "SPL")):
             ax = row[k]
             for agent in agents:
                 ys = [_value(rows, "perception", c, agent, group, key) for c in PERCEPTION_SWEEP]
-                line, = ax.plot(range(len(ys)), [np.nan if y is None else y for y in ys], marker="o", label=agent)
+                line, = ax.plot(range(len(ys)), [np.nan if y is None else y for y in ys], marker="o",
+                                label=agent, color=f"C{agents.index(agent)}")
                 spread = [seed_values(summary, agent, c, group, key) for c in PERCEPTION_SWEEP]
                 if all(len(v) > 1 for v in spread):  # the range over training seeds
                     ax.fill_between(range(len(ys)), [min(v) for v in spread], [max(v) for v in spread],
-                                    color=line.get_color(), alpha=0.15, linewidth=0,
+                                    color=line.get_color(), alpha=0.25, linewidth=0,
                                     label=f"{agent}: range over {len(spread[0])} seeds")
             ax.set_xticks(range(len(PERCEPTION_SWEEP)), ["gt"] + [str(s) for s in range(1, 6)])
             success_axes(ax, f"{summary['suite']}: {key} vs perception noise", f"{key} (%)", "severity")
@@ -271,7 +289,8 @@ def robustness_plot(summaries: list[dict], path: str | Path, group: str = "test_
             width = 0.8 / max(1, len(agents))
             for j, agent in enumerate(agents):
                 ys = [_value(rows, "motion", c, agent, group, key) or 0.0 for c in MOTION_SWEEP]
-                ax.bar(np.arange(len(MOTION_SWEEP)) + (j - (len(agents) - 1) / 2) * width, ys, width, label=agent)
+                ax.bar(np.arange(len(MOTION_SWEEP)) + (j - (len(agents) - 1) / 2) * width, ys, width,
+                       label=agent, color=f"C{j}")
             ax.set_xticks(range(len(MOTION_SWEEP)), MOTION_SWEEP)
             success_axes(ax, f"{summary['suite']}: {key} per motion model", f"{key} (%)", "motion model")
         row[0].legend(fontsize=7)
