@@ -34,10 +34,11 @@ def limit_rasteriser_threads() -> None:
 
     Every view is read back right after it is drawn, so a rasteriser thread never overlaps
     with anything: the caller only waits for it, and pays the hand-over. Measured on the
-    2-core machines this benchmark targets (2026-12-16, same run, jobs paused): `cirn-mj bench
-    render` 998 views/s with 0 against 807 with 1 thread (1 thread had beaten 2: 0.82 against
-    0.74 of the raster limit), and a cache build 20-30% faster, byte-identical; parallel
-    processes (cache building, evaluation) get one core each without oversubscribing them.
+    2-core machines this benchmark targets (2026-12-16, jobs paused): `cirn-mj bench render`
+    994 views/s with 0 against 770 with 1 thread in one run (1 thread had beaten 2: 0.82
+    against 0.74 of the raster limit); a room caches in 1.74 s against 2.13 on one worker
+    (`bench scenes`), byte-identical. Parallel processes (cache building, evaluation) get one
+    core each without oversubscribing them.
     Hardware GL ignores it.
     """
     os.environ.setdefault("LP_NUM_THREADS", "0")

@@ -73,18 +73,27 @@ def variants(suite: str, agents) -> list[Variant]:
 
 SEEDED = ("cirn", NOISE_TRAINED)  # the variants whose extra training seeds are swept too
 _NOT_COMPARED = ("seed", "threads")  # config fields a seed's run may change
+SEVERITY_TICKS = ["gt"] + [str(s) for s in range(1, len(PERCEPTION_SWEEP))]
 
 
-def _training_config(path: Path) -> dict:
+def training_config(path: Path) -> dict:
+    """A checkpoint's training config with every setting: a field the run predates at its
+    default (`cirn_mj.train_config.defaults`)."""
     from cirn_mj.agents.learned import read_checkpoint
+    from cirn_mj.train_config import defaults
 
-    return dict(read_checkpoint(path).get("training", {}).get("config", {}))
+    return {**defaults(), **read_checkpoint(path).get("training", {}).get("config", {})}
+
+
+def _compared(config: dict) -> dict:
+    return {k: v for k, v in config.items() if k not in _NOT_COMPARED}
 
 
 def seed_checkpoints(variant: Variant, suite: str, folder: Path | None = None) -> list[tuple[int, Path]]:
     """(seed, checkpoint) of the extra training seeds of a `SEEDED` variant, ordered by seed:
     the checkpoints in `folder` (default: `seeds/` beside the shipped ones) trained with the
-    shipped checkpoint's config except the seed."""
+    shipped checkpoint's config except the seed (and thread count). Two of one seed are one
+    clear sentence."""
     from cirn_mj.agents.learned import shipped_checkpoint
     from cirn_mj.shipping import ship_folders
 
@@ -92,18 +101,30 @@ def seed_checkpoints(variant: Variant, suite: str, folder: Path | None = None) -
     if variant.label not in SEEDED or not shipped.is_file():
         return []
     folder = ship_folders()[0] / "seeds" if folder is None else Path(folder)
-    reference = _training_config(shipped)
-    same = {k: v for k, v in reference.items() if k not in _NOT_COMPARED}
-    found = {}
+    reference = training_config(shipped)
+    found: dict[int, Path] = {}
     for path in sorted(folder.glob(f"{variant.agent}-{suite}-*.pt")):
-        config = _training_config(path)
-        seed = config.get("seed")
-        others = {k: v for k, v in config.items() if k not in _NOT_COMPARED}
-        # A field the shipped run's config predates (perception) must hold its default.
-        others = {k: v for k, v in others.items() if k in same or v not in (None, "gt")}
-        if seed not in (None, reference.get("seed")) and others == same:
-            found[int(seed)] = path
+        config = training_config(path)
+        if _compared(config) != _compared(reference) or config["seed"] == reference["seed"]:
+            continue
+        seed = int(config["seed"])
+        if seed in found:
+            raise CirnError(f"{found[seed]} and {path} are both training seed {seed} of "
+                            f"{variant.label} on {suite}; remove one of them")
+        found[seed] = path
     return sorted(found.items())
+
+
+def _perception_request(suite: str, variant: Variant, condition: str, checkpoint,
+                        episodes: int | None, backend: str, address: str | None):
+    """One point of the perception sweep: every episode (or `episodes`), cached, one worker;
+    `checkpoint` None for the agent's own (shipped, or none for a heuristic)."""
+    from cirn_mj.eval.evaluate import EvalRequest
+
+    checkpoint = None if checkpoint is None else str(checkpoint)
+    return EvalRequest(suite=suite, agent=variant.agent, checkpoint=checkpoint, episodes=episodes,
+                       mode="cached", backend=backend, address=address, workers=1,
+                       perception=condition)
 
 
 def run_robustness(suite: str, agents=None, out: str | Path = "results", backend: str = "local",
@@ -118,6 +139,8 @@ def run_robustness(suite: str, agents=None, out: str | Path = "results", backend
     if agents is None:
         agents = list(DEFAULT_AGENTS) + ([NOISE_TRAINED] if noise_trained_checkpoint(suite_name) else [])
     chosen = variants(suite_name, agents)
+    # found before any work, so that a bad checkpoint among the seeds fails first
+    seeds = {v.label: seed_checkpoints(v, suite_name) for v in chosen}
     root = Path(out) / ROBUSTNESS_DIR
     rows, started = [], time.perf_counter()
     timings = {}
@@ -127,12 +150,10 @@ def run_robustness(suite: str, agents=None, out: str | Path = "results", backend
             for v in chosen:
                 online = axis == "motion"
                 request = EvalRequest(
-                    suite=suite, agent=v.agent, checkpoint=v.checkpoint,
-                    episodes=motion_episodes if online else perception_episodes,
-                    mode="online" if online else "cached", backend=backend, address=address,
-                    workers=workers if online else 1,
-                    perception=condition if axis == "perception" else "gt",
-                    motion=condition if axis == "motion" else "grid")
+                    suite=suite, agent=v.agent, checkpoint=v.checkpoint, episodes=motion_episodes,
+                    mode="online", backend=backend, address=address, workers=workers,
+                    motion=condition) if online else _perception_request(
+                    suite, v, condition, v.checkpoint, perception_episodes, backend, address)
                 if progress:
                     print(f"{axis} {condition}: {v.label}", flush=True)
                 # The motion sweep's folder names its subset, so that another size starts afresh.
@@ -141,22 +162,21 @@ def run_robustness(suite: str, agents=None, out: str | Path = "results", backend
                 rows += _rows(metrics, axis, condition, v.label)
         timings[f"{axis}_minutes"] = round((time.perf_counter() - t0) / 60, 2)
     # The perception sweep again from the extra seeds of CIRN and the noise-aware CIRN.
-    t0, seeds = time.perf_counter(), {}
+    t0 = time.perf_counter()
     for v in chosen:
-        for seed, path in seed_checkpoints(v, suite_name):
-            seeds.setdefault(v.label, []).append(seed)
+        for seed, path in seeds[v.label]:
             for condition in PERCEPTION_SWEEP:
                 if progress:
                     print(f"perception {condition}: {v.label}, training seed {seed}", flush=True)
-                request = EvalRequest(suite=suite, agent=v.agent, checkpoint=path and str(path),
-                                      episodes=perception_episodes, mode="cached", backend=backend,
-                                      address=address, workers=1, perception=condition)
+                request = _perception_request(suite, v, condition, path, perception_episodes,
+                                              backend, address)
                 metrics = evaluate(request, out=root / f"{v.label}-seed{seed}" / "perception", progress=progress)
                 rows += _rows(metrics, "perception", condition, v.label, seed)
     timings["seeds_minutes"] = round((time.perf_counter() - t0) / 60, 2)
     from cirn_mj.provenance import machine
 
-    summary = {"suite": suite_name, "agents": [v.label for v in chosen], "extra_seeds": seeds,
+    summary = {"suite": suite_name, "agents": [v.label for v in chosen],
+               "extra_seeds": {label: [seed for seed, _ in found] for label, found in seeds.items() if found},
                "motion_episodes": motion_episodes,
                "rows": rows, "minutes": round((time.perf_counter() - started) / 60, 2), **timings,
                "backend": backend, "workers": workers, "machine": machine(),
@@ -266,12 +286,13 @@ def robustness_plot(summaries: list[dict], path: str | Path, group: str = "test_
                     ax.errorbar(range(len(spread)), [np.mean(v) for v in spread],
                                 yerr=[np.std(v, ddof=1) for v in spread], marker="o", capsize=3,
                                 color=f"C{agents.index(agent)}", label=f"{agent} ({len(spread[0])} seeds)")
-            ax.set_xticks(range(len(PERCEPTION_SWEEP)), ["gt"] + [str(s) for s in range(1, 6)])
+            ax.set_xticks(range(len(PERCEPTION_SWEEP)), SEVERITY_TICKS)
             ax.set_title(f"{summary['suite']}: SR over training seeds")
             ax.set_xlabel("severity")
             ax.set_ylabel("SR (%), mean ± std")
             ax.grid(alpha=0.3)
-            ax.legend(fontsize=7)
+            if ax.get_legend_handles_labels()[0]:  # this suite's sweep may have no seeds
+                ax.legend(fontsize=7)
         for k, key in enumerate(("SR", "SPL")):
             ax = row[k]
             for agent in agents:
@@ -283,7 +304,7 @@ def robustness_plot(summaries: list[dict], path: str | Path, group: str = "test_
                     ax.fill_between(range(len(ys)), [min(v) for v in spread], [max(v) for v in spread],
                                     color=line.get_color(), alpha=0.25, linewidth=0,
                                     label=f"{agent}: range over {len(spread[0])} seeds")
-            ax.set_xticks(range(len(PERCEPTION_SWEEP)), ["gt"] + [str(s) for s in range(1, 6)])
+            ax.set_xticks(range(len(PERCEPTION_SWEEP)), SEVERITY_TICKS)
             success_axes(ax, f"{summary['suite']}: {key} vs perception noise", f"{key} (%)", "severity")
             ax = row[2 + k]
             width = 0.8 / max(1, len(agents))
@@ -319,7 +340,8 @@ def robustness_section(summaries: list[dict], png_name: str = "robustness.png") 
         for group, name in (("test_class", "Test"), ("train_class", "Train")):
             table = seeds_table(s, group)
             if table:
+                band = "; the plot's band is their range" if group == "test_class" else ""
                 parts += [f"{name} classes, the perception sweep over training seeds (the shipped "
-                          "checkpoint and the extra seeds' from `cirn-mj eval-runs`; mean ± std, n − 1; "
-                          "the plot's band is their range):", "", table, ""]
+                          "checkpoint and the extra seeds' from `cirn-mj eval-runs`; mean ± std, "
+                          f"n − 1{band}):", "", table, ""]
     return parts

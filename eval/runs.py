@@ -46,6 +46,23 @@ def noise_trained(config: dict) -> bool:
     return config.get("perception") not in (None, "gt")
 
 
+def noise_trained_message(run_dir: Path, config: dict, checkpoint: Path) -> str:
+    """What becomes of a noise-trained run's checkpoint: swept by `cirn-mj robustness` when it
+    is another seed of the shipped noise-aware model, else how to evaluate it."""
+    from cirn_mj.eval.robustness import NOISE_TRAINED, Variant, noise_trained_checkpoint, seed_checkpoints
+
+    suite = config["suite"]
+    shipped = noise_trained_checkpoint(suite)
+    variant = Variant(NOISE_TRAINED, config["agent"], str(shipped)) if shipped else None
+    if variant is not None and checkpoint in [p for _, p in seed_checkpoints(variant, suite, checkpoint.parent)]:
+        return (f"{run_dir.name}: trained under {config['perception']} perception; wrote {checkpoint}, "
+                f"which `cirn-mj robustness --suite {suite}` sweeps beside the shipped noise-aware model")
+    return (f"{run_dir.name}: trained under {config['perception']} perception; wrote {checkpoint}, but it "
+            "is no extra seed of a shipped noise-aware model, so `cirn-mj robustness` will not sweep it: "
+            f"evaluate it with `cirn-mj eval --suite {suite} --agent {config['agent']} --checkpoint "
+            f"{checkpoint} --perception {config['perception']}`")
+
+
 def half_checkpoint(run_dir: Path, folder: Path | None = None) -> Path:
     """A run's `best.pt` as float16 weights in `folder` (default: `seeds/` beside the shipped
     checkpoints), named after the run."""
@@ -73,9 +90,7 @@ def evaluate_runs(run_dirs, out: str | Path = "results", test_sets=DEFAULT_TEST_
         checkpoint = half_checkpoint(run_dir, checkpoints)
         if noise_trained(config):
             if progress:
-                print(f"{run_dir.name}: trained under {config['perception']} perception; wrote "
-                      f"{checkpoint} for `cirn-mj robustness --suite {config['suite']}`, which "
-                      "sweeps it with the shipped noise-aware model", flush=True)
+                print(noise_trained_message(run_dir, config, checkpoint), flush=True)
             continue
         for test_set in test_sets:
             request = EvalRequest(suite=config["suite"], agent=config["agent"],

@@ -7,6 +7,7 @@ import json
 
 import pytest
 
+from cirn_mj.errors import CirnError
 from cirn_mj.eval import robustness
 from cirn_mj.eval.robustness import MOTION_SWEEP, PERCEPTION_SWEEP, load_summaries, run_robustness
 
@@ -76,7 +77,7 @@ def test_the_report_gains_the_robustness_section(summary, tmp_path):
     assert "the perception sweep over training seeds" in section
     assert "| approach | 2 | " in section and " ± 0.0 / " in section  # two equal "seeds"
     assert (tmp_path / "robustness.png").stat().st_size > 10_000
-    # The sweep's own runs (36 of them) stay out of the shipped tables: only the plain run.
+    # The sweep's own runs (42 of them) stay out of the shipped tables: only the plain run.
     from cirn_mj.eval.report import load_runs
 
     assert [(r.suite, r.agent, r.depth) for r in load_runs(out)] == [("mini-robust", "approach", 3)]
@@ -118,11 +119,18 @@ def test_extra_seeds_are_the_shipped_config_but_the_seed(tmp_path):
     _fake_checkpoint(seeds / "cirn-zs-18-4-lr-seed3.pt", seed=3, lr=1e-3)
     _fake_checkpoint(seeds / "cirn-zs-18-4-again.pt", seed=0)  # the shipped seed itself
     clean = Variant("cirn", "cirn", str(shipped))
-    assert seed_checkpoints(clean, "zs-18-4", seeds) == [
-        (1, seeds / "cirn-zs-18-4-seed1.pt"), (2, seeds / "cirn-zs-18-4-seed2.pt")]
+    expected = [(1, seeds / "cirn-zs-18-4-seed1.pt"), (2, seeds / "cirn-zs-18-4-seed2.pt")]
+    assert seed_checkpoints(clean, "zs-18-4", seeds) == expected
+    # a shipped run that records fields its older seeds predate (at their defaults) keeps them
+    newer = Variant("cirn", "cirn", str(_fake_checkpoint(tmp_path / "newer.pt", perception="gt",
+                                                         scene_set=None, val_scenes=None)))
+    assert seed_checkpoints(newer, "zs-18-4", seeds) == expected
     noisy = Variant("cirn-noisy3", "cirn", str(_fake_checkpoint(tmp_path / "n.pt", perception="noisy:3")))
     assert seed_checkpoints(noisy, "zs-18-4", seeds) == [(1, seeds / "cirn-zs-18-4-noisy3-seed1.pt")]
     assert seed_checkpoints(Variant("ssnet", "ssnet", str(shipped)), "zs-18-4", seeds) == []
+    _fake_checkpoint(seeds / "cirn-zs-18-4-seed1-copy.pt", seed=1)
+    with pytest.raises(CirnError, match="both training seed 1 of cirn on zs-18-4; remove one"):
+        seed_checkpoints(clean, "zs-18-4", seeds)
 
 
 def test_seed_spread_table():

@@ -123,6 +123,17 @@ def test_eval_runs_gives_a_noise_trained_run_its_checkpoint_only(tmp_path):
                                       "training": {"config": config}})
     out, seeds = tmp_path / "results", tmp_path / "seeds"
     assert evaluate_runs([run], out=out, progress=False, checkpoints=seeds) == []
+    from cirn_mj.eval.runs import noise_trained_message
+
+    # all else at the defaults, as the shipped noise-aware model was trained: another seed of it
+    message = noise_trained_message(run, config, seeds / "cirn-zs-18-4-noisy3-seed1.pt")
+    assert "sweeps beside the shipped noise-aware model" in message
+    # another severity is no seed of it: said, with the way to evaluate it
+    other = {**config, "perception": "noisy:5"}
+    save_checkpoint(seeds / "cirn-zs-18-4-noisy5.pt", {"agent": "cirn", "suite": "zs-18-4", "weights": {},
+                                                     "training": {"config": other}})
+    message = noise_trained_message(run, other, seeds / "cirn-zs-18-4-noisy5.pt")
+    assert "will not sweep it" in message and "--perception noisy:5" in message
     written = read_checkpoint(seeds / "cirn-zs-18-4-noisy3-seed1.pt")
     assert written["training"]["config"]["perception"] == "noisy:3"
     assert written["training"]["run"] == run.name

@@ -102,6 +102,7 @@ BENCHMARKS = {
     "render": (_render, _keys("views_per_s", "raw_views_per_s", "limit_views_per_s", "ratio")),
     "env": (_env, _keys("online_steps_per_s", "limit_render_per_s", "online_ratio", "cached_steps_per_s",
                         "vector_steps_per_s", "vector_noisy_steps_per_s", "vector_noisy_ratio",
+                        "vector_noise_ns_per_step",
                         "online_grid_actions_per_s", "noisy_motion_actions_per_s", "noisy_motion_ratio",
                         "physics_actions_per_s", "physics_ratio", "physics_sim_ms_per_action",
                         "cache_build_s_per_scene", "states_per_scene")),
