@@ -51,7 +51,9 @@ def add_commands(sub) -> None:
     a.add_argument("--group", default="train", help="train (seen classes, default) or test")
     a.set_defaults(run=_cmd_analyse)
 
-    b = sub.add_parser("robustness", help="agents under noisy perception and noisy/physics motion (issue 14)")
+    b = sub.add_parser("robustness", help="agents under noisy perception and noisy/physics motion (issue 14); "
+                       "CIRN's and the noise-aware CIRN's extra training seeds (agents/checkpoints/seeds/, "
+                       "from eval-runs) are swept under perception noise too")
     b.add_argument("--suite", required=True, help="a suite name (see `cirn-mj suites`)")
     b.add_argument("--agents", nargs="+", help="agents (default: random ssnet cirn oracle, and the "
                    "noise-aware cirn-noisy3 where it is shipped)")
