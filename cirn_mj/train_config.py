@@ -9,6 +9,14 @@ from cirn_mj.errors import CirnError
 
 LEARNED_AGENTS = ("cirn", "ssnet")
 
+# The settings chosen on val for each agent (README, "Learning rate"): CIRN's learning rate on
+# zs-18-4; SSNet's learning rate and entropy weight on cross-kitchen-living_room, among
+# 1e-4 / 3e-4 / 1e-3 and 0.003 / 0.01 / 0.03. A config that leaves one unset gets its agent's.
+AGENT_DEFAULTS = {
+    "cirn": {"lr": 3e-4, "entropy_coef": 0.01},
+    "ssnet": {"lr": 1e-3, "entropy_coef": 0.03},
+}
+
 
 @dataclass
 class TrainConfig:
@@ -18,8 +26,9 @@ class TrainConfig:
 
     `train(cfg)` runs it; it is saved as the run folder's `config.json` and inside every
     checkpoint, and `--resume` refuses a run whose saved config differs (except `episodes`
-    and `eval_every`). The defaults are the ones the shipped checkpoints were trained with,
-    and the `cirn-mj train` flags take theirs from here (`defaults()`).
+    and `eval_every`). The defaults are the ones the shipped checkpoints were trained with
+    (the learning rate and entropy weight per agent: `AGENT_DEFAULTS`), and the `cirn-mj train`
+    flags take theirs from here (`defaults()`).
     """
 
     agent: str
@@ -28,10 +37,10 @@ class TrainConfig:
     seed: int = 0
     num_envs: int = 256
     rollout: int = 20
-    lr: float = 3e-4  # chosen on val (README, "Training"); the paper's 1e-4 was for A3C workers
+    lr: float | None = None  # None: the agent's (AGENT_DEFAULTS); the paper's 1e-4 was for A3C workers
     gamma: float = 0.99
     tau: float = 1.0
-    entropy_coef: float = 0.01
+    entropy_coef: float | None = None  # None: the agent's (AGENT_DEFAULTS)
     value_coef: float = 0.5
     grad_clip: float = 100.0
     eval_every: int = 100  # updates between val evaluations and checkpoints
@@ -51,6 +60,9 @@ class TrainConfig:
     def __post_init__(self):
         if self.agent not in LEARNED_AGENTS:
             raise CirnError(f"unknown agent to train {self.agent!r}; allowed: {', '.join(LEARNED_AGENTS)}")
+        for key, value in AGENT_DEFAULTS[self.agent].items():
+            if getattr(self, key) is None:
+                setattr(self, key, value)
         for key in ("episodes", "num_envs", "rollout", "eval_every"):
             value = getattr(self, key)
             if isinstance(value, bool) or not isinstance(value, int) or value < 1:
@@ -73,6 +85,8 @@ class TrainConfig:
         return cls(**{k: v for k, v in record.items() if k in known})
 
 
-def defaults() -> dict:
-    """Each setting's default, by field name (`agent` and `suite` have none)."""
-    return {f.name: f.default for f in fields(TrainConfig) if f.default is not MISSING}
+def defaults(agent: str | None = None) -> dict:
+    """Each setting's default, by field name (`agent` and `suite` have none); with `agent`,
+    its learning rate and entropy weight filled in (else None: "the agent's")."""
+    values = {f.name: f.default for f in fields(TrainConfig) if f.default is not MISSING}
+    return {**values, **AGENT_DEFAULTS.get(agent, {})}

@@ -82,7 +82,8 @@ def training_config(path: Path) -> dict:
     from cirn_mj.agents.learned import read_checkpoint
     from cirn_mj.train_config import defaults
 
-    return {**defaults(), **read_checkpoint(path).get("training", {}).get("config", {})}
+    config = read_checkpoint(path).get("training", {}).get("config", {})
+    return {**defaults(config.get("agent")), **config}
 
 
 def _compared(config: dict) -> dict:

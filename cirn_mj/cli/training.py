@@ -18,9 +18,10 @@ def add_commands(sub) -> None:
     t.add_argument("--seed", type=int, default=d["seed"])
     t.add_argument("--out", help="run folder (default $CIRN_MJ_CACHE/runs/<agent>-<suite>-seed<k>)")
     t.add_argument("--resume", action="store_true", help="continue the run in --out from its last checkpoint")
-    t.add_argument("--lr", type=float, default=d["lr"], help="Adam learning rate (chosen on val)")
+    t.add_argument("--lr", type=float, default=d["lr"],
+                   help=f"Adam learning rate (default, chosen on val: {_per_agent('lr')})")
     t.add_argument("--entropy-coef", type=float, default=d["entropy_coef"],
-                   help="weight of the entropy bonus in the loss (chosen on val)")
+                   help=f"weight of the entropy bonus in the loss (default, chosen on val: {_per_agent('entropy_coef')})")
     t.add_argument("--num-envs", type=int, default=d["num_envs"], help="episodes stepped at once")
     t.add_argument("--rollout", type=int, default=d["rollout"], help="steps per update")
     t.add_argument("--eval-every", type=int, default=d["eval_every"],
@@ -48,6 +49,12 @@ def add_commands(sub) -> None:
 
     k = sub.add_parser("checkpoints", help="the shipped checkpoints as a table")
     k.set_defaults(run=_cmd_checkpoints)
+
+
+def _per_agent(key: str) -> str:
+    from cirn_mj.train_config import AGENT_DEFAULTS
+
+    return ", ".join(f"{values[key]:g} for {agent}" for agent, values in AGENT_DEFAULTS.items())
 
 
 # The `train` flags that are TrainConfig fields of the same name.
