@@ -174,3 +174,24 @@ def test_shipped_checkpoints_load_weights_only_and_fit_their_suite():
         if trained_perception(record) == "gt":  # the default; a noise-aware one is asked for by path
             assert agent.checkpoint_path == str(path)
         assert record["training"]["episodes"] <= record["training"]["run_episodes"]
+
+
+def test_each_agent_trains_at_its_own_chosen_settings_unless_told():
+    """The learning rate and entropy weight default per agent, to the values chosen on val."""
+    from cirn_mj.agents.learned import CHECKPOINTS_DIR
+    from cirn_mj.train_config import AGENT_DEFAULTS, defaults
+
+    assert (TrainConfig(agent="cirn", suite="zs-18-4").lr, TrainConfig(agent="cirn", suite="zs-18-4").entropy_coef) \
+        == (3e-4, 0.01)
+    ssnet = TrainConfig(agent="ssnet", suite="zs-18-4")
+    assert (ssnet.lr, ssnet.entropy_coef) == (1e-3, 0.03)
+    told = TrainConfig(agent="ssnet", suite="zs-18-4", lr=3e-4, entropy_coef=0.0)
+    assert (told.lr, told.entropy_coef) == (3e-4, 0.0)  # an explicit 0 is not "unset"
+    assert defaults("ssnet")["lr"] == 1e-3 and defaults()["lr"] is None
+    with pytest.raises(CirnError, match="learning rate must be positive, got -0.1"):
+        TrainConfig(agent="ssnet", suite="zs-18-4", lr=-0.1)
+    # `cirn-mj train --agent A` with no flags trains what was shipped for A.
+    for path in sorted(CHECKPOINTS_DIR.glob("*.pt")):
+        record = torch.load(path, weights_only=True)
+        config = record["training"]["config"]
+        assert {k: config[k] for k in AGENT_DEFAULTS[record["agent"]]} == AGENT_DEFAULTS[record["agent"]], path.name
