@@ -6,7 +6,8 @@
 Each run folder's kept checkpoint (`best.pt`, chosen on val) is first written as float16
 weights to `agents/checkpoints/seeds/<run name>.pt` (in a checkout; elsewhere to
 `$CIRN_MJ_CACHE/checkpoints/seeds/`), as shipped checkpoints are, so that the numbers come
-from a file that can be committed. That file is evaluated on its suite's committed episodes
+from a file that can be committed; its learning curve and val log go to `eval/curves/seeds/`
+(`<run name>.png`, `<run name>.log.jsonl`; elsewhere `$CIRN_MJ_CACHE/curves/seeds/`). That file is evaluated on its suite's committed episodes
 of every `--test-sets` (default: the canonical rooms and test-400) into
 `<out>/runs/<run name>/[<test set>/]<suite>/<agent>/`; `metrics.json` records the run's
 training seed and scene set, which is how the report groups them. A run still training (no
@@ -80,14 +81,33 @@ def half_checkpoint(run_dir: Path, folder: Path | None = None) -> Path:
     return path
 
 
+def keep_curve(run_dir: Path, folder: Path | None = None) -> list[Path]:
+    """Copy a run's learning curve (`curve.png`) and its val log (`log.jsonl`) to `folder`
+    (default: `seeds/` beside the shipped curves), as `<run>.png` and `<run>.log.jsonl`, so
+    that they can be committed beside its checkpoint. Returns the files written."""
+    import shutil
+
+    from cirn_mj.shipping import ship_folders
+
+    folder = Path(folder) if folder is not None else ship_folders()[1] / "seeds"
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, suffix in (("curve.png", ".png"), ("log.jsonl", ".log.jsonl")):
+        if (run_dir / name).is_file():
+            written.append(Path(shutil.copyfile(run_dir / name, folder / f"{run_dir.name}{suffix}")))
+    return written
+
+
 def evaluate_runs(run_dirs, out: str | Path = "results", test_sets=DEFAULT_TEST_SETS,
-                  progress: bool = True, checkpoints: Path | None = None) -> list[dict]:
+                  progress: bool = True, checkpoints: Path | None = None,
+                  curves: Path | None = None) -> list[dict]:
     from cirn_mj.eval.evaluate import EvalRequest, evaluate
 
     configs = [(Path(d), finished_run(Path(d))) for d in run_dirs]  # all checked before any work
     done = []
     for run_dir, config in configs:
         checkpoint = half_checkpoint(run_dir, checkpoints)
+        keep_curve(run_dir, curves)
         if noise_trained(config):
             if progress:
                 print(noise_trained_message(run_dir, config, checkpoint), flush=True)

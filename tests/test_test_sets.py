@@ -121,8 +121,12 @@ def test_eval_runs_gives_a_noise_trained_run_its_checkpoint_only(tmp_path):
     (run / "done.json").write_text("{}")
     save_checkpoint(run / "best.pt", {"agent": "cirn", "suite": "zs-18-4", "weights": {},
                                       "training": {"config": config}})
-    out, seeds = tmp_path / "results", tmp_path / "seeds"
-    assert evaluate_runs([run], out=out, progress=False, checkpoints=seeds) == []
+    (run / "log.jsonl").write_text('{"episodes": 1000, "val_SR": 12.5}\n')
+    out, seeds, curves = tmp_path / "results", tmp_path / "seeds", tmp_path / "curves"
+    assert evaluate_runs([run], out=out, progress=False, checkpoints=seeds, curves=curves) == []
+    # its val log goes beside the other seeds' curves (there is no curve.png to copy)
+    assert sorted(p.name for p in curves.iterdir()) == ["cirn-zs-18-4-noisy3-seed1.log.jsonl"]
+    assert (curves / "cirn-zs-18-4-noisy3-seed1.log.jsonl").read_text() == (run / "log.jsonl").read_text()
     from cirn_mj.eval.runs import noise_trained_message
 
     # all else at the defaults, as the shipped noise-aware model was trained: another seed of it
