@@ -117,8 +117,10 @@ def checkpoint_table(checkpoints_dir: Path | None = None) -> str:
         perception = trained_perception(r)
         agent = r["agent"] if perception == "gt" else f"{r['agent']} (trained under {perception})"
         m = t.get("machine", {})
+        threads = t.get("torch_threads", "?")
+        threads = f"{threads} torch thread{'' if threads == 1 else 's'}"
         rows.append(f"| {r['suite']} | {agent} | {t['episodes']:,} / {t.get('run_episodes', t['episodes']):,} "
                     f"| {t['env_steps'] / 1e6:.1f}M | {t.get('run_wall_s', t['wall_s']) / 60:.0f} min "
-                    f"| {m.get('cpu_count', '?')}-core {m.get('processor', '?')}, {t.get('torch_threads', '?')} "
-                    f"torch threads | {t['val_SR']:.1f}% ({t.get('val_SR_float16', float('nan')):.1f}%) |")
+                    f"| {m.get('cpu_count', '?')}-core {m.get('processor', '?')}, {threads} "
+                    f"| {t['val_SR']:.1f}% ({t.get('val_SR_float16', float('nan')):.1f}%) |")
     return "\n".join(rows)
