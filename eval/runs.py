@@ -7,9 +7,9 @@ Each run folder's kept checkpoint (`best.pt`, chosen on val) is first written as
 weights to `agents/checkpoints/seeds/<run name>.pt` (in a checkout; elsewhere to
 `$CIRN_MJ_CACHE/checkpoints/seeds/`), as shipped checkpoints are, so that the numbers come
 from a file that can be committed; its learning curve and val log go to `eval/curves/seeds/`
-(`<run name>.png`, `<run name>.log.jsonl`; elsewhere `$CIRN_MJ_CACHE/curves/seeds/`). That file is evaluated on its suite's committed episodes
-of every `--test-sets` (default: the canonical rooms and test-400) into
-`<out>/runs/<run name>/[<test set>/]<suite>/<agent>/`; `metrics.json` records the run's
+(`<run name>.png`, `<run name>.log.jsonl`; elsewhere `$CIRN_MJ_CACHE/curves/seeds/`). That
+file is evaluated on its suite's committed episodes of every `--test-sets` (default: the
+canonical rooms and test-400) into `<out>/runs/<run name>/[<test set>/]<suite>/<agent>/`; `metrics.json` records the run's
 training seed and scene set, which is how the report groups them. A run still training (no
 `done.json`) is refused, so that no half-trained checkpoint enters a table. A run trained under
 noisy perception (a noise-aware model's extra seed) gets its checkpoint only: it is compared
