@@ -17,6 +17,14 @@ the weights that did best on the suite's val episodes (val scenes, seen classes,
 lengths; test scenes are never looked at); and `curve.png`. `--resume` continues from
 `last.pt`, and a resumed run ends with the same weights as one never interrupted.
 
+Suites that train alike (`training_inputs`: the same train rooms, seen classes, episode length,
+start rule and network, as the two cross-scene suites from kitchens) get the same weights,
+step for step, from the same config and seed; only their val episodes, and so the kept
+checkpoint, differ. One run then serves them all (`twins`): it evaluates each twin's val
+episodes at every checkpoint and writes each twin's `config.json`, `log.jsonl`, `best.pt` and
+`curve.png` to the twin's own folder, what training it alone would have written (`last.pt`,
+which carries the twins' selection state too, stays in the run's own folder).
+
 A run's settings are a `TrainConfig` (`cirn_mj.train_config`); shipping its kept checkpoint
 is `cirn_mj.shipping`.
 """
@@ -25,7 +33,7 @@ from __future__ import annotations
 
 import json
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -63,6 +71,64 @@ class _Stats:
     recent_reward: list = field(default_factory=list)
 
 
+@dataclass
+class _Selection:
+    """Checkpoint selection for one suite: its val episodes, the agent that plays them with the
+    weights being trained, the best val SR so far, its log, and the folder its `best.pt`,
+    `log.jsonl` and `curve.png` go to."""
+
+    suite: object
+    out: Path
+    specs: list
+    agent: object
+    best_val: float = -1.0
+    log: list = field(default_factory=list)
+
+
+def _scenes(cfg: TrainConfig, suite) -> tuple[list[str], list[str] | None, int]:
+    """Train scenes, val scenes (None: the suite's committed val episodes) and how many val
+    episodes to draw on them."""
+    if cfg.scene_set:
+        from cirn_mj.scene_sets import load_scene_set
+
+        scene_set = load_scene_set(cfg.scene_set)
+        train = scene_set.names("train", suite.train_room_types)
+        val = scene_set.names("val", suite.train_room_types)
+        if not train or not val:
+            raise CirnError(f"scene set {cfg.scene_set!r} has no train or no val rooms of "
+                            f"{', '.join(suite.train_room_types)}")
+        return (cfg.train_scenes or train, cfg.val_scenes or val,
+                suite.episodes_per_room * len(suite.train_room_types))
+    return cfg.train_scenes or suite.scenes("train"), cfg.val_scenes, 200
+
+
+def training_inputs(cfg: TrainConfig, suite, agent=None) -> dict:
+    """What a run's weights depend on besides its `TrainConfig`: two suites that agree on all
+    of it train the same weights from the same config (`agent`: one built for `suite`)."""
+    from cirn_mj.tasks import load_suite
+
+    suite = load_suite(suite) if isinstance(suite, str) else suite
+    agent = agent or _agent_class(cfg.agent)(suite=suite, untrained=True)
+    return {"train rooms": list(_scenes(cfg, suite)[0]), "seen classes": suite.seen,
+            "episode length": suite.train_steps, "start rule": suite.start_rule,
+            "network": agent.network_config()}
+
+
+def shared_trainings(cfg: TrainConfig, suites) -> list[tuple[str, list[str]]]:
+    """`suites` (names) grouped by what they train on (`training_inputs` under `cfg`'s agent
+    and settings): (the suite whose run trains, the twins it also selects for), in order."""
+    groups: list[tuple[dict, str, list[str]]] = []
+    for name in suites:
+        inputs = training_inputs(replace(cfg, suite=name), name)
+        for key, _, twins in groups:
+            if key == inputs:
+                twins.append(name)
+                break
+        else:
+            groups.append((inputs, name, []))
+    return [(first, twins) for _, first, twins in groups]
+
+
 def a2c_loss(logps, entropies, values, rewards, dones, bootstrap, cfg: TrainConfig):
     """The released code's actor-critic loss over one rollout (lists of (N,) tensors)."""
     T = len(rewards)
@@ -85,12 +151,14 @@ def a2c_loss(logps, entropies, values, rewards, dones, bootstrap, cfg: TrainConf
 class Trainer:
     """One training run (see the module docstring)."""
 
-    def __init__(self, cfg: TrainConfig, out: Path, cache_directory=None, progress: bool = True):
-        from cirn_mj.eval.runner import specs_for
+    def __init__(self, cfg: TrainConfig, out: Path, cache_directory=None, progress: bool = True,
+                 twins: dict | None = None):
+        """`twins`: {suite name: run folder} of suites that train alike (module docstring)."""
         from cirn_mj.tasks import load_suite
         from cirn_mj.vector_env import VectorObjectNavEnv
 
         self.cfg, self.out, self.progress = cfg, Path(out), progress
+        self.cache_directory = cache_directory
         self.suite = load_suite(cfg.suite)
         if cfg.threads:
             torch.set_num_threads(cfg.threads)
@@ -100,50 +168,69 @@ class Trainer:
         self.net.train()
         self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.lr, amsgrad=True)
         self.generator = torch.Generator().manual_seed(cfg.seed)
-        scenes, val_scenes, val_count = self._scenes()
+        twins = dict(twins or {})
+        suites = [self.suite, *(self._twin_suite(name) for name in twins)]
+        scenes = _scenes(cfg, self.suite)[0]
         if cfg.scene_set:  # a set's rooms: generated and cached first, on every core
             from cirn_mj.navcache import build_caches
 
-            build_caches(sorted(set(scenes) | set(val_scenes or ())), cache_directory, progress=progress)
+            needed = set(scenes).union(*(_scenes(cfg, suite)[1] or () for suite in suites))
+            build_caches(sorted(needed), cache_directory, progress=progress)
         self.env = VectorObjectNavEnv(scenes, cfg.num_envs, max_steps=self.suite.train_steps,
                                       targets=self.suite.seen, seed=cfg.seed,
                                       start_rule=self.suite.start_rule,
                                       cache_directory=cache_directory, perception=cfg.perception)
+        outs = [self.out, *map(Path, twins.values())]
+        self.selections = [self._selection(suite, path) for suite, path in zip(suites, outs)]
+        self.stats = _Stats()
+        self._returns = np.zeros(cfg.num_envs, dtype=np.float64)
+
+    def _twin_suite(self, name: str):
+        from cirn_mj.tasks import load_suite
+
+        suite = load_suite(name)
+        if suite.name == self.suite.name:
+            raise CirnError(f"suite {suite.name!r} is the run's own; list only other suites as twins")
+        mine = training_inputs(self.cfg, self.suite, self.agent)
+        theirs = training_inputs(replace(self.cfg, suite=suite.name), suite)
+        differ = [key for key in mine if mine[key] != theirs[key]]
+        if differ:
+            raise CirnError(f"suite {suite.name!r} does not train like {self.suite.name!r} (their "
+                            f"{', '.join(differ)} differ), so one run cannot serve both; train it on its own")
+        return suite
+
+    def _selection(self, suite, out: Path) -> _Selection:
+        """The val episodes of `suite` (its committed ones, or drawn on the val scenes with its
+        seed) and an agent built for it that acts with the weights being trained, greedily."""
+        from cirn_mj.eval.runner import specs_for
+
+        cfg = self.cfg
+        _, val_scenes, val_count = _scenes(cfg, suite)
         if val_scenes:
             from cirn_mj.episodes import sample_episodes
 
-            episodes = sample_episodes(val_scenes, cfg.val_episodes or val_count, seed=self.suite.seed,
-                                       targets=self.suite.seen, cache_directory=cache_directory,
-                                       start_rule=self.suite.start_rule)
+            episodes = sample_episodes(val_scenes, cfg.val_episodes or val_count, seed=suite.seed,
+                                       targets=suite.seen, cache_directory=self.cache_directory,
+                                       start_rule=suite.start_rule)
         else:
-            episodes = self.suite.episodes("val")
+            episodes = suite.episodes("val")
         if cfg.val_episodes:
             episodes = episodes[:cfg.val_episodes]
-        self.val_specs = specs_for(episodes, "val", self.suite.seed)
-        self.val_agent = cls(suite=self.suite, untrained=True)
-        self.val_agent.network = self.net  # acts with the weights being trained, greedily
-        self.cache_directory = cache_directory
-        self.stats = _Stats()
-        self.best_val = -1.0
-        self.log: list[dict] = []
-        self._returns = np.zeros(cfg.num_envs, dtype=np.float64)
+        agent = _agent_class(cfg.agent)(suite=suite, untrained=True)
+        agent.network = self.net
+        return _Selection(suite, out, specs_for(episodes, "val", suite.seed), agent)
 
-    def _scenes(self) -> tuple[list[str], list[str] | None, int]:
-        """Train scenes, val scenes (None: the suite's committed val episodes) and how many val
-        episodes to draw on them."""
-        cfg, suite = self.cfg, self.suite
-        if cfg.scene_set:
-            from cirn_mj.scene_sets import load_scene_set
+    @property
+    def twins(self) -> list[_Selection]:
+        return self.selections[1:]
 
-            scene_set = load_scene_set(cfg.scene_set)
-            train = scene_set.names("train", suite.train_room_types)
-            val = scene_set.names("val", suite.train_room_types)
-            if not train or not val:
-                raise CirnError(f"scene set {cfg.scene_set!r} has no train or no val rooms of "
-                                f"{', '.join(suite.train_room_types)}")
-            return (cfg.train_scenes or train, cfg.val_scenes or val,
-                    suite.episodes_per_room * len(suite.train_room_types))
-        return cfg.train_scenes or suite.scenes("train"), cfg.val_scenes, 200
+    @property
+    def best_val(self) -> float:
+        return self.selections[0].best_val
+
+    @property
+    def log(self) -> list[dict]:
+        return self.selections[0].log
 
     # --- state of a run --------------------------------------------------------------------------
     def _snapshot(self) -> dict:
@@ -159,6 +246,7 @@ class Trainer:
             "recurrent": list(self.recurrent), "first": torch.from_numpy(self.first.copy()),
             "returns": torch.from_numpy(self._returns.copy()),
             "stats": asdict(self.stats), "best_val": self.best_val, "log": json.dumps(self.log),
+            "twins": json.dumps({t.suite.name: {"best_val": t.best_val, "log": t.log} for t in self.twins}),
         }
 
     def _restore(self, record: dict) -> None:
@@ -173,15 +261,25 @@ class Trainer:
         self.first = record["first"].numpy().copy()
         self._returns = record["returns"].numpy().copy()
         self.stats = _Stats(**record["stats"])
-        self.best_val = float(record["best_val"])
-        self.log = json.loads(record["log"])
+        for selection, (best, log) in zip(self.selections, self._selection_state(record)):
+            selection.best_val, selection.log = best, log
         self.obs = env.observe()
+
+    def _selection_state(self, record: dict) -> list[tuple[float, list]]:
+        """(best val SR, log) of each selection as `record` saved them; the twins must be the
+        run's (a `last.pt` from before twins existed has none)."""
+        twins = json.loads(record.get("twins", "{}"))
+        if sorted(twins) != sorted(t.suite.name for t in self.twins):
+            raise CirnError(f"the run in {str(self.out)!r} also selects for "
+                            f"{', '.join(sorted(twins)) or 'no other suite'}; resume it with the same twins")
+        return [(float(record["best_val"]), json.loads(record["log"]))] + [
+            (float(twins[t.suite.name]["best_val"]), twins[t.suite.name]["log"]) for t in self.twins]
 
     def start(self, resume: bool = False) -> None:
         from cirn_mj.agents.learned import read_checkpoint
 
         last = self.out / "last.pt"
-        check_run_folder(self.out, resume)
+        check_run_folder(self.out, resume, [t.out for t in self.twins])
         if resume:
             record = read_checkpoint(last)
             saved = TrainConfig.from_json(record["config"])
@@ -198,7 +296,13 @@ class Trainer:
         self.obs, _ = self.env.reset(seed=self.cfg.seed)
         self.recurrent = self.net.initial_state(self.cfg.num_envs)
         self.first = np.ones(self.cfg.num_envs, dtype=bool)
-        atomic_write(self.out / "config.json", (json.dumps(asdict(self.cfg), indent=1) + "\n").encode())
+        for selection in self.selections:
+            config = asdict(self.config_of(selection))
+            atomic_write(selection.out / "config.json", (json.dumps(config, indent=1) + "\n").encode())
+
+    def config_of(self, selection: _Selection) -> TrainConfig:
+        """The run's settings as those of `selection`'s suite (what training it alone states)."""
+        return replace(self.cfg, suite=selection.suite.name)
 
     # --- one update ----------------------------------------------------------------------------
     def update(self) -> None:
@@ -249,27 +353,31 @@ class Trainer:
             self._returns[done] = 0.0
 
     # --- evaluation and checkpoints -------------------------------------------------------------
-    def val_records(self) -> list:
-        """The val episodes played greedily by the weights being trained, under the run's
-        perception (selection judges the model as it was trained to see)."""
+    def val_records(self, selection: _Selection | None = None) -> list:
+        """The val episodes of `selection` (default: the run's own suite) played greedily by the
+        weights being trained, under the run's perception (selection judges the model as it
+        was trained to see)."""
         from cirn_mj.eval.runner import run_episodes
 
+        selection = selection or self.selections[0]
         self.net.eval()
         try:
-            return run_episodes(self.val_agent, self.val_specs, batch=256,
+            return run_episodes(selection.agent, selection.specs, batch=256,
                                 cache_directory=self.cache_directory, perception=self.cfg.perception)
         finally:
             self.net.train()
 
-    def evaluate(self) -> dict:
+    def evaluate(self, selection: _Selection | None = None) -> dict:
         from cirn_mj.eval.metrics import compute_metrics
 
         start = time.perf_counter()
-        m = compute_metrics(self.val_records())
+        m = compute_metrics(self.val_records(selection))
         return {"val_SR": m["L>=1"]["SR"], "val_SPL": m["L>=1"]["SPL"],
                 "val_SR_L>=5": m["L>=5"]["SR"], "val_mean_length": m["mean_length"], "val_seconds": round(time.perf_counter() - start, 2)}
 
     def checkpoint(self) -> dict:
+        """Evaluate every selection's val episodes, keep each one's best weights, and write
+        `last.pt`, the logs and the curves; returns the run's own log row."""
         from cirn_mj.agents.learned import save_checkpoint
 
         s = self.stats
@@ -277,25 +385,30 @@ class Trainer:
                "wall_s": round(s.wall_s, 1),
                "train_SR": round(100.0 * float(np.mean(s.recent_success)), 2) if s.recent_success else 0.0,
                "train_reward": round(float(np.mean(s.recent_reward)), 3) if s.recent_reward else 0.0}
-        row.update(self.evaluate())
-        self.log.append(row)
-        if row["val_SR"] > self.best_val:
-            self.best_val = row["val_SR"]
-            save_checkpoint(self.out / "best.pt", {
-                "agent": self.cfg.agent, "suite": self.suite.name,
-                "network": self.agent.network_config(), "weights": self.net.state_dict(),
-                "training": self.training_info(row)})
+        for selection in self.selections:
+            selected = {**row, **self.evaluate(selection)}
+            selection.log.append(selected)
+            if selected["val_SR"] > selection.best_val:
+                selection.best_val = selected["val_SR"]
+                save_checkpoint(selection.out / "best.pt", {
+                    "agent": self.cfg.agent, "suite": selection.suite.name,
+                    "network": self.agent.network_config(), "weights": self.net.state_dict(),
+                    "training": self.training_info(selected, selection)})
         save_checkpoint(self.out / "last.pt", self._snapshot())
-        lines = "".join(json.dumps(r) + "\n" for r in self.log)
-        atomic_write(self.out / "log.jsonl", lines.encode())
-        plot_curve(self.log, self.out / "curve.png", f"{self.cfg.agent} on {self.suite.name}")
-        return row
+        for selection in self.selections:
+            lines = "".join(json.dumps(r) + "\n" for r in selection.log)
+            atomic_write(selection.out / "log.jsonl", lines.encode())
+            plot_curve(selection.log, selection.out / "curve.png", f"{self.cfg.agent} on {selection.suite.name}")
+        return self.log[-1]
 
-    def training_info(self, row: dict) -> dict:
-        return {"episodes": row["episodes"], "env_steps": row["env_steps"], "updates": row["updates"],
+    def training_info(self, row: dict, selection: _Selection | None = None) -> dict:
+        info = {"episodes": row["episodes"], "env_steps": row["env_steps"], "updates": row["updates"],
                 "wall_s": row["wall_s"], "val_SR": row["val_SR"], "val_SPL": row["val_SPL"],
-                "config": asdict(self.cfg), "machine": machine(),
+                "config": asdict(self.config_of(selection or self.selections[0])), "machine": machine(),
                 "torch_threads": torch.get_num_threads()}
+        if selection is not None and selection is not self.selections[0]:
+            info["trained_with"] = self.suite.name  # one run for both (module docstring)
+        return info
 
     # --- the loop -------------------------------------------------------------------------------
     def run(self) -> dict:
@@ -321,11 +434,16 @@ class Trainer:
                 self.checkpoint()
         finally:
             bar.close()
-        return {"best_val_SR": self.best_val, **self.log[-1]}
+        result = {"best_val_SR": self.best_val, **self.log[-1]}
+        if self.twins:
+            result["twins"] = {t.suite.name: {"best_val_SR": t.best_val, **t.log[-1], "out": str(t.out)}
+                               for t in self.twins}
+        return result
 
 
-def check_run_folder(out: Path, resume: bool) -> None:
-    """A run starts in a folder without one and resumes in a folder with one."""
+def check_run_folder(out: Path, resume: bool, twins=()) -> None:
+    """A run starts in a folder without one and resumes in a folder with one; a twin's folder
+    (`twins`) holds nothing of another run when the run starts."""
     last = Path(out) / "last.pt"
     if resume and not last.is_file():
         raise CirnError(f"nothing to resume in {str(out)!r} (no last.pt); start the run without "
@@ -333,12 +451,18 @@ def check_run_folder(out: Path, resume: bool) -> None:
     if not resume and last.is_file():
         raise CirnError(f"{str(out)!r} already holds a run; continue it with --resume or choose "
                         "another --out")
+    for twin in twins:
+        if not resume and any((Path(twin) / name).exists() for name in ("last.pt", "log.jsonl", "best.pt")):
+            raise CirnError(f"{str(twin)!r} already holds a run; a twin's folder must be empty "
+                            "when the run starts")
 
 
-def train(cfg: TrainConfig, out: Path | None = None, resume: bool = False, **kwargs) -> dict:
+def train(cfg: TrainConfig, out: Path | None = None, resume: bool = False, twins: dict | None = None,
+          **kwargs) -> dict:
+    """Train (or `resume`) one run in `out`; `twins`: {suite: folder} it also selects for."""
     out = Path(out) if out else default_run_dir(cfg.agent, cfg.suite, cfg.seed)
-    check_run_folder(out, resume)  # before anything is built
-    trainer = Trainer(cfg, out, **kwargs)
+    check_run_folder(out, resume, (twins or {}).values())  # before anything is built
+    trainer = Trainer(cfg, out, twins=twins, **kwargs)
     trainer.start(resume=resume)
     result = trainer.run()
     result["out"] = str(out)

@@ -1,8 +1,9 @@
 """`cirn-mj reproduce`: every number of the report from nothing but the code.
 
 Stages: generate the canonical scenes (byte-identical to the committed ones) → build every
-navigation cache → train CIRN and SSNet on each suite (12 runs, each resumable; a finished
-run is not redone) → evaluate random, SSNet, CIRN and the oracle on each suite with the new
+navigation cache → train CIRN and SSNet on each suite (8 runs for the 12 models, each
+resumable; a finished run is not redone: suites that train alike share one run, which keeps
+each one's checkpoint, `cirn_mj.train`) → evaluate random, SSNet, CIRN and the oracle on each suite with the new
 checkpoints → write the report. With `backend="ray"` the trainings and the evaluations are
 Ray tasks spread over the cluster (one per run, each with `threads` CPUs).
 """
@@ -24,23 +25,40 @@ def _train_one(args) -> dict:
     import cirn_mj  # noqa: F401  (GL backend choice before mujoco is imported)
     from cirn_mj.train import TrainConfig, train
 
-    agent, suite, episodes, out, threads, ship = args
+    agent, suite, episodes, out, threads, ship, twins = args
     cfg = TrainConfig(agent=agent, suite=suite, episodes=episodes, threads=threads)
-    out = Path(out)
+    out, twins = Path(out), {name: Path(folder) for name, folder in twins.items()}
     if (out / "last.pt").is_file():
         from cirn_mj.agents.learned import read_checkpoint
 
         done = read_checkpoint(out / "last.pt")["stats"]["episodes"]
-        result = train(cfg, out=out, resume=True, progress=True) if done < episodes else {"done": True}
+        result = train(cfg, out=out, resume=True, progress=True, twins=twins) if done < episodes else {"done": True}
     else:
-        result = train(cfg, out=out, progress=True)
+        result = train(cfg, out=out, progress=True, twins=twins)
     if ship:
         from cirn_mj.shipping import ship as ship_run, shipped_message
 
-        shipped = ship_run(out)
-        if shipped["data_folder"]:  # in a checkout it goes where the shipped ones are, silently
-            print(shipped_message(shipped))
+        for folder in [out, *twins.values()]:
+            shipped = ship_run(folder)
+            if shipped["data_folder"]:  # in a checkout it goes where the shipped ones are, silently
+                print(shipped_message(shipped))
     return {"agent": agent, "suite": suite, "out": str(out), **{k: v for k, v in result.items() if k != "out"}}
+
+
+def training_jobs(runs: dict, suites: list[str], episodes: int, threads: int, ship: bool) -> list:
+    """One job per training run: suites that train alike share one (`shared_trainings`),
+    except a twin whose folder already holds a run of its own, which goes on alone."""
+    from cirn_mj.train import TrainConfig, shared_trainings
+
+    jobs = []
+    for agent in LEARNED:
+        cfg = TrainConfig(agent=agent, suite=suites[0], episodes=episodes, threads=threads)
+        for first, twins in shared_trainings(cfg, suites):
+            alone = [t for t in twins if (runs[(agent, t)] / "last.pt").is_file()]
+            shared = {t: str(runs[(agent, t)]) for t in twins if t not in alone}
+            jobs.append((agent, first, episodes, str(runs[(agent, first)]), threads, ship, shared))
+            jobs += [(agent, t, episodes, str(runs[(agent, t)]), threads, ship, {}) for t in alone]
+    return jobs
 
 
 def reproduce(out: str | Path = "reproduce", backend: str = "local", address: str | None = None,
@@ -72,7 +90,7 @@ def reproduce(out: str | Path = "reproduce", backend: str = "local", address: st
         runs = {(a, s.name): out / "runs" / f"{a}-{s.name}" for s in chosen for a in LEARNED}
         if "train" in stages:
             start = time.perf_counter()
-            jobs = [(a, s, episodes, str(path), threads, ship) for (a, s), path in runs.items()]
+            jobs = training_jobs(runs, [s.name for s in chosen], episodes, threads, ship)
             if ray_session is not None:
                 task = ray_session.ray.remote(num_cpus=max(1, threads or 2))(_train_one)
                 ray_session.ray.get([task.remote(job) for job in jobs])

@@ -14,6 +14,11 @@ A tuning run that has plainly lost (its val SR collapsed, its episodes running t
 limit) can be ended by adding `stopped_early = "why"` to its table: the queue then writes
 `done.json` from the run's log so far (best val SR, episodes reached, the reason) instead of
 training on. Such a run is a tuning record, never an evaluated model (`eval-runs` refuses it).
+
+A run may also select checkpoints for suites that train alike (`cirn_mj.train`, "twins"):
+`twins = { "cross-kitchen-living_room" = "cirn-cross-kitchen-living_room-seed1" }` maps each
+such suite to its own run folder's name, which then gets its `best.pt`, log, curve and
+`done.json` as if it had been trained alone.
 """
 
 from __future__ import annotations
@@ -39,15 +44,25 @@ def read_queue(path: Path) -> list[dict]:
     names = [r.get("name") for r in runs]
     if None in names or len(set(names)) != len(names):
         raise CirnError(f"every run in {str(path)!r} needs a unique name; got {names}")
+    folders = set(names)
     for run in runs:  # a bad setting fails before any run starts
         TrainConfig(**{k: v for k, v in run.items() if k not in QUEUE_ONLY_KEYS})
+        twins = run.get("twins", {})
+        if not isinstance(twins, dict) or not all(isinstance(v, str) for v in twins.values()):
+            raise CirnError(f"run {run['name']!r} in {str(path)!r}: twins must be a table of suite "
+                            f"= run folder name, got {twins!r}")
+        for twin in twins.values():
+            if twin in folders:
+                raise CirnError(f"run {run['name']!r} in {str(path)!r}: twin folder {twin!r} is "
+                                "already another run's; each run folder is trained once")
+            folders.add(twin)
         if "stopped_early" in run and not isinstance(run["stopped_early"], str):
             raise CirnError(f"run {run['name']!r} in {str(path)!r}: stopped_early must be a "
                             f"string saying why, got {run['stopped_early']!r}")
     return runs
 
 
-QUEUE_ONLY_KEYS = ("name", "stopped_early")
+QUEUE_ONLY_KEYS = ("name", "stopped_early", "twins")
 
 
 def stop_early(out: Path, reason: str) -> dict:
@@ -65,7 +80,9 @@ def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
     runs = read_queue(path)
     for i, run in enumerate(runs, 1):
         out = runs_dir / run["name"]
+        twins = {suite: runs_dir / name for suite, name in run.get("twins", {}).items()}
         if (out / "done.json").is_file():
+            finish_twins(out, twins)  # (in case the queue was killed between the two)
             print(f"[{i}/{len(runs)}] {run['name']}: done")
             continue
         if "stopped_early" in run:
@@ -82,8 +99,21 @@ def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
         cfg = TrainConfig(**settings)
         resume = (out / "last.pt").is_file()
         print(f"[{i}/{len(runs)}] {run['name']}: {'resuming' if resume else 'starting'}", flush=True)
-        result = train(cfg, out=out, resume=resume)
+        result = train(cfg, out=out, resume=resume, twins=twins)
         atomic_write(out / "done.json", (json.dumps(result, indent=1) + "\n").encode())
+        finish_twins(out, twins)
+
+
+def finish_twins(out: Path, twins: dict) -> None:
+    """`done.json` in each twin folder of the finished run in `out`: the twin's best val SR and
+    last log row, and which run trained it."""
+    for twin in twins.values():
+        if (twin / "done.json").is_file():
+            continue
+        rows = [json.loads(line) for line in (twin / "log.jsonl").read_text().splitlines() if line.strip()]
+        result = {"best_val_SR": max(r["val_SR"] for r in rows), **rows[-1], "out": str(twin),
+                  "trained_with": str(out)}
+        atomic_write(twin / "done.json", (json.dumps(result, indent=1) + "\n").encode())
 
 
 def main(argv=None) -> None:

@@ -67,6 +67,11 @@ def test_queue_files_are_checked_before_any_run(tmp_path):
     bad.write_text('[[run]]\nagent = "cirn"\nsuite = "zs-18-4"\n')
     with pytest.raises(CirnError, match="unique name"):
         read_queue(bad)
+    bad.write_text('[[run]]\nname = "a"\nagent = "cirn"\nsuite = "cross-kitchen-bedroom"\n'
+                   'twins = { "cross-kitchen-living_room" = "b" }\n\n'
+                   '[[run]]\nname = "b"\nagent = "cirn"\nsuite = "cross-kitchen-living_room"\n')
+    with pytest.raises(CirnError, match="twin folder 'b' is already another run's"):
+        read_queue(bad)
 
 
 def test_a_run_stopped_early_is_recorded_from_its_log_and_never_evaluated(tmp_path):
@@ -205,3 +210,27 @@ def test_a_finished_run_is_evaluated_from_a_float16_copy_named_after_it(tmp_path
     record = torch.load(path, weights_only=True)
     assert record["training"]["run"] == "cirn-zs-18-4-seed7"
     assert all(w.dtype == torch.float16 for w in record["weights"].values() if w.is_floating_point())
+
+
+def test_a_queued_run_finishes_its_twins_as_runs_of_their_own(scene_cache, tmp_path):
+    import json
+
+    from cirn_mj.eval.runs import finished_run
+    from cirn_mj.eval.train_queue import run_queue
+    from conftest import SCENES
+
+    kitchen = SCENES["kitchen"]
+    scene_cache(kitchen)
+    queue = tmp_path / "q.toml"
+    queue.write_text(f'[[run]]\nname = "a"\nagent = "cirn"\nsuite = "cross-kitchen-bedroom"\n'
+                     f'episodes = 100\nnum_envs = 16\nrollout = 5\neval_every = 2\nthreads = 1\n'
+                     f'val_episodes = 10\ntrain_scenes = ["{kitchen}"]\nval_scenes = ["{kitchen}"]\n'
+                     f'twins = {{ "cross-kitchen-living_room" = "b" }}\n')
+    run_queue(queue, tmp_path / "runs")
+    twin = tmp_path / "runs" / "b"
+    done = json.loads((twin / "done.json").read_text())
+    assert done["trained_with"] == str(tmp_path / "runs" / "a") and done["episodes"] >= 100
+    assert finished_run(twin)["suite"] == "cross-kitchen-living_room"
+    (twin / "done.json").unlink()  # killed between the run's done.json and its twin's
+    run_queue(queue, tmp_path / "runs")
+    assert json.loads((twin / "done.json").read_text()) == done

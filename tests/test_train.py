@@ -8,6 +8,7 @@ import signal
 import subprocess
 import sys
 import time
+from dataclasses import replace
 
 import pytest
 import torch
@@ -150,7 +151,7 @@ def test_noise_aware_training_trains_and_selects_under_its_perception(caches, tm
     trainer = Trainer(small(perception="noisy:5"), tmp_path / "run", progress=False)
     assert not trainer.env.perception.identity
     # An untrained network acts alike on any view; an agent that follows boxes shows the noise.
-    trainer.val_agent = make_agent("approach")
+    trainer.selections[0].agent = make_agent("approach")
     noisy = {r.id: r.states for r in trainer.val_records()}
     trainer.cfg = small()  # the same agent on clean views: selection saw the noise
     clean = {r.id: r.states for r in trainer.val_records()}
@@ -195,3 +196,69 @@ def test_each_agent_trains_at_its_own_chosen_settings_unless_told():
         record = torch.load(path, weights_only=True)
         config = record["training"]["config"]
         assert {k: config[k] for k in AGENT_DEFAULTS[record["agent"]]} == AGENT_DEFAULTS[record["agent"]], path.name
+
+
+KITCHEN = [SCENES["kitchen"]]
+
+
+@pytest.mark.train
+def test_one_run_serves_suites_that_train_alike(scene_cache, tmp_path):
+    # The two cross-scene suites from kitchens train the same weights; their val episodes
+    # (drawn with each suite's own seed) differ, and so may the kept checkpoint.
+    scene_cache(KITCHEN[0])
+    cfg = small(suite="cross-kitchen-bedroom", episodes=400, eval_every=2, train_scenes=KITCHEN,
+                val_scenes=KITCHEN)
+    twin = tmp_path / "twin"
+    shared = train(cfg, out=tmp_path / "shared", twins={"cross-kitchen-living_room": twin}, progress=False)
+    alone = tmp_path / "alone"
+    train(small(suite="cross-kitchen-living_room", episodes=400, eval_every=2, train_scenes=KITCHEN,
+                val_scenes=KITCHEN), out=alone, progress=False)
+    timing = ("wall_s", "val_seconds")
+    untimed = lambda path: [{k: v for k, v in json.loads(line).items() if k not in timing}  # noqa: E731
+                            for line in (path / "log.jsonl").read_text().splitlines()]
+    assert untimed(twin) == untimed(alone) and len(untimed(twin)) > 3
+    # the same training columns as the run's own log, other val episodes
+    own = untimed(tmp_path / "shared")
+    assert [r["train_SR"] for r in own] == [r["train_SR"] for r in untimed(twin)]
+    assert [r["val_SR"] for r in own] != [r["val_SR"] for r in untimed(twin)]
+    a, b = read_checkpoint(twin / "best.pt"), read_checkpoint(alone / "best.pt")
+    assert a["suite"] == b["suite"] == "cross-kitchen-living_room"
+    assert a["training"]["trained_with"] == "cross-kitchen-bedroom"
+    assert a["training"]["config"] == b["training"]["config"]
+    for key in a["weights"]:
+        assert torch.equal(a["weights"][key], b["weights"][key]), key
+    assert json.loads((twin / "config.json").read_text()) == json.loads((alone / "config.json").read_text())
+    assert shared["twins"]["cross-kitchen-living_room"]["out"] == str(twin)
+    with pytest.raises(CirnError, match="resume it with the same twins"):
+        train(replace(cfg, episodes=800), out=tmp_path / "shared", resume=True, progress=False)
+
+
+def test_twins_must_train_alike_and_start_in_empty_folders(caches, tmp_path):
+    from cirn_mj.train import TrainConfig, shared_trainings
+
+    with pytest.raises(CirnError, match="suite 'cross-kitchen-bedroom' does not train like 'zs-18-4' "
+                                        r"\(their seen classes differ\)"):
+        train(small(), out=tmp_path / "run", twins={"cross-kitchen-bedroom": tmp_path / "twin"}, progress=False)
+    (tmp_path / "used").mkdir()
+    (tmp_path / "used" / "log.jsonl").write_text("{}\n")
+    with pytest.raises(CirnError, match="a twin's folder must be empty"):
+        train(small(), out=tmp_path / "run", twins={"zs-14-8": tmp_path / "used"}, progress=False)
+    assert not (tmp_path / "run").exists()
+    # The benchmark's six suites need four trainings per agent: cross-scene suites from the same
+    # room type share theirs; the zero-shot ones differ in their seen classes.
+    names = ["zs-18-4", "zs-14-8", "cross-kitchen-bedroom", "cross-kitchen-living_room",
+             "cross-living_room-bathroom", "cross-living_room-kitchen"]
+    for agent in ("cirn", "ssnet"):
+        assert shared_trainings(TrainConfig(agent=agent, suite="zs-18-4"), names) == [
+            ("zs-18-4", []), ("zs-14-8", []), ("cross-kitchen-bedroom", ["cross-kitchen-living_room"]),
+            ("cross-living_room-bathroom", ["cross-living_room-kitchen"])]
+    # `cirn-mj reproduce` trains the 12 models in 8 runs, unless a twin was started alone before
+    from cirn_mj.eval.reproduce import training_jobs
+
+    runs = {(agent, name): tmp_path / "reproduce" / f"{agent}-{name}" for agent in ("cirn", "ssnet") for name in names}
+    jobs = training_jobs(runs, names, 1000, 1, False)
+    assert len(jobs) == 8 and sum(len(job[-1]) for job in jobs) == 4
+    (runs[("ssnet", "cross-living_room-kitchen")]).mkdir(parents=True)
+    (runs[("ssnet", "cross-living_room-kitchen")] / "last.pt").write_bytes(b"")
+    jobs = training_jobs(runs, names, 1000, 1, False)
+    assert len(jobs) == 9 and ("ssnet", "cross-living_room-kitchen") in [(j[0], j[1]) for j in jobs]

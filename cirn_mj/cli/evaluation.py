@@ -84,7 +84,7 @@ def add_commands(sub) -> None:
     m.set_defaults(run=_cmd_benchmark)
 
     d = defaults()
-    r = sub.add_parser("reproduce", help="from scratch: scenes, caches, 12 trainings, evaluations, report")
+    r = sub.add_parser("reproduce", help="from scratch: scenes, caches, 8 trainings for the 12 models, evaluations, report")
     r.add_argument("--out", default="reproduce", help="folder for runs, results and the report")
     r.add_argument("--backend", default="local", help="local (default) or ray")
     r.add_argument("--address", help="Ray cluster address (with --backend ray)")

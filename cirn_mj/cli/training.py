@@ -18,6 +18,10 @@ def add_commands(sub) -> None:
     t.add_argument("--seed", type=int, default=d["seed"])
     t.add_argument("--out", help="run folder (default $CIRN_MJ_CACHE/runs/<agent>-<suite>-seed<k>)")
     t.add_argument("--resume", action="store_true", help="continue the run in --out from its last checkpoint")
+    t.add_argument("--also-select-for", nargs="+", default=[], metavar="SUITE",
+                   help="suites that train alike (the same train rooms, classes and network, e.g. "
+                        "cross-kitchen-living_room beside cross-kitchen-bedroom): the one run also keeps the "
+                        "checkpoint best on each one's val episodes, in <agent>-<suite>-seed<k> beside --out")
     t.add_argument("--lr", type=float, default=d["lr"],
                    help=f"Adam learning rate (default, chosen on val: {_per_agent('lr')})")
     t.add_argument("--entropy-coef", type=float, default=d["entropy_coef"],
@@ -70,14 +74,19 @@ def _cmd_train(args) -> None:
     suite = load_suite(args.suite)  # an unknown suite fails before anything is built
     cfg = TrainConfig(agent=args.agent, suite=suite.name, **{k: getattr(args, k) for k in CONFIG_FLAGS})
     out = Path(args.out) if args.out else default_run_dir(cfg.agent, cfg.suite, cfg.seed)
-    result = train(cfg, out=out, resume=args.resume)
+    twins = {load_suite(name).name: out.parent / f"{cfg.agent}-{name}-seed{cfg.seed}"
+             for name in args.also_select_for}
+    result = train(cfg, out=out, resume=args.resume, twins=twins)
     print(f"best val SR {result['best_val_SR']:.1f}% after {result['episodes']:,} episodes "
           f"({result['env_steps']:,} env steps, {result['wall_s'] / 60:.1f} min); "
           f"kept checkpoint: {out / 'best.pt'}")
+    for suite, twin in result.get("twins", {}).items():
+        print(f"{suite}: best val SR {twin['best_val_SR']:.1f}%; kept checkpoint: {Path(twin['out']) / 'best.pt'}")
     if args.ship:
         from cirn_mj.shipping import ship, shipped_message
 
-        print(shipped_message(ship(out)))
+        for folder in [out, *twins.values()]:
+            print(shipped_message(ship(folder)))
 
 
 def _cmd_curves(args) -> None:
