@@ -72,9 +72,7 @@ def ship(run_dir: str | Path, checkpoints_dir: Path | None = None, curves_dir: P
     log = read_log(run_dir)
     suite = load_suite(best["suite"])
     default_checkpoints, default_curves, data_folder = ship_folders()
-    info = dict(best["training"])
-    info["run_episodes"] = log[-1]["episodes"]  # the whole run; the kept checkpoint is earlier
-    info["run_wall_s"] = log[-1]["wall_s"]
+    info = {**best["training"], **run_totals(log)}
     record = {"agent": best["agent"], "suite": suite.name, "network": best["network"],
               "weights": half_weights(best["weights"]), "training": info}
     perception = trained_perception(record)
@@ -90,6 +88,12 @@ def ship(run_dir: str | Path, checkpoints_dir: Path | None = None, curves_dir: P
             "data_folder": data_folder and checkpoints_dir is None}
 
 
+def run_totals(log: list[dict]) -> dict:
+    """The whole run's episodes and wall time from its val log (the kept checkpoint is
+    earlier), as a checkpoint's training record holds them."""
+    return {"run_episodes": log[-1]["episodes"], "run_wall_s": log[-1]["wall_s"]}
+
+
 def shipped_message(shipped: dict) -> str:
     """What `cirn-mj train --ship` prints about a `ship` result: where the files went."""
     line = f"shipped {shipped['path']} (val SR {shipped['val_SR_float16']:.1f}% with float16 weights)"
@@ -102,25 +106,43 @@ def shipped_message(shipped: dict) -> str:
             f"--checkpoint {shipped['path']}")
 
 
-def checkpoint_table(checkpoints_dir: Path | None = None) -> str:
-    """The shipped checkpoints as a markdown table (what the README shows)."""
+def checkpoint_table(checkpoints_dir: Path | None = None, seeds: bool = False) -> str:
+    """The shipped checkpoints as a markdown table (what the README shows); with `seeds`, the
+    extra seeds' and scaling runs' checkpoints (`seeds/` beside them, written by `cirn-mj
+    eval-runs`), one row per run, the run's totals read from its val log beside its curve
+    where the checkpoint does not hold them."""
+    import json
+
     from cirn_mj.tasks import all_suites
 
-    rows = ["| suite | agent | episodes trained (kept / run) | env steps (kept) | wall time (run) | "
-            "machine | val SR at the kept checkpoint (float16 as shipped) |",
-            "|---|---|---|---|---|---|---|"]
+    folder = Path(checkpoints_dir or CHECKPOINTS_DIR) / ("seeds" if seeds else "")
+    logs = ship_folders()[1] / "seeds"
+    rows = [("| run " if seeds else "") + "| suite | agent | episodes trained (kept / run) | env steps (kept) | "
+            "wall time (run) | machine | val SR at the kept checkpoint" + ("" if seeds else " (float16 as shipped)") + " |",
+            "|---" * (8 if seeds else 7) + "|"]
     order = {s.name: k for k, s in enumerate(all_suites())}
-    records = [read_checkpoint(p) for p in Path(checkpoints_dir or CHECKPOINTS_DIR).glob("*.pt")]
+    records = [read_checkpoint(p) for p in folder.glob("*.pt")]
     for r in sorted(records, key=lambda r: (order.get(r["suite"], len(order)), r["suite"], r["agent"],
-                                            trained_perception(r))):
+                                            trained_perception(r),
+                                            (r["training"].get("config") or {}).get("scene_set") or "",
+                                            r["training"].get("run", ""))):
         t = r["training"]
+        if "run_wall_s" not in t and (logs / f"{t.get('run')}.log.jsonl").is_file():
+            log = [json.loads(x) for x in (logs / f"{t['run']}.log.jsonl").read_text().splitlines()]
+            t = {**t, **run_totals(log)}
         perception = trained_perception(r)
         agent = r["agent"] if perception == "gt" else f"{r['agent']} (trained under {perception})"
         m = t.get("machine", {})
         threads = t.get("torch_threads", "?")
         threads = f"{threads} torch thread{'' if threads == 1 else 's'}"
-        rows.append(f"| {r['suite']} | {agent} | {t['episodes']:,} / {t.get('run_episodes', t['episodes']):,} "
+        run = ""
+        if seeds:
+            rooms = (t.get("config") or {}).get("scene_set") or "canonical"
+            shared = f", one run with {t['trained_with']}" if "trained_with" in t else ""
+            run = f"| {t.get('run', '?')} ({rooms} rooms{shared}) "
+        float16 = "" if seeds else f" ({t.get('val_SR_float16', float('nan')):.1f}%)"
+        rows.append(f"{run}| {r['suite']} | {agent} | {t['episodes']:,} / {t.get('run_episodes', t['episodes']):,} "
                     f"| {t['env_steps'] / 1e6:.1f}M | {t.get('run_wall_s', t['wall_s']) / 60:.0f} min "
                     f"| {m.get('cpu_count', '?')}-core {m.get('processor', '?')}, {threads} "
-                    f"| {t['val_SR']:.1f}% ({t.get('val_SR_float16', float('nan')):.1f}%) |")
+                    f"| {t['val_SR']:.1f}%{float16} |")
     return "\n".join(rows)

@@ -68,13 +68,14 @@ def half_checkpoint(run_dir: Path, folder: Path | None = None) -> Path:
     """A run's `best.pt` as float16 weights in `folder` (default: `seeds/` beside the shipped
     checkpoints), named after the run."""
     from cirn_mj.agents.learned import half_weights, read_checkpoint, save_checkpoint
-    from cirn_mj.shipping import ship_folders
+    from cirn_mj.shipping import run_totals, ship_folders
+    from cirn_mj.train import read_log
 
     if folder is None:
         folder = ship_folders()[0] / "seeds"
     best = read_checkpoint(run_dir / "best.pt")
     record = {**best, "weights": half_weights(best["weights"])}
-    record["training"] = {**best.get("training", {}), "run": run_dir.name}
+    record["training"] = {**best.get("training", {}), "run": run_dir.name, **run_totals(read_log(run_dir))}
     path = folder / f"{run_dir.name}.pt"
     path.parent.mkdir(parents=True, exist_ok=True)
     save_checkpoint(path, record)

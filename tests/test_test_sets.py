@@ -126,7 +126,7 @@ def test_eval_runs_gives_a_noise_trained_run_its_checkpoint_only(tmp_path):
     (run / "done.json").write_text("{}")
     save_checkpoint(run / "best.pt", {"agent": "cirn", "suite": "zs-18-4", "weights": {},
                                       "training": {"config": config}})
-    (run / "log.jsonl").write_text('{"episodes": 1000, "val_SR": 12.5}\n')
+    (run / "log.jsonl").write_text('{"episodes": 1000, "wall_s": 60.0, "val_SR": 12.5}\n')
     out, seeds, curves = tmp_path / "results", tmp_path / "seeds", tmp_path / "curves"
     assert evaluate_runs([run], out=out, progress=False, checkpoints=seeds, curves=curves) == []
     # its val log goes beside the other seeds' curves (there is no curve.png to copy)
@@ -204,11 +204,14 @@ def test_a_finished_run_is_evaluated_from_a_float16_copy_named_after_it(tmp_path
     shutil.copy(checkpoints_dir() / "cirn-zs-18-4.pt", run / "best.pt")
     (run / "config.json").write_text('{"agent": "cirn", "suite": "zs-18-4", "seed": 7}')
     (run / "done.json").write_text("{}")
+    (run / "log.jsonl").write_text('{"episodes": 800, "wall_s": 60.0}\n{"episodes": 900123, "wall_s": 600.5}\n')
     assert finished_run(run)["seed"] == 7
     path = half_checkpoint(run, tmp_path / "seeds")
     assert path == tmp_path / "seeds" / "cirn-zs-18-4-seed7.pt"
     record = torch.load(path, weights_only=True)
     assert record["training"]["run"] == "cirn-zs-18-4-seed7"
+    # the whole run's totals, for `cirn-mj checkpoints --seeds` (the kept checkpoint is earlier)
+    assert record["training"]["run_episodes"] == 900123 and record["training"]["run_wall_s"] == 600.5
     assert all(w.dtype == torch.float16 for w in record["weights"].values() if w.is_floating_point())
 
 

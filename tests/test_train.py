@@ -9,6 +9,7 @@ import subprocess
 import sys
 import time
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
 import torch
@@ -175,6 +176,21 @@ def test_shipped_checkpoints_load_weights_only_and_fit_their_suite():
         if trained_perception(record) == "gt":  # the default; a noise-aware one is asked for by path
             assert agent.checkpoint_path == str(path)
         assert record["training"]["episodes"] <= record["training"]["run_episodes"]
+
+
+def test_the_seed_checkpoints_table_has_a_row_per_committed_run_with_its_wall_time(capsys):
+    from cirn_mj.paths import checkpoints_dir
+
+    runs = sorted(p.stem for p in (checkpoints_dir() / "seeds").glob("*.pt"))
+    assert runs, "extra seeds are committed"
+    result = run_cli(capsys, "checkpoints", "--seeds")
+    assert result.returncode == 0, result.stderr
+    rows = {row.split(" ")[1]: row.split(" | ") for row in result.stdout.splitlines()[2:]}
+    assert sorted(rows) == runs
+    curves = Path(__file__).parent.parent / "eval" / "curves" / "seeds"
+    for run, cells in rows.items():  # the whole run's wall time, from its committed val log
+        last = json.loads((curves / f"{run}.log.jsonl").read_text().splitlines()[-1])
+        assert cells[5] == f"{last['wall_s'] / 60:.0f} min" and cells[3].endswith(f" / {last['episodes']:,}"), run
 
 
 def test_each_agent_trains_at_its_own_chosen_settings_unless_told():

@@ -52,6 +52,8 @@ def add_commands(sub) -> None:
     c.set_defaults(run=_cmd_curves)
 
     k = sub.add_parser("checkpoints", help="the shipped checkpoints as a table")
+    k.add_argument("--seeds", action="store_true",
+                   help="the extra seeds' and scaling runs' checkpoints instead (agents/checkpoints/seeds/)")
     k.set_defaults(run=_cmd_checkpoints)
 
 
@@ -98,4 +100,4 @@ def _cmd_curves(args) -> None:
 def _cmd_checkpoints(args) -> None:
     from cirn_mj.shipping import checkpoint_table
 
-    print(checkpoint_table())
+    print(checkpoint_table(seeds=args.seeds))
