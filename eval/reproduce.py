@@ -47,14 +47,17 @@ def _train_one(args) -> dict:
 
 def training_jobs(runs: dict, suites: list[str], episodes: int, threads: int, ship: bool) -> list:
     """One job per training run: suites that train alike share one (`shared_trainings`),
-    except a twin whose folder already holds a run of its own, which goes on alone."""
+    except where a run was started alone (before runs were shared): a twin whose folder holds
+    a run of its own, or any twin of a run started without it, trains alone."""
     from cirn_mj.train import TrainConfig, shared_trainings
 
     jobs = []
     for agent in LEARNED:
         cfg = TrainConfig(agent=agent, suite=suites[0], episodes=episodes, threads=threads)
         for first, twins in shared_trainings(cfg, suites):
-            alone = [t for t in twins if (runs[(agent, t)] / "last.pt").is_file()]
+            started = (runs[(agent, first)] / "last.pt").is_file()
+            alone = [t for t in twins if (runs[(agent, t)] / "last.pt").is_file()
+                     or (started and not (runs[(agent, t)] / "config.json").is_file())]
             shared = {t: str(runs[(agent, t)]) for t in twins if t not in alone}
             jobs.append((agent, first, episodes, str(runs[(agent, first)]), threads, ship, shared))
             jobs += [(agent, t, episodes, str(runs[(agent, t)]), threads, ship, {}) for t in alone]

@@ -278,3 +278,8 @@ def test_twins_must_train_alike_and_start_in_empty_folders(caches, tmp_path):
     (runs[("ssnet", "cross-living_room-kitchen")] / "last.pt").write_bytes(b"")
     jobs = training_jobs(runs, names, 1000, 1, False)
     assert len(jobs) == 9 and ("ssnet", "cross-living_room-kitchen") in [(j[0], j[1]) for j in jobs]
+    # a run started alone keeps going alone: its twin is not left out
+    (runs[("cirn", "cross-kitchen-bedroom")]).mkdir(parents=True)
+    (runs[("cirn", "cross-kitchen-bedroom")] / "last.pt").write_bytes(b"")
+    jobs = training_jobs(runs, names, 1000, 1, False)
+    assert len(jobs) == 10 and [j[-1] for j in jobs if j[:2] == ("cirn", "cross-kitchen-bedroom")] == [{}]
