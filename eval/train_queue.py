@@ -107,10 +107,12 @@ def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
 def finish_twins(out: Path, twins: dict) -> None:
     """`done.json` in each twin folder of the finished run in `out`: the twin's best val SR and
     last log row, and which run trained it."""
+    from cirn_mj.train import read_log
+
     for twin in twins.values():
         if (twin / "done.json").is_file():
             continue
-        rows = [json.loads(line) for line in (twin / "log.jsonl").read_text().splitlines() if line.strip()]
+        rows = read_log(twin)
         result = {"best_val_SR": max(r["val_SR"] for r in rows), **rows[-1], "out": str(twin),
                   "trained_with": str(out)}
         atomic_write(twin / "done.json", (json.dumps(result, indent=1) + "\n").encode())
