@@ -65,14 +65,14 @@ def ship(run_dir: str | Path, checkpoints_dir: Path | None = None, curves_dir: P
     returns its training record with `path`, `curve` (None without a curve.png) and
     `data_folder` (True where the defaults fell back to the data folder)."""
     from cirn_mj.tasks import load_suite
-    from cirn_mj.train import read_log
+    from cirn_mj.train import read_config, read_log
 
     run_dir = Path(run_dir)
     best = read_checkpoint(run_dir / "best.pt")
     log = read_log(run_dir)
     suite = load_suite(best["suite"])
     default_checkpoints, default_curves, data_folder = ship_folders()
-    info = {**best["training"], **run_totals(log)}
+    info = {**best["training"], **run_totals(log, read_config(run_dir))}
     record = {"agent": best["agent"], "suite": suite.name, "network": best["network"],
               "weights": half_weights(best["weights"]), "training": info}
     perception = trained_perception(record)
@@ -88,10 +88,16 @@ def ship(run_dir: str | Path, checkpoints_dir: Path | None = None, curves_dir: P
             "data_folder": data_folder and checkpoints_dir is None}
 
 
-def run_totals(log: list[dict]) -> dict:
+def run_totals(log: list[dict], config: dict | None = None) -> dict:
     """The whole run's episodes and wall time from its val log (the kept checkpoint is
-    earlier), as a checkpoint's training record holds them."""
-    return {"run_episodes": log[-1]["episodes"], "run_wall_s": log[-1]["wall_s"]}
+    earlier), as a checkpoint's training record holds them; with the run's final `config`
+    (its `config.json`), also the budget it was trained to (`run_budget`: a run carried on
+    to a larger budget keeps a checkpoint whose own config may state the smaller one)."""
+    totals = {"run_episodes": log[-1]["episodes"], "run_wall_s": log[-1]["wall_s"]}
+    if config is not None:
+        totals["run_budget"] = config["episodes"]
+    return totals
+
 
 
 def shipped_message(shipped: dict) -> str:

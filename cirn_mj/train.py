@@ -292,10 +292,11 @@ class Trainer:
             self.recurrent = self.net.initial_state(self.cfg.num_envs)
             self.first = np.ones(self.cfg.num_envs, dtype=bool)
             self._restore(record)
-            return
-        self.obs, _ = self.env.reset(seed=self.cfg.seed)
-        self.recurrent = self.net.initial_state(self.cfg.num_envs)
-        self.first = np.ones(self.cfg.num_envs, dtype=bool)
+        else:
+            self.obs, _ = self.env.reset(seed=self.cfg.seed)
+            self.recurrent = self.net.initial_state(self.cfg.num_envs)
+            self.first = np.ones(self.cfg.num_envs, dtype=bool)
+        # (rewritten on resume: a run resumed with a larger budget states the one it trains to)
         for selection in self.selections:
             config = asdict(self.config_of(selection))
             atomic_write(selection.out / "config.json", (json.dumps(config, indent=1) + "\n").encode())
@@ -469,6 +470,11 @@ def train(cfg: TrainConfig, out: Path | None = None, resume: bool = False, twins
     return result
 
 
+def read_config(run_dir: str | Path) -> dict:
+    """A run's `config.json`: its `TrainConfig` as a dict (a resumed run's latest budget)."""
+    return json.loads((Path(run_dir) / "config.json").read_text())
+
+
 def read_log(run_dir: str | Path) -> list[dict]:
     """A run's `log.jsonl`: one record per val evaluation."""
     path = Path(run_dir) / "log.jsonl"
@@ -504,7 +510,7 @@ def compare_runs(run_dirs, out: Path, title: str = "val SR of training runs") ->
     fig, ax = figure()
     for run in map(Path, run_dirs):
         log = read_log(run)
-        cfg = json.loads((run / "config.json").read_text())
+        cfg = read_config(run)
         ax.plot([r["episodes"] for r in log], [r["val_SR"] for r in log],
                 label=f"{cfg['agent']} {cfg['suite']}, lr {cfg['lr']:g}, {cfg['num_envs']} envs x {cfg['rollout']}")
     success_axes(ax, title, ylabel="val SR (%)")

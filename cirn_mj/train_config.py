@@ -8,6 +8,7 @@ from dataclasses import MISSING, dataclass, fields
 from cirn_mj.errors import CirnError
 
 LEARNED_AGENTS = ("cirn", "ssnet")
+PAPER_EPISODES = 900_000  # the paper's training budget, the shipped models'
 
 # The settings chosen on val for each agent (README, "Learning rate"): CIRN's learning rate on
 # zs-18-4; SSNet's learning rate and entropy weight on cross-kitchen-living_room, among
@@ -33,7 +34,7 @@ class TrainConfig:
 
     agent: str
     suite: str
-    episodes: int = 900_000  # the paper's budget
+    episodes: int = PAPER_EPISODES
     seed: int = 0
     num_envs: int = 256
     rollout: int = 20

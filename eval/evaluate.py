@@ -196,6 +196,7 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
                "checkpoint": run["checkpoint"], "checkpoint_sha256": run["checkpoint_sha256"],
                "training_seed": _training(agent, "seed"),
                "training_scene_set": _training(agent, "scene_set"),
+               "training_budget": training_budget(agent),
                "training_perception": _training(agent, "perception"), "mode": request.mode,
                "privileged": privileged, "machine": machine(),
                "command": command_line(request, out)}
@@ -215,6 +216,14 @@ def _training(agent, key: str):
     `scene_set`: None for the canonical rooms); None for agents that were not trained."""
     training = getattr(agent, "training_info", None) or {}
     return (training.get("config") or {}).get(key)
+
+
+def training_budget(agent) -> int | None:
+    """The episodes the training run of a learned agent's checkpoint was trained to (its run's
+    final budget where the checkpoint records it: a run carried on to a larger budget may keep
+    a checkpoint from its first part); None for agents that were not trained."""
+    training = getattr(agent, "training_info", None) or {}
+    return training.get("run_budget", _training(agent, "episodes"))
 
 
 def command_line(request: EvalRequest, out) -> str:

@@ -24,6 +24,7 @@ from pathlib import Path
 
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
+from cirn_mj.train_config import PAPER_EPISODES
 
 AGENT_ORDER = ("random", "spin", "approach", "ssnet", "cirn", "oracle")
 DISPLAY = {"random": "random", "spin": "spin (heuristic)", "approach": "approach (heuristic)",
@@ -148,10 +149,18 @@ class Run:
     depth: int
     metrics: dict
     training_scene_set: str | None = None  # the rooms it was trained on (None: canonical)
+    training_budget: int = PAPER_EPISODES  # the episodes its training run was trained to
 
     @property
     def key(self) -> tuple:
-        return (self.test_set, self.suite, self.agent, self.training_seed, self.training_scene_set)
+        return (self.test_set, self.suite, self.agent, self.training_seed, self.training_scene_set,
+                self.training_budget)
+
+    @property
+    def trained_as_shipped(self) -> bool:
+        """Trained as the shipped models are (the canonical rooms, the paper's budget): one of
+        the main tables' or the seed spreads' runs, not the scaling curve's."""
+        return self.training_scene_set is None and self.training_budget == PAPER_EPISODES
 
 
 def _read_run(path: Path, root: Path) -> Run:
@@ -167,7 +176,9 @@ def _read_run(path: Path, root: Path) -> Run:
     return Run(suite=path.parent.parent.name, agent=path.parent.name,
                test_set=str(metrics.get("test_set") or CANONICAL), training_seed=seed,
                depth=len(path.relative_to(root).parts), metrics=metrics,
-               training_scene_set=metrics.get("training_scene_set"))
+               training_scene_set=metrics.get("training_scene_set"),
+               # (records from before budgets were recorded are all of the paper's budget)
+               training_budget=metrics.get("training_budget") or PAPER_EPISODES)
 
 
 def load_runs(results_dir: str | Path) -> list[Run]:
@@ -197,7 +208,7 @@ def shipped_results(runs: list[Run], test_set: str = CANONICAL) -> dict[str, dic
     """suite -> agent label -> metrics of the shipped run (the shallowest) on `test_set`."""
     out: dict[str, dict[str, dict]] = {}
     for run in sorted(runs, key=lambda r: r.depth):
-        if run.test_set == test_set and run.training_scene_set is None:
+        if run.test_set == test_set and run.trained_as_shipped:
             out.setdefault(run.suite, {}).setdefault(run.agent, run.metrics)
     return out
 
@@ -339,7 +350,7 @@ def seed_groups(runs: list[Run]) -> list[list[Run]]:
     (shallowest) run first."""
     groups: dict[tuple, list[Run]] = {}
     for run in sorted(runs, key=lambda r: r.depth):
-        if run.training_scene_set is None:  # models trained on other rooms are the scaling curve's
+        if run.trained_as_shipped:  # models trained on other rooms or budgets are the scaling curve's
             groups.setdefault((run.test_set, run.suite, run.agent), []).append(run)
     return [g for g in groups.values() if len({r.training_seed for r in g}) > 1]
 
@@ -487,40 +498,45 @@ def train_rooms_per_type(scene_set: str | None) -> int:
     return load_scene_set(scene_set or CANONICAL).count("train", ROOM_TYPES[0])
 
 
-def scaling_points(runs: list[Run], suite: str = SCALING_SUITE) -> dict[str, dict[int, list[dict]]]:
-    """agent -> training rooms per room type -> the metrics of each seed, on the largest test
-    set the runs were evaluated on (`test-400` when there)."""
+def scaling_points(runs: list[Run], suite: str = SCALING_SUITE) -> dict[str, dict[tuple[int, int], list[dict]]]:
+    """agent -> (training rooms per room type, training budget in episodes) -> the metrics of
+    each seed, on the largest test set the runs were evaluated on (`test-400` when there)."""
     sets = set_names([r for r in runs if r.suite == suite])
     test_set = next((n for n in sets if n != CANONICAL), CANONICAL)
-    points: dict[str, dict[int, list[dict]]] = {}
+    points: dict[str, dict[tuple[int, int], list[dict]]] = {}
     for run in runs:
         if run.suite == suite and run.test_set == test_set and run.agent not in REFERENCE_AGENTS:
             if run.training_seed is None:
                 continue
-            rooms = train_rooms_per_type(run.training_scene_set)
-            points.setdefault(run.agent, {}).setdefault(rooms, []).append(run.metrics)
+            point = (train_rooms_per_type(run.training_scene_set), run.training_budget)
+            points.setdefault(run.agent, {}).setdefault(point, []).append(run.metrics)
     return points
 
 
 def has_scaling(runs: list[Run]) -> bool:
-    """Whether any learned agent was trained on more than one number of rooms."""
-    return any(len(by_rooms) > 1 for by_rooms in scaling_points(runs).values())
+    """Whether any learned agent was trained on more than one number of rooms or budget."""
+    return any(len(by_point) > 1 for by_point in scaling_points(runs).values())
+
+
+def _episodes(n: int) -> str:
+    """900k, 2.7M."""
+    return f"{n / 1e6:g}M" if n >= 1_000_000 else f"{n / 1e3:g}k"
 
 
 def scaling_table(runs: list[Run]) -> str:
     points = scaling_points(runs)
-    head = ["model", "train rooms per room type", "seeds"]
+    head = ["model", "train rooms per room type", "budget (episodes)", "seeds"]
     head += [f"{GROUP_TITLES[g]} {k}" for g in GROUP_TITLES for k in ("SR", "SPL")]
     rows = []
     for agent in _order(points):
-        for rooms in sorted(points[agent]):
-            ms = points[agent][rooms]
+        for rooms, budget in sorted(points[agent], key=lambda p: (p[1], p[0])):
+            ms = points[agent][(rooms, budget)]
             cells = []
             for g in GROUP_TITLES:
                 for k in ("SR", "SPL"):
                     values = [m[g]["L>=1"][k] for m in ms if g in m]
                     cells.append(_mean_std(values))
-            rows.append([DISPLAY.get(agent, agent), f"{rooms:,}", str(len(ms))] + cells)
+            rows.append([DISPLAY.get(agent, agent), f"{rooms:,}", _episodes(budget), str(len(ms))] + cells)
     return _table(head, rows)
 
 
@@ -534,24 +550,35 @@ def _mean_std(values) -> str:
 
 def scaling_plot(runs: list[Run], path: Path) -> Path:
     """SR and SPL (test and train classes, L>=1) against training rooms per room type, log
-    axis, the seeds' mean with their min-max; the heuristic agents as flat references."""
+    axis, the seeds' mean with their min-max at the paper's budget; runs trained longer as
+    stars (mean and min-max); the heuristic agents as flat references."""
     import numpy as np
 
     from cirn_mj.plots import figure, save_png, success_axes
 
     points = scaling_points(runs)
     fig, axes = figure(11, 4, ncols=2)
-    xs_all = sorted({x for by in points.values() for x in by})
+    xs_all = sorted({rooms for by in points.values() for rooms, _ in by})
     for ax, key in zip(axes, ("SR", "SPL")):
         for agent in _order(points):
             for group, style in (("test_class", "-"), ("train_class", "--")):
-                xs = sorted(points[agent])
-                vals = [[m[group]["L>=1"][key] for m in points[agent][x] if group in m] for x in xs]
-                mean = [np.mean(v) for v in vals]
-                ax.plot(xs, mean, style, marker="o", color=COLORS.get(agent),
+                def values(point):
+                    return [m[group]["L>=1"][key] for m in points[agent][point] if group in m]
+
+                paper = sorted(p for p in points[agent] if p[1] == PAPER_EPISODES)
+                xs = [rooms for rooms, _ in paper]
+                vals = [values(p) for p in paper]
+                ax.plot(xs, [np.mean(v) for v in vals], style, marker="o", color=COLORS.get(agent),
                         label=f"{DISPLAY.get(agent, agent)}, {GROUP_TITLES[group]}")
                 ax.fill_between(xs, [min(v) for v in vals], [max(v) for v in vals],
                                 color=COLORS.get(agent), alpha=0.15, linewidth=0)
+                for rooms, budget in sorted(p for p in points[agent] if p[1] != PAPER_EPISODES):
+                    v = values((rooms, budget))
+                    ax.errorbar([rooms], [np.mean(v)], yerr=[[np.mean(v) - min(v)], [max(v) - np.mean(v)]],
+                                marker="*", markersize=11, linestyle="none", color=COLORS.get(agent),
+                                markerfacecolor="white" if group == "train_class" else COLORS.get(agent),
+                                label=f"{DISPLAY.get(agent, agent)}, {GROUP_TITLES[group]}, "
+                                      f"{_episodes(budget)} episodes")
         for agent in REFERENCE_AGENTS:
             m = next((r.metrics for r in runs if r.agent == agent and r.suite == SCALING_SUITE
                       and r.test_set == next((n for n in set_names(runs) if n != CANONICAL), CANONICAL)),
@@ -622,8 +649,9 @@ def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
         parts += ["## Scaling: more training rooms", "",
                   (f"CIRN and SSNet trained on {SCALING_SUITE} with more training rooms per room type "
                    "(the canonical 20 and the train splits of `procedural-1k` and `procedural-10k`, "
-                   "selection on each set's val rooms, the same 900k-episode budget), evaluated on "
-                   "the same test rooms: mean ± std over seeds at L≥1."), "",
+                   "selection on each set's val rooms, the paper's 900k-episode budget, and where "
+                   "a budget column says so a longer one), evaluated on the same test rooms: "
+                   "mean ± std over seeds at L≥1."), "",
                   scaling_table(runs), "", f"![SR and SPL against training rooms]({scaling.name})", ""]
     from cirn_mj.eval.robustness import load_summaries, robustness_plot, robustness_section
 

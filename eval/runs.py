@@ -39,7 +39,9 @@ def finished_run(run_dir: Path) -> dict:
     if done is None or not (run_dir / "best.pt").is_file():
         raise CirnError(f"training run {str(run_dir)!r} has not finished (no done.json or best.pt); "
                         "resume it with its queue or `cirn-mj train --resume`")
-    return json.loads((run_dir / "config.json").read_text())
+    from cirn_mj.train import read_config
+
+    return read_config(run_dir)
 
 
 def noise_trained(config: dict) -> bool:
@@ -69,13 +71,14 @@ def half_checkpoint(run_dir: Path, folder: Path | None = None) -> Path:
     checkpoints), named after the run."""
     from cirn_mj.agents.learned import half_weights, read_checkpoint, save_checkpoint
     from cirn_mj.shipping import run_totals, ship_folders
-    from cirn_mj.train import read_log
+    from cirn_mj.train import read_config, read_log
 
     if folder is None:
         folder = ship_folders()[0] / "seeds"
     best = read_checkpoint(run_dir / "best.pt")
     record = {**best, "weights": half_weights(best["weights"])}
-    record["training"] = {**best.get("training", {}), "run": run_dir.name, **run_totals(read_log(run_dir))}
+    record["training"] = {**best.get("training", {}), "run": run_dir.name,
+                          **run_totals(read_log(run_dir), read_config(run_dir))}
     path = folder / f"{run_dir.name}.pt"
     path.parent.mkdir(parents=True, exist_ok=True)
     save_checkpoint(path, record)

@@ -19,6 +19,13 @@ A run may also select checkpoints for suites that train alike (`cirn_mj.train`, 
 `twins = { "cross-kitchen-living_room" = "cirn-cross-kitchen-living_room-seed1" }` maps each
 such suite to its own run folder's name, which then gets its `best.pt`, log, curve and
 `done.json` as if it had been trained alone.
+
+A run may carry on a finished one to a larger budget: `continues = "cirn-zs-18-4-seed1"` with
+`episodes = 2_700_000` copies that run's folder (all but its `done.json`) into this run's the
+first time, then resumes it, so the longer run repeats none of the shorter one's episodes. The
+settings must be the finished run's except `episodes`. Training resumes exactly, so the result
+is the run that would have been trained to the larger budget from the start; its log and
+`best.pt` cover the whole budget (the kept checkpoint may come from the first part).
 """
 
 from __future__ import annotations
@@ -56,13 +63,16 @@ def read_queue(path: Path) -> list[dict]:
                 raise CirnError(f"run {run['name']!r} in {str(path)!r}: twin folder {twin!r} is "
                                 "already another run's; each run folder is trained once")
             folders.add(twin)
+        if "continues" in run and (not isinstance(run["continues"], str) or "twins" in run):
+            raise CirnError(f"run {run['name']!r} in {str(path)!r}: continues must name one finished "
+                            f"run folder, and a continued run has no twins; got {run['continues']!r}")
         if "stopped_early" in run and not isinstance(run["stopped_early"], str):
             raise CirnError(f"run {run['name']!r} in {str(path)!r}: stopped_early must be a "
                             f"string saying why, got {run['stopped_early']!r}")
     return runs
 
 
-QUEUE_ONLY_KEYS = ("name", "stopped_early", "twins")
+QUEUE_ONLY_KEYS = ("name", "stopped_early", "twins", "continues")
 
 
 def stop_early(out: Path, reason: str) -> dict:
@@ -97,11 +107,43 @@ def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
         settings = {k: v for k, v in run.items() if k not in QUEUE_ONLY_KEYS}
         settings.setdefault("threads", threads)
         cfg = TrainConfig(**settings)
+        if "continues" in run and not (out / "last.pt").is_file():
+            carry_on(runs_dir / run["continues"], out, cfg)
         resume = (out / "last.pt").is_file()
         print(f"[{i}/{len(runs)}] {run['name']}: {'resuming' if resume else 'starting'}", flush=True)
         result = train(cfg, out=out, resume=resume, twins=twins)
         atomic_write(out / "done.json", (json.dumps(result, indent=1) + "\n").encode())
         finish_twins(out, twins)
+
+
+def carry_on(source: Path, out: Path, cfg) -> None:
+    """Make `out` a copy of the finished run in `source` (without its `done.json`), to be
+    resumed to `cfg`'s larger budget; refused unless `source` finished with `cfg`'s other
+    settings and fewer episodes. The copy appears whole or not at all."""
+    import shutil
+    from dataclasses import asdict
+
+    from cirn_mj.train import read_config, read_log
+
+    if not (source / "done.json").is_file() or not (source / "last.pt").is_file():
+        raise CirnError(f"run {out.name!r} continues {str(source)!r}, which has not finished "
+                        "(no done.json or last.pt); run it first")
+    saved = asdict(type(cfg).from_json(read_config(source)))  # (a setting added since: its default)
+    changed = sorted(k for k, v in asdict(cfg).items() if k != "episodes" and saved[k] != v)
+    if changed:
+        raise CirnError(f"run {out.name!r} continues {str(source)!r} with other settings "
+                        f"({', '.join(changed)}); only episodes may differ")
+    reached = read_log(source)[-1]["episodes"]
+    if cfg.episodes <= reached:
+        raise CirnError(f"run {out.name!r} continues {str(source)!r} to {cfg.episodes:,} episodes, "
+                        f"but that run already trained {reached:,}; give a larger budget")
+    if out.exists() and any(out.iterdir()):
+        raise CirnError(f"run {out.name!r} continues {str(source)!r}, but {str(out)!r} already holds "
+                        "files and no last.pt; empty it or choose another name")
+    partial = out.with_name(out.name + ".partial")
+    shutil.rmtree(partial, ignore_errors=True)  # a copy killed half-way
+    shutil.copytree(source, partial, ignore=shutil.ignore_patterns("done.json"))
+    partial.rename(out)
 
 
 def finish_twins(out: Path, twins: dict) -> None:

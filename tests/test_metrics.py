@@ -278,11 +278,19 @@ def test_report_draws_the_scaling_curve_and_keeps_scaled_runs_out_of_the_seeds(t
         m = fake_metrics([rate] * 8, [rate + 1] * 8, "cirn", "test-400", training_seed=seed)
         m["training_scene_set"] = "procedural-1k"
         write(root, f"runs/p1k-{seed}/test-400/zs-18-4/cirn", m)
+    # a canonical-room run of seed 0 carried on to three times the budget: its own point
+    longer = fake_metrics([18] * 8, [18] * 8, "cirn", "test-400", training_seed=0)
+    longer["training_budget"] = 2_700_000
+    write(root, "runs/long-0/test-400/zs-18-4/cirn", longer)
+    canonical_long = fake_metrics([2] * 8, [2] * 8, "cirn", training_seed=0)
+    canonical_long["training_budget"] = 2_700_000
+    write(root, "runs/long-0/zs-18-4/cirn", canonical_long)
     md, _ = write_report(root, tmp_path / "REPORT.md")
     text = md.read_text()
     assert "## Scaling: more training rooms" in text and (tmp_path / "scaling.png").stat().st_size > 10_000
     row = next(line for line in text.splitlines() if line.startswith("| CIRN | 200 |"))
-    assert "| 2 |" in row and "75.0 ± 7.1" in row  # 14 and 16 of 20 per room: 70% and 80%
-    assert "| CIRN | 20 | 1 |" in text
-    assert "## Training seeds" not in text  # the procedural-1k seeds are not the shipped model's
+    assert "| 900k | 2 |" in row and "75.0 ± 7.1" in row  # 14 and 16 of 20 per room: 70% and 80%
+    assert "| CIRN | 20 | 900k | 1 | 50.0 |" in text
+    assert "| CIRN | 20 | 2.7M | 1 | 90.0 |" in text  # the same seed, not merged with it
+    assert "## Training seeds" not in text  # neither the procedural-1k seeds nor a longer run
     assert "| CIRN | ours | 50.0" in text  # and the shipped canonical figure stays the tables'

@@ -21,8 +21,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def fake_run(folder: Path, perception: str | None = None) -> Path:
-    """A run folder as `train` leaves one (best.pt of an untrained CIRN, log.jsonl, curve.png),
-    without training."""
+    """A run folder as `train` leaves one (best.pt of an untrained CIRN, config.json, log.jsonl,
+    curve.png), without training; its config says it trained to 1,000 episodes."""
     from cirn_mj.agents.cirn import CirnAgent
 
     agent = CirnAgent(suite="zs-18-4", untrained=True)
@@ -34,6 +34,7 @@ def fake_run(folder: Path, perception: str | None = None) -> Path:
                      "val_SPL": 5.0, "config": {"perception": perception} if perception else {},
                      "machine": machine(), "torch_threads": 1}})
     (folder / "log.jsonl").write_text(json.dumps({"episodes": 800, "wall_s": 5.0}) + "\n")
+    (folder / "config.json").write_text(json.dumps({"agent": "cirn", "suite": "zs-18-4", "episodes": 1000}))
     (folder / "curve.png").write_bytes(b"\x89PNG not really")
     return folder
 
@@ -67,6 +68,7 @@ def test_outside_a_checkout_ship_writes_into_the_data_folder(tmp_path, monkeypat
     record = read_checkpoint(path)
     assert all(v.dtype == torch.float16 for v in record["weights"].values())
     assert record["training"]["val_SR_float16"] == 12.5 and record["training"]["run_episodes"] == 800
+    assert record["training"]["run_budget"] == 1000  # the run's own budget, from its config.json
     assert _digests(CHECKPOINTS_DIR) == committed, "nothing written beside the package's checkpoints"
     message = shipping.shipped_message(shipped)
     assert message.splitlines()[0] == f"shipped {path} (val SR 12.5% with float16 weights)"

@@ -121,7 +121,7 @@ def test_eval_runs_gives_a_noise_trained_run_its_checkpoint_only(tmp_path):
 
     run = tmp_path / "cirn-zs-18-4-noisy3-seed1"
     run.mkdir()
-    config = {"agent": "cirn", "suite": "zs-18-4", "seed": 1, "perception": "noisy:3"}
+    config = {"agent": "cirn", "suite": "zs-18-4", "seed": 1, "perception": "noisy:3", "episodes": 900_000}
     (run / "config.json").write_text(json.dumps(config))
     (run / "done.json").write_text("{}")
     save_checkpoint(run / "best.pt", {"agent": "cirn", "suite": "zs-18-4", "weights": {},
@@ -202,7 +202,7 @@ def test_a_finished_run_is_evaluated_from_a_float16_copy_named_after_it(tmp_path
     run = tmp_path / "cirn-zs-18-4-seed7"
     run.mkdir()
     shutil.copy(checkpoints_dir() / "cirn-zs-18-4.pt", run / "best.pt")
-    (run / "config.json").write_text('{"agent": "cirn", "suite": "zs-18-4", "seed": 7}')
+    (run / "config.json").write_text('{"agent": "cirn", "suite": "zs-18-4", "seed": 7, "episodes": 900000}')
     (run / "done.json").write_text("{}")
     (run / "log.jsonl").write_text('{"episodes": 800, "wall_s": 60.0}\n{"episodes": 900123, "wall_s": 600.5}\n')
     assert finished_run(run)["seed"] == 7
@@ -212,6 +212,7 @@ def test_a_finished_run_is_evaluated_from_a_float16_copy_named_after_it(tmp_path
     assert record["training"]["run"] == "cirn-zs-18-4-seed7"
     # the whole run's totals, for `cirn-mj checkpoints --seeds` (the kept checkpoint is earlier)
     assert record["training"]["run_episodes"] == 900123 and record["training"]["run_wall_s"] == 600.5
+    assert record["training"]["run_budget"] == 900000
     assert all(w.dtype == torch.float16 for w in record["weights"].values() if w.is_floating_point())
 
 
@@ -237,3 +238,43 @@ def test_a_queued_run_finishes_its_twins_as_runs_of_their_own(scene_cache, tmp_p
     (twin / "done.json").unlink()  # killed between the run's done.json and its twin's
     run_queue(queue, tmp_path / "runs")
     assert json.loads((twin / "done.json").read_text()) == done
+
+
+def test_a_queued_run_carries_a_finished_one_on_to_a_larger_budget(scene_cache, tmp_path):
+    """`continues`: the longer run starts from the finished one's last checkpoint and ends as a
+    run trained to the larger budget from the start."""
+    import torch
+
+    from cirn_mj.agents.learned import read_checkpoint
+    from cirn_mj.eval.train_queue import run_queue
+    from cirn_mj.train import read_config, read_log
+    from conftest import SCENES
+
+    kitchen = SCENES["kitchen"]
+    scene_cache(kitchen)
+    settings = (f'agent = "cirn"\nsuite = "zs-18-4"\nnum_envs = 16\nrollout = 5\neval_every = 2\n'
+                f'threads = 1\nval_episodes = 10\ntrain_scenes = ["{kitchen}"]\nval_scenes = ["{kitchen}"]\n')
+    queue = tmp_path / "q.toml"
+    queue.write_text(f'[[run]]\nname = "short"\nepisodes = 100\n{settings}\n'
+                     f'[[run]]\nname = "long"\ncontinues = "short"\nepisodes = 300\n{settings}\n'
+                     f'[[run]]\nname = "direct"\nepisodes = 300\n{settings}')
+    runs = tmp_path / "runs"
+    run_queue(queue, runs)
+    short, long, direct = (read_log(runs / n) for n in ("short", "long", "direct"))
+    assert long[:len(short)] == short and long[-1]["episodes"] >= 300
+    # the same evaluations as the direct run's, plus the one that closed the shorter run
+    key = ("episodes", "updates", "val_SR", "val_SPL")
+    assert [[r[k] for k in key] for r in long if r != short[-1]] == [[r[k] for k in key] for r in direct]
+    weights = [read_checkpoint(runs / n / "last.pt")["weights"] for n in ("long", "direct")]
+    assert all(torch.equal(weights[0][k], weights[1][k]) for k in weights[0])
+    assert read_config(runs / "long")["episodes"] == 300 and read_config(runs / "short")["episodes"] == 100
+    assert not (runs / "long.partial").exists()
+
+    for bad, message in (('continues = "nothing"\nepisodes = 400', "has not finished"),
+                         ('continues = "short"\nepisodes = 50', "already trained .*give a larger budget"),
+                         ('continues = "short"\nepisodes = 400\nseed = 3',
+                          r"with other settings \(seed\)")):
+        queue.write_text(f'[[run]]\nname = "again"\n{bad}\n{settings}')
+        with pytest.raises(CirnError, match=message):
+            run_queue(queue, runs)
+        assert not (runs / "again").exists()
