@@ -562,18 +562,16 @@ def scaling_plot(runs: list[Run], path: Path) -> Path:
     for ax, key in zip(axes, ("SR", "SPL")):
         for agent in _order(points):
             for group, style in (("test_class", "-"), ("train_class", "--")):
-                def values(point):
-                    return [m[group]["L>=1"][key] for m in points[agent][point] if group in m]
-
-                paper = sorted(p for p in points[agent] if p[1] == PAPER_EPISODES)
+                by_point = {p: [m[group]["L>=1"][key] for m in ms if group in m] for p, ms in points[agent].items()}
+                paper = sorted(p for p in by_point if p[1] == PAPER_EPISODES)
                 xs = [rooms for rooms, _ in paper]
-                vals = [values(p) for p in paper]
+                vals = [by_point[p] for p in paper]
                 ax.plot(xs, [np.mean(v) for v in vals], style, marker="o", color=COLORS.get(agent),
                         label=f"{DISPLAY.get(agent, agent)}, {GROUP_TITLES[group]}")
                 ax.fill_between(xs, [min(v) for v in vals], [max(v) for v in vals],
                                 color=COLORS.get(agent), alpha=0.15, linewidth=0)
-                for rooms, budget in sorted(p for p in points[agent] if p[1] != PAPER_EPISODES):
-                    v = values((rooms, budget))
+                for rooms, budget in sorted(p for p in by_point if p[1] != PAPER_EPISODES):
+                    v = by_point[(rooms, budget)]
                     ax.errorbar([rooms], [np.mean(v)], yerr=[[np.mean(v) - min(v)], [max(v) - np.mean(v)]],
                                 marker="*", markersize=11, linestyle="none", color=COLORS.get(agent),
                                 markerfacecolor="white" if group == "train_class" else COLORS.get(agent),
