@@ -19,6 +19,8 @@ import tempfile
 from pathlib import Path
 
 from cirn_mj.agents.learned import CHECKPOINTS_DIR, half_weights, read_checkpoint, save_checkpoint
+from cirn_mj.errors import CirnError
+from cirn_mj.files import atomic_write
 from cirn_mj.paths import checkout_root
 
 
@@ -152,3 +154,18 @@ def checkpoint_table(checkpoints_dir: Path | None = None, seeds: bool = False) -
                     f"| {m.get('cpu_count', '?')}-core {m.get('processor', '?')}, {threads} "
                     f"| {t['val_SR']:.1f}%{float16} |")
     return "\n".join(rows)
+
+
+def replace_table(path: Path, table: str) -> None:
+    """Replace, in the markdown file `path`, the table whose header row is `table`'s (the
+    lines from that row to the first line not starting with "|") by `table`."""
+    if not path.is_file():
+        raise CirnError(f"file {str(path)!r} does not exist")
+    lines = path.read_text().split("\n")
+    header = table.split("\n", 1)[0]
+    if header not in lines:
+        raise CirnError(f"{str(path)!r} holds no table with the header {header!r}; paste the table "
+                        "there once, then it can be replaced")
+    start = lines.index(header)
+    end = next((i for i in range(start, len(lines)) if not lines[i].startswith("|")), len(lines))
+    atomic_write(path, "\n".join(lines[:start] + table.split("\n") + lines[end:]).encode())

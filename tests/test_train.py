@@ -193,6 +193,21 @@ def test_the_seed_checkpoints_table_has_a_row_per_committed_run_with_its_wall_ti
         assert cells[5] == f"{last['wall_s'] / 60:.0f} min" and cells[3].endswith(f" / {last['episodes']:,}"), run
 
 
+def test_the_checkpoints_table_replaces_its_own_in_a_file(tmp_path, capsys):
+    readme = tmp_path / "README.md"
+    result = run_cli(capsys, "checkpoints", "--seeds", "--into", str(readme))
+    assert result.returncode == 2 and "does not exist" in result.stderr
+    readme.write_text("# x\n\nno table here\n")
+    result = run_cli(capsys, "checkpoints", "--seeds", "--into", str(readme))
+    assert result.returncode == 2 and "holds no table with the header '| run | suite |" in result.stderr
+    table = run_cli(capsys, "checkpoints", "--seeds").stdout.strip()
+    header = table.splitlines()[0]
+    readme.write_text(f"# x\n\nbefore\n\n{header}\n|---|\n| old | row |\n\nafter\n")
+    result = run_cli(capsys, "checkpoints", "--seeds", "--into", str(readme))
+    assert result.returncode == 0, result.stderr
+    assert readme.read_text() == f"# x\n\nbefore\n\n{table}\n\nafter\n"
+
+
 def test_each_agent_trains_at_its_own_chosen_settings_unless_told():
     """The learning rate and entropy weight default per agent, to the values chosen on val."""
     from cirn_mj.agents.learned import CHECKPOINTS_DIR

@@ -54,6 +54,8 @@ def add_commands(sub) -> None:
     k = sub.add_parser("checkpoints", help="the shipped checkpoints as a table")
     k.add_argument("--seeds", action="store_true",
                    help="the extra seeds' and scaling runs' checkpoints instead (agents/checkpoints/seeds/)")
+    k.add_argument("--into", metavar="FILE",
+                   help="replace the table of the same columns in FILE (e.g. README.md) instead of printing it")
     k.set_defaults(run=_cmd_checkpoints)
 
 
@@ -98,6 +100,11 @@ def _cmd_curves(args) -> None:
 
 
 def _cmd_checkpoints(args) -> None:
-    from cirn_mj.shipping import checkpoint_table
+    from cirn_mj.shipping import checkpoint_table, replace_table
 
-    print(checkpoint_table(seeds=args.seeds))
+    table = checkpoint_table(seeds=args.seeds)
+    if args.into:
+        replace_table(Path(args.into), table)
+        print(f"updated the table in {args.into} ({len(table.splitlines()) - 2} rows)")
+    else:
+        print(table)
