@@ -29,7 +29,7 @@ import mujoco
 import numpy as np
 
 from cirn_mj.errors import CirnError, unknown
-from cirn_mj.rules import DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
+from cirn_mj.rules import DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT
 from cirn_mj.scene import Scene
 from cirn_mj.sim import AGENT_GEOM, AGENT_JOINTS, AGENT_RADIUS, Pose, add_agent
 

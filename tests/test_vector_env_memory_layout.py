@@ -9,7 +9,6 @@ import pytest
 
 from cirn_mj import rules
 from cirn_mj.embeddings import load_embeddings
-from cirn_mj.navcache import load_scene_cache
 from cirn_mj.navgraph import UNREACHABLE
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 from cirn_mj.vector_env import VectorObjectNavEnv, _Rows
