@@ -447,6 +447,10 @@ def check_run_folder(out: Path, resume: bool, twins=()) -> None:
     (`twins`) holds nothing of another run when the run starts."""
     last = Path(out) / "last.pt"
     if resume and not last.is_file():
+        trained_with = _trained_with(Path(out))
+        if trained_with:  # a twin: the run that trained it holds the one last.pt of both
+            raise CirnError(f"{str(out)!r} was trained by a run on {trained_with!r} that also selected "
+                            f"for its suite; resume that run (with --also-select-for), which resumes both")
         raise CirnError(f"nothing to resume in {str(out)!r} (no last.pt); start the run without "
                         "--resume")
     if not resume and last.is_file():
@@ -456,6 +460,15 @@ def check_run_folder(out: Path, resume: bool, twins=()) -> None:
         if not resume and any((Path(twin) / name).exists() for name in ("last.pt", "log.jsonl", "best.pt")):
             raise CirnError(f"{str(twin)!r} already holds a run; a twin's folder must be empty "
                             "when the run starts")
+
+
+def _trained_with(folder: Path) -> str | None:
+    """The suite of the run that kept `folder`'s `best.pt` for it as a twin (None otherwise)."""
+    from cirn_mj.agents.learned import read_checkpoint
+
+    if not (folder / "best.pt").is_file():
+        return None
+    return read_checkpoint(folder / "best.pt").get("training", {}).get("trained_with")
 
 
 def train(cfg: TrainConfig, out: Path | None = None, resume: bool = False, twins: dict | None = None,

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 import signal
 import subprocess
 import sys
@@ -275,6 +276,16 @@ def test_twins_must_train_alike_and_start_in_empty_folders(caches, tmp_path):
     with pytest.raises(CirnError, match="a twin's folder must be empty"):
         train(small(), out=tmp_path / "run", twins={"zs-14-8": tmp_path / "used"}, progress=False)
     assert not (tmp_path / "run").exists()
+    # a twin has no last.pt of its own: resuming it points at the run that trained it
+    from cirn_mj.paths import checkpoints_dir
+    from cirn_mj.train import check_run_folder
+
+    (tmp_path / "twin").mkdir()
+    shutil.copy(checkpoints_dir() / "seeds" / "cirn-cross-living_room-kitchen-seed1.pt", tmp_path / "twin" / "best.pt")
+    with pytest.raises(CirnError, match="trained by a run on 'cross-living_room-bathroom' that also selected"):
+        check_run_folder(tmp_path / "twin", resume=True)
+    with pytest.raises(CirnError, match="nothing to resume"):
+        check_run_folder(tmp_path / "used", resume=True)
     # The benchmark's six suites need four trainings per agent: cross-scene suites from the same
     # room type share theirs; the zero-shot ones differ in their seen classes.
     names = ["zs-18-4", "zs-14-8", "cross-kitchen-bedroom", "cross-kitchen-living_room",
