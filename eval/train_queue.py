@@ -23,9 +23,10 @@ such suite to its own run folder's name, which then gets its `best.pt`, log, cur
 A run may carry on a finished one to a larger budget: `continues = "cirn-zs-18-4-seed1"` with
 `episodes = 2_700_000` copies that run's folder (all but its `done.json`) into this run's the
 first time, then resumes it, so the longer run repeats none of the shorter one's episodes. The
-settings must be the finished run's except `episodes`. Training resumes exactly, so the result
-is the run that would have been trained to the larger budget from the start; its log and
-`best.pt` cover the whole budget (the kept checkpoint may come from the first part).
+settings must be the finished run's except `episodes`. Training resumes exactly, so the weights
+are those of a run trained to the larger budget from the start; its log holds that run's val
+evaluations plus the one that closed the shorter run, and `best.pt` is the best of them all
+(it may come from the first part).
 """
 
 from __future__ import annotations
