@@ -156,6 +156,13 @@ def checkpoint_table(checkpoints_dir: Path | None = None, seeds: bool = False) -
     return "\n".join(rows)
 
 
+def run_budget(training: dict) -> int | None:
+    """The episodes a checkpoint's run was trained to, from its training record: `run_budget`
+    where recorded (a run carried on to a larger budget may keep a checkpoint whose own config
+    states the smaller one), else its config's `episodes`."""
+    return training.get("run_budget", (training.get("config") or {}).get("episodes"))
+
+
 def replace_table(path: Path, table: str) -> None:
     """Replace, in the markdown file `path`, the table whose header row is `table`'s (the
     lines from that row to the first line not starting with "|") by `table`."""

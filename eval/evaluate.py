@@ -219,11 +219,11 @@ def _training(agent, key: str):
 
 
 def training_budget(agent) -> int | None:
-    """The episodes the training run of a learned agent's checkpoint was trained to (its run's
-    final budget where the checkpoint records it: a run carried on to a larger budget may keep
-    a checkpoint from its first part); None for agents that were not trained."""
-    training = getattr(agent, "training_info", None) or {}
-    return training.get("run_budget", _training(agent, "episodes"))
+    """The episodes the training run of a learned agent's checkpoint was trained to
+    (`shipping.run_budget`); None for agents that were not trained."""
+    from cirn_mj.shipping import run_budget
+
+    return run_budget(getattr(agent, "training_info", None) or {})
 
 
 def command_line(request: EvalRequest, out) -> str:

@@ -78,12 +78,15 @@ SEVERITY_TICKS = ["gt"] + [str(s) for s in range(1, len(PERCEPTION_SWEEP))]
 
 def training_config(path: Path) -> dict:
     """A checkpoint's training config with every setting: a field the run predates at its
-    default (`cirn_mj.train_config.defaults`)."""
+    default (`cirn_mj.train_config.defaults`), `episodes` the run's whole budget (a run carried
+    on to a larger budget is no seed of the shipped model, whichever part its checkpoint is from)."""
     from cirn_mj.agents.learned import read_checkpoint
+    from cirn_mj.shipping import run_budget
     from cirn_mj.train_config import defaults
 
-    config = read_checkpoint(path).get("training", {}).get("config", {})
-    return {**defaults(config.get("agent")), **config}
+    training = read_checkpoint(path).get("training", {})
+    config = {**defaults(training.get("config", {}).get("agent")), **training.get("config", {})}
+    return {**config, "episodes": run_budget(training) or config["episodes"]}
 
 
 def _compared(config: dict) -> dict:

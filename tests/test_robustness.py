@@ -94,13 +94,13 @@ def test_bad_robustness_input(args, message, capsys, tmp_path):
     assert not (tmp_path / "r").exists()
 
 
-def _fake_checkpoint(path, **config):
+def _fake_checkpoint(path, run_budget=None, **config):
     from cirn_mj.agents.learned import save_checkpoint
 
     base = {"agent": "cirn", "suite": "zs-18-4", "episodes": 900000, "seed": 0, "lr": 3e-4,
             "threads": 0, "train_scenes": None}
-    save_checkpoint(path, {"agent": "cirn", "suite": "zs-18-4", "weights": {},
-                           "training": {"config": {**base, **config}}})
+    training = {"config": {**base, **config}} | ({"run_budget": run_budget} if run_budget else {})
+    save_checkpoint(path, {"agent": "cirn", "suite": "zs-18-4", "weights": {}, "training": training})
     return path
 
 
@@ -118,6 +118,8 @@ def test_extra_seeds_are_the_shipped_config_but_the_seed(tmp_path):
     _fake_checkpoint(seeds / "cirn-zs-18-4-noisy3-seed1.pt", seed=1, perception="noisy:3")
     _fake_checkpoint(seeds / "cirn-zs-18-4-lr-seed3.pt", seed=3, lr=1e-3)
     _fake_checkpoint(seeds / "cirn-zs-18-4-again.pt", seed=0)  # the shipped seed itself
+    # seed 1 carried on to a longer budget, its kept checkpoint from the first 900k episodes
+    _fake_checkpoint(seeds / "cirn-zs-18-4-seed1-2700k.pt", seed=1, run_budget=2_700_000)
     clean = Variant("cirn", "cirn", str(shipped))
     expected = [(1, seeds / "cirn-zs-18-4-seed1.pt"), (2, seeds / "cirn-zs-18-4-seed2.pt")]
     assert seed_checkpoints(clean, "zs-18-4", seeds) == expected
