@@ -282,9 +282,7 @@ class Trainer:
         check_run_folder(self.out, resume, [t.out for t in self.twins])
         if resume:
             record = read_checkpoint(last)
-            saved = TrainConfig.from_json(record["config"])
-            changed = [k for k, v in asdict(saved).items()
-                       if k not in ("episodes", "eval_every") and getattr(self.cfg, k) != v]
+            changed = self.cfg.changed(record["config"])
             if record.get("agent") != self.cfg.agent or record.get("suite") != self.suite.name or changed:
                 raise CirnError(f"the run in {str(self.out)!r} is {record.get('agent')!r} on "
                                 f"{record.get('suite')!r} with other settings ({', '.join(changed) or 'agent/suite'}); "

@@ -80,6 +80,14 @@ class TrainConfig:
         if not self.entropy_coef >= 0:
             raise CirnError(f"entropy weight must be zero or positive, got {self.entropy_coef!r}")
 
+    def changed(self, saved: dict, may_differ=("episodes", "eval_every")) -> list[str]:
+        """The settings of this config that differ from a saved run's (`saved`: its config
+        record; a setting added since reads as its default), except those in `may_differ`
+        (what a resumed run may change)."""
+        before = self.from_json(saved)
+        return sorted(f.name for f in fields(self)
+                      if f.name not in may_differ and getattr(self, f.name) != getattr(before, f.name))
+
     @classmethod
     def from_json(cls, record: dict) -> TrainConfig:
         known = {f.name for f in fields(cls)}

@@ -122,15 +122,13 @@ def carry_on(source: Path, out: Path, cfg) -> None:
     resumed to `cfg`'s larger budget; refused unless `source` finished with `cfg`'s other
     settings and fewer episodes. The copy appears whole or not at all."""
     import shutil
-    from dataclasses import asdict
 
     from cirn_mj.train import read_config, read_log
 
     if not (source / "done.json").is_file() or not (source / "last.pt").is_file():
         raise CirnError(f"run {out.name!r} continues {str(source)!r}, which has not finished "
                         "(no done.json or last.pt); run it first")
-    saved = asdict(type(cfg).from_json(read_config(source)))  # (a setting added since: its default)
-    changed = sorted(k for k, v in asdict(cfg).items() if k != "episodes" and saved[k] != v)
+    changed = cfg.changed(read_config(source), may_differ=("episodes",))
     if changed:
         raise CirnError(f"run {out.name!r} continues {str(source)!r} with other settings "
                         f"({', '.join(changed)}); only episodes may differ")
