@@ -27,13 +27,22 @@ settings must be the finished run's except `episodes`. Training resumes exactly,
 are those of a run trained to the larger budget from the start; its log holds that run's val
 evaluations plus the one that closed the shorter run, and `best.pt` is the best of them all
 (it may come from the first part).
+
+Several queue processes may work through one queue file at once (one per free core): each
+claims a run before training it (a lock on `.claims/<name>.lock` under `--runs-dir`, which
+the system releases when the process ends, however it ends) and passes over runs another
+process has claimed. A run that continues one still being trained elsewhere is left to the process
+training it, which reaches it next.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
+import socket
 import tomllib
+from contextlib import contextmanager
 from pathlib import Path
 
 from cirn_mj.errors import CirnError
@@ -108,13 +117,61 @@ def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
         settings = {k: v for k, v in run.items() if k not in QUEUE_ONLY_KEYS}
         settings.setdefault("threads", threads)
         cfg = TrainConfig(**settings)
-        if "continues" in run and not (out / "last.pt").is_file():
-            carry_on(runs_dir / run["continues"], out, cfg)
-        resume = (out / "last.pt").is_file()
-        print(f"[{i}/{len(runs)}] {run['name']}: {'resuming' if resume else 'starting'}", flush=True)
-        result = train(cfg, out=out, resume=resume, twins=twins)
-        atomic_write(out / "done.json", (json.dumps(result, indent=1) + "\n").encode())
-        finish_twins(out, twins)
+        with claim(runs_dir, run["name"]) as holder:
+            if holder is not None:
+                print(f"[{i}/{len(runs)}] {run['name']}: being trained by another queue ({holder})")
+                continue
+            if (out / "done.json").is_file():  # finished by another queue since the check above
+                continue
+            source = run.get("continues")
+            if source and not (out / "last.pt").is_file():
+                elsewhere = claim_holder(runs_dir, source)
+                if elsewhere is not None and not (runs_dir / source / "done.json").is_file():
+                    print(f"[{i}/{len(runs)}] {run['name']}: waits for {source}, being trained by "
+                          f"another queue ({elsewhere}), which goes on to this run")
+                    continue
+                carry_on(runs_dir / source, out, cfg)
+            resume = (out / "last.pt").is_file()
+            print(f"[{i}/{len(runs)}] {run['name']}: {'resuming' if resume else 'starting'}", flush=True)
+            result = train(cfg, out=out, resume=resume, twins=twins)
+            atomic_write(out / "done.json", (json.dumps(result, indent=1) + "\n").encode())
+            finish_twins(out, twins)
+
+
+def _claim_path(runs_dir: Path, name: str) -> Path:
+    return runs_dir / ".claims" / f"{name}.lock"
+
+
+@contextmanager
+def claim(runs_dir: Path, name: str):
+    """Claim run `name` for the duration of the block: yields None when the claim is ours,
+    else who holds it ("pid N on host"). The claim is an exclusive `flock` on a file under
+    `runs_dir/.claims`, so the system releases it when its process ends, killed or not: no
+    claim outlives its holder."""
+    import fcntl
+
+    path = _claim_path(runs_dir, name)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "a+") as f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            f.seek(0)
+            yield f.read().strip() or "another queue"
+            return
+        f.truncate(0)
+        f.write(f"pid {os.getpid()} on {socket.gethostname()}")
+        f.flush()
+        try:
+            yield None
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)
+
+
+def claim_holder(runs_dir: Path, name: str) -> str | None:
+    """Who is training run `name` now, or None."""
+    with claim(runs_dir, name) as holder:
+        return holder
 
 
 def carry_on(source: Path, out: Path, cfg) -> None:

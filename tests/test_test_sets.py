@@ -278,3 +278,44 @@ def test_a_queued_run_carries_a_finished_one_on_to_a_larger_budget(scene_cache, 
         with pytest.raises(CirnError, match=message):
             run_queue(queue, runs)
         assert not (runs / "again").exists()
+
+
+def test_queues_sharing_a_file_pass_over_each_others_runs_and_a_killed_ones_claim_lapses(tmp_path, capsys):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from cirn_mj.eval.train_queue import claim, claim_holder, run_queue
+
+    runs = tmp_path / "runs"
+    queue = tmp_path / "q.toml"
+    settings = 'agent = "cirn"\nsuite = "zs-18-4"\nnum_envs = 16\nrollout = 5\nthreads = 1\n'
+    queue.write_text(f'[[run]]\nname = "a"\nepisodes = 100\n{settings}\n'
+                     f'[[run]]\nname = "b"\ncontinues = "a"\nepisodes = 300\n{settings}')
+    with claim(runs, "a") as mine:
+        assert mine is None
+        with claim(runs, "a") as theirs:  # a second claim, as another process would make it
+            assert theirs.startswith("pid ")
+        run_queue(queue, runs)  # trains nothing: a is ours, b waits for it
+        out = capsys.readouterr().out
+        assert "a: being trained by another queue (pid " in out
+        assert "b: waits for a, being trained by another queue" in out
+        assert not (runs / "a").exists() and not (runs / "b").exists()
+    assert claim_holder(runs, "a") is None  # released with the block
+
+    holder = subprocess.Popen([sys.executable, "-c", (
+        "import sys, time; from pathlib import Path; from cirn_mj.eval.train_queue import claim\n"
+        f"with claim(Path({str(runs)!r}), 'a') as h:\n"
+        "    print('held' if h is None else h, flush=True); time.sleep(60)")],
+        stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "held"
+        assert claim_holder(runs, "a") == f"pid {holder.pid} on {__import__('socket').gethostname()}"
+    finally:
+        holder.send_signal(signal.SIGKILL)
+        holder.wait()
+    deadline = time.monotonic() + 10
+    while claim_holder(runs, "a") is not None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert claim_holder(runs, "a") is None  # the system dropped the killed process's lock
