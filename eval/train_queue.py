@@ -2,6 +2,7 @@
 session (extra seeds, hyper-parameter choices, the scaling curve) survives being killed.
 
     python -m cirn_mj.eval.train_queue eval/queues/seeds.toml [--runs-dir runs] [--threads N]
+    python -m cirn_mj.eval.train_queue eval/queues/seeds.toml --status   # where each run stands
 
 A queue file lists runs as `[[run]]` tables whose keys are `TrainConfig` fields (`agent`,
 `suite`, `seed`, `lr`, `entropy_coef`, `episodes`, `train_scenes`, ...) plus `name`, the run
@@ -41,6 +42,7 @@ import argparse
 import json
 import os
 import socket
+import sys
 import tomllib
 from contextlib import contextmanager
 from pathlib import Path
@@ -174,6 +176,46 @@ def claim_holder(runs_dir: Path, name: str) -> str | None:
         return holder
 
 
+def queue_status(path: Path, runs_dir: Path) -> list[dict]:
+    """Where each run of a queue stands: `state` is done, stopped early, training (by whom),
+    resumable, waiting (a continuation whose source has not finished) or not started, with the
+    episodes reached, the budget and the best val SR so far where the run has a log."""
+    runs = read_queue(path)
+    rows = []
+    for run in runs:
+        out = runs_dir / run["name"]
+        log = out / "log.jsonl"
+        evals = [json.loads(x) for x in log.read_text().splitlines() if x.strip()] if log.is_file() else []
+        budget = run.get("episodes")
+        if budget is None:
+            from cirn_mj.train_config import TrainConfig
+            budget = TrainConfig(**{k: v for k, v in run.items() if k not in QUEUE_ONLY_KEYS}).episodes
+        holder = claim_holder(runs_dir, run["name"])
+        if (out / "done.json").is_file():
+            state = "stopped early" if "stopped_early" in run else "done"
+        elif holder is not None:
+            state = f"training ({holder})"
+        elif (out / "last.pt").is_file():
+            state = "resumable"
+        elif "continues" in run and not (runs_dir / run["continues"] / "done.json").is_file():
+            state = f"waits for {run['continues']}"
+        else:
+            state = "not started"
+        rows.append({"name": run["name"], "state": state, "budget": budget,
+                     "episodes": evals[-1]["episodes"] if evals else 0,
+                     "best_val_SR": max((r["val_SR"] for r in evals), default=None)})
+    return rows
+
+
+def print_status(rows: list[dict]) -> None:
+    width = max(len(r["name"]) for r in rows)
+    for r in rows:
+        best = "" if r["best_val_SR"] is None else f"  best val SR {r['best_val_SR']:.1f}%"
+        print(f"{r['name']:<{width}}  {r['state']:<28}  {r['episodes']:>9,} / {r['budget']:,} episodes{best}")
+    left = sum(r["state"] not in ("done", "stopped early") for r in rows)
+    print(f"{len(rows) - left} of {len(rows)} runs finished, {left} to go")
+
+
 def carry_on(source: Path, out: Path, cfg) -> None:
     """Make `out` a copy of the finished run in `source` (without its `done.json`), to be
     resumed to `cfg`'s larger budget; refused unless `source` finished with `cfg`'s other
@@ -221,8 +263,17 @@ def main(argv=None) -> None:
     p.add_argument("queue", type=Path)
     p.add_argument("--runs-dir", type=Path, default=Path("runs"))
     p.add_argument("--threads", type=int, default=0, help="torch threads per run (0: every core)")
+    p.add_argument("--status", action="store_true",
+                   help="print where each run stands (done, training, resumable, ...) and exit")
     args = p.parse_args(argv)
-    run_queue(args.queue, args.runs_dir, args.threads)
+    try:
+        if args.status:
+            print_status(queue_status(args.queue, args.runs_dir))
+        else:
+            run_queue(args.queue, args.runs_dir, args.threads)
+    except CirnError as error:
+        print(f"error: {error}", file=sys.stderr)
+        raise SystemExit(2) from None
 
 
 if __name__ == "__main__":

@@ -286,7 +286,7 @@ def test_queues_sharing_a_file_pass_over_each_others_runs_and_a_killed_ones_clai
     import sys
     import time
 
-    from cirn_mj.eval.train_queue import claim, claim_holder, run_queue
+    from cirn_mj.eval.train_queue import claim, claim_holder, queue_status, run_queue
 
     runs = tmp_path / "runs"
     queue = tmp_path / "q.toml"
@@ -302,7 +302,10 @@ def test_queues_sharing_a_file_pass_over_each_others_runs_and_a_killed_ones_clai
         assert "a: being trained by another queue (pid " in out
         assert "b: waits for a, being trained by another queue" in out
         assert not (runs / "a").exists() and not (runs / "b").exists()
+        status = {r["name"]: r["state"] for r in queue_status(queue, runs)}
+        assert status["a"].startswith("training (pid ") and status["b"] == "waits for a"
     assert claim_holder(runs, "a") is None  # released with the block
+    assert [r["state"] for r in queue_status(queue, runs)] == ["not started", "waits for a"]
 
     holder = subprocess.Popen([sys.executable, "-c", (
         "import sys, time; from pathlib import Path; from cirn_mj.eval.train_queue import claim\n"
