@@ -27,11 +27,13 @@ def success_axes(ax, title: str, ylabel: str = "success rate (%)", xlabel: str =
     ax.grid(alpha=0.3)
 
 
-def save_png(fig, path: str | Path) -> Path:
-    """Write the figure as PNG atomically and close it."""
+def save_png(fig, path: str | Path, tight: bool = True) -> Path:
+    """Write the figure as PNG atomically and close it (`tight`: lay it out first; False
+    where the caller has laid it out itself, e.g. around a figure legend)."""
     import matplotlib.pyplot as plt
 
-    fig.tight_layout()
+    if tight:
+        fig.tight_layout()
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png")
     plt.close(fig)

@@ -19,6 +19,7 @@ class, and the spread over training seeds.
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -570,13 +571,15 @@ def scaling_plot(runs: list[Run], path: Path) -> Path:
                         label=f"{DISPLAY.get(agent, agent)}, {GROUP_TITLES[group]}")
                 ax.fill_between(xs, [min(v) for v in vals], [max(v) for v in vals],
                                 color=COLORS.get(agent), alpha=0.15, linewidth=0)
+                labelled = set()  # one legend entry per budget, however many points have it
                 for rooms, budget in sorted(p for p in by_point if p[1] != PAPER_EPISODES):
                     v = by_point[(rooms, budget)]
                     ax.errorbar([rooms], [np.mean(v)], yerr=[[np.mean(v) - min(v)], [max(v) - np.mean(v)]],
                                 marker="*", markersize=11, linestyle="none", color=COLORS.get(agent),
                                 markerfacecolor="white" if group == "train_class" else COLORS.get(agent),
-                                label=f"{DISPLAY.get(agent, agent)}, {GROUP_TITLES[group]}, "
-                                      f"{_episodes(budget)} episodes")
+                                label=None if budget in labelled else
+                                f"{DISPLAY.get(agent, agent)}, {GROUP_TITLES[group]}, {_episodes(budget)} episodes")
+                    labelled.add(budget)
         for agent in REFERENCE_AGENTS:
             m = next((r.metrics for r in runs if r.agent == agent and r.suite == SCALING_SUITE
                       and r.test_set == next((n for n in set_names(runs) if n != CANONICAL), CANONICAL)),
@@ -589,8 +592,11 @@ def scaling_plot(runs: list[Run], path: Path) -> Path:
         ax.minorticks_off()
         success_axes(ax, f"{SCALING_SUITE}, {key} (seeds' mean; band: min–max)", f"{key} at L≥1 (%)",
                      "training rooms per room type")
-    axes[0].legend(fontsize=7, loc="lower right")
-    return save_png(fig, path)
+    # Below both plots, where it hides no point (inside, it covered SSNet's low test-class SR).
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=7, loc="lower center", ncol=4, frameon=False)
+    fig.tight_layout(rect=(0, 0.07 + 0.035 * math.ceil(len(labels) / 4), 1, 1))
+    return save_png(fig, path, tight=False)
 
 
 def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
