@@ -151,13 +151,18 @@ def claim(runs_dir: Path, name: str):
     `runs_dir/.claims`, so the system releases it when its process ends, killed or not: no
     claim outlives its holder."""
     import fcntl
+    import time
 
     path = _claim_path(runs_dir, name)
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "a+") as f:
-        try:
-            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
+        for attempt in range(5):  # a `claim_holder` look holds it for microseconds: try again
+            try:
+                fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                break
+            except BlockingIOError:
+                time.sleep(0.05)
+        else:
             f.seek(0)
             yield f.read().strip() or "another queue"
             return
@@ -171,9 +176,20 @@ def claim(runs_dir: Path, name: str):
 
 
 def claim_holder(runs_dir: Path, name: str) -> str | None:
-    """Who is training run `name` now, or None."""
-    with claim(runs_dir, name) as holder:
-        return holder
+    """Who is training run `name` now, or None; looks without creating anything."""
+    import fcntl
+
+    try:
+        f = open(_claim_path(runs_dir, name))
+    except FileNotFoundError:
+        return None
+    with f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        except BlockingIOError:
+            return f.read().strip() or "another queue"
+        fcntl.flock(f, fcntl.LOCK_UN)
+        return None
 
 
 def queue_status(path: Path, runs_dir: Path) -> list[dict]:
