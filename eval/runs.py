@@ -2,6 +2,7 @@
 `cirn-mj report` can give their spread beside the shipped checkpoints' figures.
 
     cirn-mj eval-runs runs/cirn-zs-18-4-seed1 runs/cirn-zs-18-4-p1k-seed0 [--out results]
+    cirn-mj eval-runs --queue eval/queues/seeds.toml [--runs-dir runs] [--watch 60]
 
 Each run folder's kept checkpoint (`best.pt`, chosen on val) is first written as float16
 weights to `agents/checkpoints/seeds/<run name>.pt` (in a checkout; elsewhere to
@@ -15,6 +16,12 @@ training seed and scene set, which is how the report groups them. A run still tr
 noisy perception (a noise-aware model's extra seed) gets its checkpoint only: it is compared
 with the others under the noise, by `cirn-mj robustness`, which sweeps the extra seeds it finds
 beside the shipped checkpoints, not in the clean tables where it would stand for a clean seed.
+
+With `--queue`, the runs are those of a training queue file (`cirn_mj.eval.train_queue`) and
+their twins that have finished and are not yet evaluated on every test set (or, trained under
+noise, have no seed checkpoint yet); runs marked `stopped_early` or `not_in_report` are passed
+over. `--watch S` keeps looking every S seconds until every such run of the queue is evaluated,
+so that one command beside a queue evaluates each run as it lands.
 """
 
 from __future__ import annotations
@@ -66,15 +73,22 @@ def noise_trained_message(run_dir: Path, config: dict, checkpoint: Path) -> str:
             f"{checkpoint} --perception {config['perception']}`")
 
 
+def seeds_folder() -> Path:
+    """Where runs' checkpoints go: `seeds/` beside the shipped checkpoints."""
+    from cirn_mj.shipping import ship_folders
+
+    return ship_folders()[0] / "seeds"
+
+
 def half_checkpoint(run_dir: Path, folder: Path | None = None) -> Path:
-    """A run's `best.pt` as float16 weights in `folder` (default: `seeds/` beside the shipped
-    checkpoints), named after the run."""
+    """A run's `best.pt` as float16 weights in `folder` (default: `seeds_folder()`), named
+    after the run."""
     from cirn_mj.agents.learned import half_weights, read_checkpoint, save_checkpoint
-    from cirn_mj.shipping import run_totals, ship_folders
+    from cirn_mj.shipping import run_totals
     from cirn_mj.train import read_config, read_log
 
     if folder is None:
-        folder = ship_folders()[0] / "seeds"
+        folder = seeds_folder()
     best = read_checkpoint(run_dir / "best.pt")
     record = {**best, "weights": half_weights(best["weights"])}
     record["training"] = {**best.get("training", {}), "run": run_dir.name,
@@ -121,3 +135,36 @@ def evaluate_runs(run_dirs, out: str | Path = "results", test_sets=DEFAULT_TEST_
                                   checkpoint=str(checkpoint), test_set=test_set)
             done.append(evaluate(request, out=Path(out) / "runs" / run_dir.name, progress=progress))
     return done
+
+
+def evaluated(run_dir: Path, out: str | Path = "results", test_sets=DEFAULT_TEST_SETS,
+              checkpoints: Path | None = None) -> bool:
+    """Whether `evaluate_runs` has done a finished run: its seed checkpoint is written and, unless
+    it was trained under noise (checkpoint only), every test set has its metrics."""
+    run_dir = Path(run_dir)
+    if not ((checkpoints or seeds_folder()) / f"{run_dir.name}.pt").is_file():
+        return False
+    if noise_trained(finished_run(run_dir)):
+        return True
+    return len(list((Path(out) / "runs" / run_dir.name).rglob("metrics.json"))) >= len(test_sets)
+
+
+def queue_runs_to_evaluate(queue: str | Path, runs_dir: str | Path = "runs", out: str | Path = "results",
+                           test_sets=DEFAULT_TEST_SETS, checkpoints: Path | None = None
+                           ) -> tuple[list[Path], list[str]]:
+    """(the run folders of a queue, twins included, that have finished and are not yet
+    `evaluated`; the names of those still training or not started). Runs marked
+    `stopped_early` or `not_in_report` count as neither."""
+    from cirn_mj.eval.train_queue import read_queue
+
+    pending, unfinished = [], []
+    for run in read_queue(Path(queue)):
+        if "stopped_early" in run or "not_in_report" in run:
+            continue
+        for name in (run["name"], *run.get("twins", {}).values()):
+            folder = Path(runs_dir) / name
+            if not (folder / "done.json").is_file():
+                unfinished.append(name)
+            elif not evaluated(folder, out, test_sets, checkpoints):
+                pending.append(folder)
+    return pending, unfinished

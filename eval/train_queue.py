@@ -16,6 +16,9 @@ limit) can be ended by adding `stopped_early = "why"` to its table: the queue th
 `done.json` from the run's log so far (best val SR, episodes reached, the reason) instead of
 training on. Such a run is a tuning record, never an evaluated model (`eval-runs` refuses it).
 
+A run that is no model for the report (a tuning run, or one shipped as the main checkpoint)
+says so with `not_in_report = "why"`: `cirn-mj eval-runs --queue` then passes it over.
+
 A run may also select checkpoints for suites that train alike (`cirn_mj.train`, "twins"):
 `twins = { "cross-kitchen-living_room" = "cirn-cross-kitchen-living_room-seed1" }` maps each
 such suite to its own run folder's name, which then gets its `best.pt`, log, curve and
@@ -78,13 +81,16 @@ def read_queue(path: Path) -> list[dict]:
         if "continues" in run and (not isinstance(run["continues"], str) or "twins" in run):
             raise CirnError(f"run {run['name']!r} in {str(path)!r}: continues must name one finished "
                             f"run folder, and a continued run has no twins; got {run['continues']!r}")
+        if "not_in_report" in run and not isinstance(run["not_in_report"], str):
+            raise CirnError(f"run {run['name']!r} in {str(path)!r}: not_in_report must be a "
+                            f"string saying why, got {run['not_in_report']!r}")
         if "stopped_early" in run and not isinstance(run["stopped_early"], str):
             raise CirnError(f"run {run['name']!r} in {str(path)!r}: stopped_early must be a "
                             f"string saying why, got {run['stopped_early']!r}")
     return runs
 
 
-QUEUE_ONLY_KEYS = ("name", "stopped_early", "twins", "continues")
+QUEUE_ONLY_KEYS = ("name", "stopped_early", "twins", "continues", "not_in_report")
 
 
 def stop_early(out: Path, reason: str) -> dict:

@@ -54,7 +54,7 @@ def test_queue_files_are_checked_before_any_run(tmp_path):
 
     from cirn_mj.eval.train_queue import read_queue
 
-    for name in ("seeds", "scaling"):
+    for name in ("seeds", "scaling", "robustness"):
         runs = read_queue(Path(__file__).parent.parent / "eval" / "queues" / f"{name}.toml")
         assert len({r["name"] for r in runs}) == len(runs)
     bad = tmp_path / "q.toml"
@@ -322,3 +322,55 @@ def test_queues_sharing_a_file_pass_over_each_others_runs_and_a_killed_ones_clai
     while claim_holder(runs, "a") is not None and time.monotonic() < deadline:
         time.sleep(0.05)
     assert claim_holder(runs, "a") is None  # the system dropped the killed process's lock
+
+
+def test_eval_runs_with_a_queue_takes_its_finished_runs_and_twins_not_yet_evaluated(tmp_path):
+    from cirn_mj.eval.runs import queue_runs_to_evaluate
+
+    runs, out, seeds = tmp_path / "runs", tmp_path / "results", tmp_path / "seeds"
+    queue = tmp_path / "q.toml"
+    base = 'agent = "cirn"\nsuite = "cross-kitchen-bedroom"\n'
+    queue.write_text(f'[[run]]\nname = "a"\n{base}twins = {{ "cross-kitchen-living_room" = "a-twin" }}\n\n'
+                     f'[[run]]\nname = "b"\n{base}\n[[run]]\nname = "c"\n{base}not_in_report = "tuning"\n\n'
+                     f'[[run]]\nname = "d"\n{base}stopped_early = "collapsed"\n\n'
+                     f'[[run]]\nname = "e"\n{base}perception = "noisy:3"\n')
+    for name in ("a", "a-twin", "c", "d", "e"):  # finished runs; b is still training
+        (runs / name).mkdir(parents=True)
+        (runs / name / "config.json").write_text('{"agent": "cirn", "suite": "cross-kitchen-bedroom"'
+                                                 + (', "perception": "noisy:3"}' if name == "e" else "}"))
+        (runs / name / "done.json").write_text("{}")
+        (runs / name / "best.pt").write_bytes(b"")
+    look = lambda: queue_runs_to_evaluate(queue, runs, out, ("canonical", "test-400"), seeds)
+    assert look() == ([runs / "a", runs / "a-twin", runs / "e"], ["b"])
+    seeds.mkdir()
+    for name in ("a", "a-twin", "e"):
+        (seeds / f"{name}.pt").write_bytes(b"")
+    (out / "runs" / "a" / "cross-kitchen-bedroom" / "cirn").mkdir(parents=True)
+    (out / "runs" / "a" / "cross-kitchen-bedroom" / "cirn" / "metrics.json").write_text("{}")
+    # a: one of two test sets so far; the twin: none; e (noise-trained): its checkpoint is all
+    assert look() == ([runs / "a", runs / "a-twin"], ["b"])
+    for name in ("a", "a-twin"):
+        folder = out / "runs" / name / "test-400" / "s" / "cirn"
+        folder.mkdir(parents=True)
+        (folder / "metrics.json").write_text("{}")
+    (out / "runs" / "a-twin" / "s" / "cirn").mkdir(parents=True)
+    (out / "runs" / "a-twin" / "s" / "cirn" / "metrics.json").write_text("{}")
+    assert look() == ([], ["b"])
+
+    queue.write_text(f'[[run]]\nname = "a"\n{base}not_in_report = true\n')
+    with pytest.raises(CirnError, match="not_in_report must be a string saying why"):
+        look()
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["eval-runs"], "run folders or --queue FILE, not both and not neither"),
+    (["eval-runs", "runs/x", "--queue", "q.toml"], "not both and not neither"),
+    (["eval-runs", "runs/x", "--watch", "5"], "--watch and --runs-dir go with --queue"),
+    (["eval-runs", "--queue", "eval/queues/seeds.toml", "--watch", "0"], "positive number of seconds"),
+    (["eval-runs", "--queue", "nothing.toml"], "queue file 'nothing.toml' does not exist"),
+])
+def test_eval_runs_refuses_bad_arguments_in_one_sentence(argv, message, capsys):
+    from cirn_mj.cli import main
+
+    assert main(argv) == 2
+    assert message in capsys.readouterr().err

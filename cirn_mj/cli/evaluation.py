@@ -39,7 +39,11 @@ def add_commands(sub) -> None:
     v.set_defaults(run=_cmd_eval)
 
     w = sub.add_parser("eval-runs", help="evaluate finished training runs (extra seeds, scaling) for the report")
-    w.add_argument("runs", nargs="+", help="training run folders (with done.json and best.pt)")
+    w.add_argument("runs", nargs="*", help="training run folders (with done.json and best.pt)")
+    w.add_argument("--queue", help="instead: the finished, not yet evaluated runs of this training queue file")
+    w.add_argument("--runs-dir", default="runs", help="with --queue: where its run folders are (default: runs)")
+    w.add_argument("--watch", type=float, metavar="S",
+                   help="with --queue: look again every S seconds until all its runs are evaluated")
     w.add_argument("--out", default="results", help="results folder; runs go to OUT/runs/<run>/")
     w.add_argument("--test-sets", nargs="+", default=["canonical", "test-400"])
     w.set_defaults(run=_cmd_eval_runs)
@@ -118,11 +122,41 @@ def _cmd_eval(args) -> None:
 
 
 def _cmd_eval_runs(args) -> None:
-    from cirn_mj.eval.runs import evaluate_runs
+    import time
 
-    for metrics in evaluate_runs(args.runs, out=args.out, test_sets=args.test_sets):
-        m = metrics["test_class"]["L>=1"]
-        print(f"{metrics['folder']}: test-class SR {m['SR']:.1f} SPL {m['SPL']:.1f}")
+    from cirn_mj.eval.runs import evaluate_runs, queue_runs_to_evaluate
+
+    if bool(args.runs) == bool(args.queue):
+        raise CirnError("eval-runs takes run folders or --queue FILE, not both and not neither")
+    if (args.watch is not None or args.runs_dir != "runs") and not args.queue:
+        raise CirnError("--watch and --runs-dir go with --queue")
+    if args.watch is not None and args.watch <= 0:
+        raise CirnError(f"--watch takes a positive number of seconds, got {args.watch}")
+
+    def run(folders) -> None:
+        for metrics in evaluate_runs(folders, out=args.out, test_sets=args.test_sets):
+            m = metrics["test_class"]["L>=1"]
+            print(f"{metrics['folder']}: test-class SR {m['SR']:.1f} SPL {m['SPL']:.1f}", flush=True)
+
+    if not args.queue:
+        run(args.runs)
+        return
+    tried: set[Path] = set()
+    while True:
+        pending, unfinished = queue_runs_to_evaluate(args.queue, args.runs_dir, args.out, args.test_sets)
+        again = [str(f) for f in pending if f in tried]
+        if again:  # evaluated once already by this command and still short: do not loop on it
+            raise CirnError(f"run(s) {', '.join(again)} are still not evaluated on every test set "
+                            f"after an evaluation; see {args.out}/runs/")
+        if pending:
+            tried.update(pending)
+            run(pending)
+        elif unfinished and args.watch is not None:
+            time.sleep(args.watch)
+        else:
+            left = f"; not finished yet: {', '.join(unfinished)}" if unfinished else ""
+            print(f"every finished run of {args.queue} is evaluated{left}")
+            return
 
 
 def _cmd_analyse(args) -> None:
