@@ -68,7 +68,7 @@ def read_queue(path: Path) -> list[dict]:
         raise CirnError(f"every run in {str(path)!r} needs a unique name; got {names}")
     folders = set(names)
     for run in runs:  # a bad setting fails before any run starts
-        TrainConfig(**{k: v for k, v in run.items() if k not in QUEUE_ONLY_KEYS})
+        TrainConfig(**run_settings(run))
         twins = run.get("twins", {})
         if not isinstance(twins, dict) or not all(isinstance(v, str) for v in twins.values()):
             raise CirnError(f"run {run['name']!r} in {str(path)!r}: twins must be a table of suite "
@@ -93,10 +93,20 @@ def read_queue(path: Path) -> list[dict]:
 QUEUE_ONLY_KEYS = ("name", "stopped_early", "twins", "continues", "not_in_report")
 
 
+def run_settings(run: dict) -> dict:
+    """A queue run's `TrainConfig` fields (its table without the queue's own keys)."""
+    return {k: v for k, v in run.items() if k not in QUEUE_ONLY_KEYS}
+
+
+def logged_evaluations(out: Path) -> list[dict]:
+    """The val evaluations a run folder has logged so far (none without a log)."""
+    log = out / "log.jsonl"
+    return [json.loads(line) for line in log.read_text().splitlines() if line.strip()] if log.is_file() else []
+
+
 def stop_early(out: Path, reason: str) -> dict:
     """The result of a run ended by hand: its last logged evaluation and best val SR so far."""
-    log = out / "log.jsonl"
-    rows = [json.loads(line) for line in log.read_text().splitlines() if line.strip()] if log.is_file() else []
+    rows = logged_evaluations(out)
     if not rows:
         raise CirnError(f"run {str(out)!r} is marked stopped_early but has no evaluations in log.jsonl")
     return {"stopped_early": reason, "best_val_SR": max(r["val_SR"] for r in rows), **rows[-1], "out": str(out)}
@@ -122,7 +132,7 @@ def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
             atomic_write(out / "done.json", (json.dumps(result, indent=1) + "\n").encode())
             print(f"[{i}/{len(runs)}] {run['name']}: stopped early ({run['stopped_early']})")
             continue
-        settings = {k: v for k, v in run.items() if k not in QUEUE_ONLY_KEYS}
+        settings = run_settings(run)
         settings.setdefault("threads", threads)
         cfg = TrainConfig(**settings)
         with claim(runs_dir, run["name"]) as holder:
@@ -202,16 +212,14 @@ def queue_status(path: Path, runs_dir: Path) -> list[dict]:
     """Where each run of a queue stands: `state` is done, stopped early, training (by whom),
     resumable, waiting (a continuation whose source has not finished) or not started, with the
     episodes reached, the budget and the best val SR so far where the run has a log."""
+    from cirn_mj.train_config import TrainConfig
+
     runs = read_queue(path)
     rows = []
     for run in runs:
         out = runs_dir / run["name"]
-        log = out / "log.jsonl"
-        evals = [json.loads(x) for x in log.read_text().splitlines() if x.strip()] if log.is_file() else []
-        budget = run.get("episodes")
-        if budget is None:
-            from cirn_mj.train_config import TrainConfig
-            budget = TrainConfig(**{k: v for k, v in run.items() if k not in QUEUE_ONLY_KEYS}).episodes
+        evals = logged_evaluations(out)
+        budget = TrainConfig(**run_settings(run)).episodes
         holder = claim_holder(runs_dir, run["name"])
         if (out / "done.json").is_file():
             state = "stopped early" if "stopped_early" in run else "done"
