@@ -16,6 +16,11 @@ limit) can be ended by adding `stopped_early = "why"` to its table: the queue th
 `done.json` from the run's log so far (best val SR, episodes reached, the reason) instead of
 training on. Such a run is a tuning record, never an evaluated model (`eval-runs` refuses it).
 
+A run whose folder is not under `--runs-dir` but whose seed checkpoint (and each twin's) is in
+`agents/checkpoints/seeds/` has landed from another checkout, and a run marked `not_in_report`
+or `stopped_early` without a folder is a record committed elsewhere: the queue passes over both
+("landed"), so a fresh clone trains only what is missing. `--retrain` trains them again.
+
 A run that is no model for the report (a tuning run, or one shipped as the main checkpoint)
 says so with `not_in_report = "why"`: `cirn-mj eval-runs --queue` then passes it over.
 
@@ -112,7 +117,36 @@ def stop_early(out: Path, reason: str) -> dict:
     return {"stopped_early": reason, "best_val_SR": max(r["val_SR"] for r in rows), **rows[-1], "out": str(out)}
 
 
-def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
+def landed(run: dict, runs_dir: Path, checkpoints: Path | None = None) -> str | None:
+    """Why a run whose folder is not on this machine needs no training here (None if it does):
+    its seed checkpoint, and each twin's, is in `checkpoints` (default: `agents/checkpoints/seeds/`),
+    so it finished in another checkout and landed; or it is a record whose files are committed
+    where its `not_in_report` or `stopped_early` says (a tuning run's curve, a run shipped as the
+    main checkpoint). A fresh clone then trains only what has not landed."""
+    from cirn_mj.eval.runs import seeds_folder
+
+    if (runs_dir / run["name"]).exists():
+        return None  # trained (or being trained) here: its folder decides
+    folder = checkpoints or seeds_folder()
+    names = (run["name"], *run.get("twins", {}).values())
+    if all((folder / f"{name}.pt").is_file() for name in names):
+        return "seed checkpoint in " + str(folder)
+    for key in ("not_in_report", "stopped_early"):
+        if key in run:
+            return f"a record: {run[key]}"
+    return None
+
+
+def source_landed(runs_dir: Path, source: str, checkpoints: Path | None = None) -> bool:
+    """Whether a continued run's source landed from another checkout: its seed checkpoint is
+    here, its folder (whose last.pt a continuation resumes) is not."""
+    from cirn_mj.eval.runs import seeds_folder
+
+    return not (runs_dir / source).exists() and ((checkpoints or seeds_folder()) / f"{source}.pt").is_file()
+
+
+def run_queue(path: Path, runs_dir: Path, threads: int = 0, retrain: bool = False,
+              checkpoints: Path | None = None) -> None:
     from cirn_mj.train import TrainConfig, train
 
     runs = read_queue(path)
@@ -122,6 +156,10 @@ def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
         if (out / "done.json").is_file():
             finish_twins(out, twins)  # (in case the queue was killed between the two)
             print(f"[{i}/{len(runs)}] {run['name']}: done")
+            continue
+        why = None if retrain else landed(run, runs_dir, checkpoints)
+        if why:
+            print(f"[{i}/{len(runs)}] {run['name']}: landed ({why}); --retrain trains it again")
             continue
         if "stopped_early" in run:
             try:
@@ -142,6 +180,10 @@ def run_queue(path: Path, runs_dir: Path, threads: int = 0) -> None:
             if (out / "done.json").is_file():  # finished by another queue since the check above
                 continue
             source = run.get("continues")
+            if source and not (out / "last.pt").is_file() and source_landed(runs_dir, source, checkpoints):
+                print(f"[{i}/{len(runs)}] {run['name']}: continues {source}, which landed without its "
+                      f"folder (its last.pt) under {runs_dir}; train {source} here first (--retrain)")
+                continue
             if source and not (out / "last.pt").is_file():
                 elsewhere = claim_holder(runs_dir, source)
                 if elsewhere is not None and not (runs_dir / source / "done.json").is_file():
@@ -208,9 +250,10 @@ def claim_holder(runs_dir: Path, name: str) -> str | None:
         return None
 
 
-def queue_status(path: Path, runs_dir: Path) -> list[dict]:
-    """Where each run of a queue stands: `state` is done, stopped early, training (by whom),
-    resumable, waiting (a continuation whose source has not finished) or not started, with the
+def queue_status(path: Path, runs_dir: Path, checkpoints: Path | None = None) -> list[dict]:
+    """Where each run of a queue stands: `state` is done, stopped early, landed (`landed`),
+    training (by whom), resumable, waiting (a continuation whose source has not finished), needing
+    its source here (a continuation whose source landed without its folder) or not started, with the
     episodes reached, the budget and the best val SR so far where the run has a log."""
     from cirn_mj.train_config import TrainConfig
 
@@ -223,10 +266,15 @@ def queue_status(path: Path, runs_dir: Path) -> list[dict]:
         holder = claim_holder(runs_dir, run["name"])
         if (out / "done.json").is_file():
             state = "stopped early" if "stopped_early" in run else "done"
+        elif landed(run, runs_dir, checkpoints):
+            state = "landed"
+            evals = landed_evaluation(run["name"], checkpoints)
         elif holder is not None:
             state = f"training ({holder})"
         elif (out / "last.pt").is_file():
             state = "resumable"
+        elif "continues" in run and source_landed(runs_dir, run["continues"], checkpoints):
+            state = f"needs {run['continues']} here"
         elif "continues" in run and not (runs_dir / run["continues"] / "done.json").is_file():
             state = f"waits for {run['continues']}"
         else:
@@ -237,12 +285,30 @@ def queue_status(path: Path, runs_dir: Path) -> list[dict]:
     return rows
 
 
+def landed_evaluation(name: str, checkpoints: Path | None = None) -> list[dict]:
+    """What a landed seed checkpoint records of its run, as a one-row log: the run's episodes
+    (older checkpoints: the kept one's) and the kept checkpoint's val SR; none for a record
+    without a seed checkpoint."""
+    from cirn_mj.agents.learned import read_checkpoint
+    from cirn_mj.eval.runs import seeds_folder
+
+    path = (checkpoints or seeds_folder()) / f"{name}.pt"
+    if not path.is_file():
+        return []
+    training = read_checkpoint(path).get("training") or {}
+    return [{"episodes": training.get("run_episodes", training.get("episodes", 0)),
+             "val_SR": training.get("val_SR", 0.0)}]
+
+
+FINISHED_STATES = ("done", "stopped early", "landed")
+
+
 def print_status(rows: list[dict]) -> None:
     width = max(len(r["name"]) for r in rows)
     for r in rows:
         best = "" if r["best_val_SR"] is None else f"  best val SR {r['best_val_SR']:.1f}%"
         print(f"{r['name']:<{width}}  {r['state']:<28}  {r['episodes']:>9,} / {r['budget']:,} episodes{best}")
-    left = sum(r["state"] not in ("done", "stopped early") for r in rows)
+    left = sum(r["state"] not in FINISHED_STATES for r in rows)
     print(f"{len(rows) - left} of {len(rows)} runs finished, {left} to go")
 
 
@@ -294,13 +360,15 @@ def main(argv=None) -> None:
     p.add_argument("--runs-dir", type=Path, default=Path("runs"))
     p.add_argument("--threads", type=int, default=0, help="torch threads per run (0: every core)")
     p.add_argument("--status", action="store_true",
-                   help="print where each run stands (done, training, resumable, ...) and exit")
+                   help="print where each run stands (done, landed, training, resumable, ...) and exit")
+    p.add_argument("--retrain", action="store_true",
+                   help="train the runs that landed from another checkout too (to reproduce them)")
     args = p.parse_args(argv)
     try:
         if args.status:
             print_status(queue_status(args.queue, args.runs_dir))
         else:
-            run_queue(args.queue, args.runs_dir, args.threads)
+            run_queue(args.queue, args.runs_dir, args.threads, retrain=args.retrain)
     except CirnError as error:
         print(f"error: {error}", file=sys.stderr)
         raise SystemExit(2) from None

@@ -135,13 +135,13 @@ def test_eval_runs_gives_a_noise_trained_run_its_checkpoint_only(tmp_path):
     from cirn_mj.eval.runs import noise_trained_message
 
     # all else at the defaults, as the shipped noise-aware model was trained: another seed of it
-    message = noise_trained_message(run, config, seeds / "cirn-zs-18-4-noisy3-seed1.pt")
+    message = noise_trained_message(run.name, config, seeds / "cirn-zs-18-4-noisy3-seed1.pt")
     assert "sweeps beside the shipped noise-aware model" in message
     # another severity is no seed of it: said, with the way to evaluate it
     other = {**config, "perception": "noisy:5"}
     save_checkpoint(seeds / "cirn-zs-18-4-noisy5.pt", {"agent": "cirn", "suite": "zs-18-4", "weights": {},
                                                      "training": {"config": other}})
-    message = noise_trained_message(run, other, seeds / "cirn-zs-18-4-noisy5.pt")
+    message = noise_trained_message(run.name, other, seeds / "cirn-zs-18-4-noisy5.pt")
     assert "will not sweep it" in message and "--perception noisy:5" in message
     written = read_checkpoint(seeds / "cirn-zs-18-4-noisy3-seed1.pt")
     assert written["training"]["config"]["perception"] == "noisy:3"
@@ -374,3 +374,78 @@ def test_eval_runs_refuses_bad_arguments_in_one_sentence(argv, message, capsys):
 
     assert main(argv) == 2
     assert message in capsys.readouterr().err
+
+
+def _seed_checkpoint(path, config):
+    from cirn_mj.agents.learned import save_checkpoint
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    save_checkpoint(path, {"agent": config["agent"], "suite": config["suite"], "weights": {},
+                           "training": {"config": config, "run_episodes": 900_100, "val_SR": 61.5}})
+
+
+def test_a_fresh_clone_s_queue_trains_only_what_has_not_landed(tmp_path, capsys):
+    """A checkout with the committed seed checkpoints and no run folders (a fresh clone) passes
+    over runs whose checkpoint, and each twin's, has landed, and records committed elsewhere; it
+    trains the rest, and a run with a folder here is decided by that folder."""
+    from cirn_mj.eval.train_queue import landed, queue_status, read_queue, run_queue
+
+    runs, seeds, queue = tmp_path / "runs", tmp_path / "seeds", tmp_path / "q.toml"
+    base = 'agent = "cirn"\nsuite = "cross-kitchen-bedroom"\n'
+    queue.write_text(f'[[run]]\nname = "a"\n{base}twins = {{ "cross-kitchen-living_room" = "a-twin" }}\n\n'
+                     f'[[run]]\nname = "b"\n{base}twins = {{ "cross-kitchen-living_room" = "b-twin" }}\n\n'
+                     f'[[run]]\nname = "c"\n{base}not_in_report = "tuning run"\n\n'
+                     f'[[run]]\nname = "d"\n{base}\n'
+                     f'[[run]]\nname = "e"\n{base}continues = "a"\nepisodes = 2_700_000\n')
+    config = {"agent": "cirn", "suite": "cross-kitchen-bedroom", "seed": 1}
+    for name in ("a", "a-twin", "b", "d"):  # b's twin has not landed
+        _seed_checkpoint(seeds / f"{name}.pt", config)
+    (runs / "d").mkdir(parents=True)
+    (runs / "d" / "last.pt").write_bytes(b"")  # being trained here again: its folder decides
+    verdicts = {run["name"]: landed(run, runs, seeds) for run in read_queue(queue)}
+    assert verdicts["a"] == f"seed checkpoint in {seeds}" and verdicts["c"] == "a record: tuning run"
+    assert verdicts["b"] is None and verdicts["d"] is None and verdicts["e"] is None
+    rows = {r["name"]: r for r in queue_status(queue, runs, seeds)}
+    assert [rows[n]["state"] for n in "abcde"] == ["landed", "not started", "landed", "resumable", "needs a here"]
+    assert rows["a"]["episodes"] == 900_100 and rows["a"]["best_val_SR"] == 61.5  # from the checkpoint
+
+    queue.write_text(f'[[run]]\nname = "a"\n{base}twins = {{ "cross-kitchen-living_room" = "a-twin" }}\n\n'
+                     f'[[run]]\nname = "c"\n{base}not_in_report = "tuning run"\n\n'
+                     f'[[run]]\nname = "e"\n{base}continues = "a"\nepisodes = 2_700_000\n')
+    run_queue(queue, runs, checkpoints=seeds)  # trains nothing
+    out = capsys.readouterr().out
+    assert "[1/3] a: landed (seed checkpoint in" in out and "[2/3] c: landed (a record: tuning run)" in out
+    assert "[3/3] e: continues a, which landed without its folder (its last.pt) under" in out
+    assert sorted(p.name for p in runs.iterdir()) == [".claims", "d"]
+
+
+def test_eval_runs_evaluates_a_landed_run_from_its_seed_checkpoint(tmp_path, capsys):
+    """With no run folder here, eval-runs --queue takes a landed run's seed checkpoint, whose
+    training config says what to evaluate, so the report's seed tables can be rebuilt on any
+    machine; a noise-trained one needs nothing more than its checkpoint."""
+    from cirn_mj.eval.runs import evaluate_runs, evaluated, queue_runs_to_evaluate, run_config, run_name
+
+    runs, seeds, out, queue = tmp_path / "runs", tmp_path / "seeds", tmp_path / "results", tmp_path / "q.toml"
+    base = 'agent = "cirn"\nsuite = "zs-18-4"\n'
+    queue.write_text(f'[[run]]\nname = "a-0.5"\n{base}\n[[run]]\nname = "n"\n{base}perception = "noisy:3"\n\n'
+                     f'[[run]]\nname = "x"\n{base}')
+    clean = {"agent": "cirn", "suite": "zs-18-4", "seed": 1, "perception": "gt"}
+    _seed_checkpoint(seeds / "a-0.5.pt", clean)
+    _seed_checkpoint(seeds / "n.pt", {**clean, "perception": "noisy:3"})
+    look = lambda: queue_runs_to_evaluate(queue, runs, out, ("canonical", "test-400"), seeds)
+    assert look() == ([seeds / "a-0.5.pt"], ["x"])  # n: its checkpoint is all it needs
+    assert run_name(seeds / "a-0.5.pt") == "a-0.5" and run_config(seeds / "a-0.5.pt")["seed"] == 1
+    assert evaluated(seeds / "n.pt", out, ("canonical",), seeds)
+    assert evaluate_runs([seeds / "n.pt"], out=out, checkpoints=seeds) == []
+    assert "n: trained under noisy:3 perception; its checkpoint is" in capsys.readouterr().out
+    assert not out.exists()
+    for test_set in ("s", "test-400/s"):  # both test sets evaluated
+        (out / "runs" / "a-0.5" / test_set / "cirn").mkdir(parents=True)
+        (out / "runs" / "a-0.5" / test_set / "cirn" / "metrics.json").write_text("{}")
+    assert look() == ([], ["x"])
+    bare = tmp_path / "bare.pt"
+    from cirn_mj.agents.learned import save_checkpoint
+
+    save_checkpoint(bare, {"agent": "cirn", "suite": "zs-18-4", "weights": {}})
+    with pytest.raises(CirnError, match="records no training config"):
+        evaluate_runs([bare], out=out)

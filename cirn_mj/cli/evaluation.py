@@ -39,7 +39,8 @@ def add_commands(sub) -> None:
     v.set_defaults(run=_cmd_eval)
 
     w = sub.add_parser("eval-runs", help="evaluate finished training runs (extra seeds, scaling) for the report")
-    w.add_argument("runs", nargs="*", help="training run folders (with done.json and best.pt)")
+    w.add_argument("runs", nargs="*", help="training run folders (with done.json and best.pt), or seed "
+                   "checkpoints they wrote (agents/checkpoints/seeds/<run>.pt)")
     w.add_argument("--queue", help="instead: the finished, not yet evaluated runs of this training queue file")
     w.add_argument("--runs-dir", default="runs", help="with --queue: where its run folders are (default: runs)")
     w.add_argument("--watch", type=float, metavar="S",
