@@ -151,6 +151,7 @@ class Run:
     metrics: dict
     training_scene_set: str | None = None  # the rooms it was trained on (None: canonical)
     training_budget: int = PAPER_EPISODES  # the episodes its training run was trained to
+    where: str = ""  # its metrics.json's path under the results folder
 
     @property
     def key(self) -> tuple:
@@ -179,7 +180,8 @@ def _read_run(path: Path, root: Path) -> Run:
                depth=len(path.relative_to(root).parts), metrics=metrics,
                training_scene_set=metrics.get("training_scene_set"),
                # (records from before budgets were recorded are all of the paper's budget)
-               training_budget=metrics.get("training_budget") or PAPER_EPISODES)
+               training_budget=metrics.get("training_budget") or PAPER_EPISODES,
+               where=str(path.relative_to(root)))
 
 
 def load_runs(results_dir: str | Path) -> list[Run]:
@@ -203,6 +205,41 @@ def load_runs(results_dir: str | Path) -> list[Run]:
     if not runs:
         raise CirnError(f"no results (*/*/metrics.json) in {str(root)!r}")
     return list(runs.values())
+
+
+REPORT_DATA = Path("eval/report-data")  # the committed copy of what eval/REPORT.md is made of
+
+
+def keep_report_data(results_dir: str | Path, dest: str | Path = REPORT_DATA) -> int:
+    """Copy what a report is made of into `dest`, at the same relative paths: the
+    `metrics.json` of every run `load_runs` keeps and the robustness sweep's summaries (not the
+    episode records, megabytes per run, which only the viewer reads). `cirn-mj report DEST`
+    then rebuilds the same report on a machine that has none of the results, as a fresh clone
+    has none. `dest`'s earlier content is replaced; the new one appears whole or not at all.
+    Returns the number of files copied."""
+    import shutil
+
+    from cirn_mj.eval.robustness import ROBUSTNESS_DIR
+
+    root, dest = Path(results_dir), Path(dest)
+    a, b = root.resolve(), dest.resolve()
+    if a == b or a in b.parents or b in a.parents:
+        raise CirnError(f"report data folder {str(dest)!r} overlaps the results folder {str(root)!r}; "
+                        "give a folder of its own (it is replaced), e.g. eval/report-data")
+    files = [root / run.where for run in load_runs(root)]
+    files += sorted((root / ROBUSTNESS_DIR).glob("*.json"))
+    partial, old = dest.with_name(dest.name + ".partial"), dest.with_name(dest.name + ".old")
+    for leftover in (partial, old):  # of a copy killed half-way
+        shutil.rmtree(leftover, ignore_errors=True)
+    for path in files:
+        target = partial / path.relative_to(root)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(path, target)
+    if dest.exists():
+        dest.rename(old)
+    partial.rename(dest)
+    shutil.rmtree(old, ignore_errors=True)
+    return len(files)
 
 
 def shipped_results(runs: list[Run], test_set: str = CANONICAL) -> dict[str, dict[str, dict]]:

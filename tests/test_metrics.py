@@ -6,11 +6,13 @@ from __future__ import annotations
 
 import json
 import re
+import shutil
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
+from cirn_mj.errors import CirnError
 from cirn_mj.eval.metrics import (
     bootstrap_ci,
     compute_metrics,
@@ -294,3 +296,30 @@ def test_report_draws_the_scaling_curve_and_keeps_scaled_runs_out_of_the_seeds(t
     assert "| CIRN | 20 | 2.7M | 1 | 90.0 |" in text  # the same seed, not merged with it
     assert "## Training seeds" not in text  # neither the procedural-1k seeds nor a longer run
     assert "| CIRN | ours | 50.0" in text  # and the shipped canonical figure stays the tables'
+
+
+def test_a_report_rebuilds_from_its_kept_data_alone(tmp_path):
+    """`cirn-mj report results --data DIR` copies the metrics the report is made of (not the
+    episode records) and writes the report from that copy, so that the same command on DIR
+    alone, on a machine without the results, gives the same report."""
+    from cirn_mj.eval.report import keep_report_data
+
+    res, data = tmp_path / "res", tmp_path / "data"
+    write(res, "zs-18-4/random", fake_metrics([2] * 8, [3] * 8, "random"))
+    write(res, "zs-18-4/cirn", fake_metrics(SPREAD, [12] * 8, "cirn", training_seed=0))
+    write(res, "runs/cirn-zs-18-4-seed1/zs-18-4/cirn", fake_metrics([10] * 8, [8] * 8, "cirn", training_seed=1))
+    write(res, "test-400/zs-18-4/cirn", fake_metrics([9] * 40, [9] * 40, "cirn", "test-400", 0))
+    write(res, "old/zs-18-4/cirn", fake_metrics([1] * 8, [1] * 8, "cirn", training_seed=0))
+    (res / "zs-18-4" / "cirn" / "episodes.jsonl").write_text("{}\n")
+    (data / "stale").mkdir(parents=True)
+    assert keep_report_data(res, data) == 4  # the deeper copy of a kept run is not the report's
+    kept = sorted(str(p.relative_to(data)) for p in data.rglob("*") if p.is_file())
+    assert kept == ["runs/cirn-zs-18-4-seed1/zs-18-4/cirn/metrics.json", "test-400/zs-18-4/cirn/metrics.json",
+                    "zs-18-4/cirn/metrics.json", "zs-18-4/random/metrics.json"]
+    first = write_report(data, tmp_path / "a" / "REPORT.md")[0].read_text()
+    shutil.rmtree(res)
+    assert write_report(data, tmp_path / "b" / "REPORT.md")[0].read_text() == first
+    assert "## Training seeds" in first and "## Test set `test-400`" in first
+    with pytest.raises(CirnError, match="overlaps the results folder"):
+        keep_report_data(data, data / "inside")
+    assert (data / "zs-18-4" / "cirn" / "metrics.json").is_file()  # nothing removed

@@ -76,6 +76,9 @@ def add_commands(sub) -> None:
     p.add_argument("--out", default="eval/REPORT.md", help="markdown file; results.png goes beside it")
     p.add_argument("--notes", help="markdown to include after the plot (default for eval/REPORT.md: "
                    "eval/REPORT_NOTES.md)")
+    p.add_argument("--data", metavar="DIR", help="first copy the metrics the report is made of to DIR "
+                   "(eval/report-data is the committed copy), then write the report from DIR, so "
+                   "that `cirn-mj report DIR` rebuilds it where the results are not")
     p.set_defaults(run=_cmd_report)
 
     m = sub.add_parser("benchmark", help="the main job: random, SSNet and CIRN on every suite, tables printed")
@@ -191,8 +194,14 @@ def _cmd_report(args) -> None:
     notes = args.notes
     if notes is None and Path(DEFAULT_NOTES).is_file() and Path(args.out) == Path("eval/REPORT.md"):
         notes = DEFAULT_NOTES
-    md, png = write_report(args.results, args.out, notes=notes)
-    print(summary_of(args.results))
+    source = args.results
+    if args.data:
+        from cirn_mj.eval.report import keep_report_data
+
+        print(f"copied {keep_report_data(args.results, args.data)} metrics files to {args.data}")
+        source = args.data
+    md, png = write_report(source, args.out, notes=notes)
+    print(summary_of(source))
     print(f"wrote {md} and {png}")
 
 
