@@ -85,6 +85,12 @@ def seeds_folder() -> Path:
     return ship_folders()[0] / "seeds"
 
 
+def seed_checkpoint(name: str, folder: Path | None = None) -> Path:
+    """Where run `name`'s seed checkpoint is (or goes): `<name>.pt` in `folder` (default:
+    `seeds_folder()`)."""
+    return (folder or seeds_folder()) / f"{name}.pt"
+
+
 def half_checkpoint(run_dir: Path, folder: Path | None = None) -> Path:
     """A run's `best.pt` as float16 weights in `folder` (default: `seeds_folder()`), named
     after the run."""
@@ -92,13 +98,11 @@ def half_checkpoint(run_dir: Path, folder: Path | None = None) -> Path:
     from cirn_mj.shipping import run_totals
     from cirn_mj.train import read_config, read_log
 
-    if folder is None:
-        folder = seeds_folder()
     best = read_checkpoint(run_dir / "best.pt")
     record = {**best, "weights": half_weights(best["weights"])}
     record["training"] = {**best.get("training", {}), "run": run_dir.name,
                           **run_totals(read_log(run_dir), read_config(run_dir))}
-    path = folder / f"{run_dir.name}.pt"
+    path = seed_checkpoint(run_dir.name, folder)
     path.parent.mkdir(parents=True, exist_ok=True)
     save_checkpoint(path, record)
     return path
@@ -176,7 +180,7 @@ def evaluated(item: Path, out: str | Path = "results", test_sets=DEFAULT_TEST_SE
     every test set has its metrics."""
     item = Path(item)
     name = run_name(item)
-    if not ((checkpoints or seeds_folder()) / f"{name}.pt").is_file():
+    if not seed_checkpoint(name, checkpoints).is_file():
         return False
     if noise_trained(run_config(item)):
         return True
@@ -192,14 +196,13 @@ def queue_runs_to_evaluate(queue: str | Path, runs_dir: str | Path = "runs", out
     `not_in_report` count as neither."""
     from cirn_mj.eval.train_queue import read_queue
 
-    folder_of_seeds = checkpoints or seeds_folder()
     pending, unfinished = [], []
     for run in read_queue(Path(queue)):
         if "stopped_early" in run or "not_in_report" in run:
             continue
         for name in (run["name"], *run.get("twins", {}).values()):
             folder = Path(runs_dir) / name
-            landed = folder_of_seeds / f"{name}.pt"
+            landed = seed_checkpoint(name, checkpoints)
             item = folder if (folder / "done.json").is_file() else landed if landed.is_file() else None
             if item is None:
                 unfinished.append(name)
