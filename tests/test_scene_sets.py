@@ -167,6 +167,7 @@ def test_generated_rooms_are_their_seeds_and_a_tampered_room_is_regenerated(tmp_
 def test_ray_backend_writes_the_same_bytes_as_local(tmp_path, monkeypatch):
     import numpy as np
 
+    from cirn_mj.parallel import RaySession
     from cirn_mj.set_generation import generate_set
 
     s = tiny()
@@ -174,8 +175,16 @@ def test_ray_backend_writes_the_same_bytes_as_local(tmp_path, monkeypatch):
     for backend in ("local", "ray"):
         monkeypatch.setenv("CIRN_MJ_CACHE", str(tmp_path / backend))
         rooms = s.rooms()
-        generate_set(s, rooms[:1], backend=backend, workers=2, build_cache=True, progress=False)
-        generate_set(s, rooms, backend=backend, workers=2, build_cache=False, progress=False)
+        # One local Ray instance for both calls (started after the data folder is set, so its
+        # workers see it): `generate_set` uses a Ray that is already up and leaves it running,
+        # which spares the test a second start of Ray and of its workers.
+        session = RaySession(None, workers=2) if backend == "ray" else None
+        try:
+            generate_set(s, rooms[:1], backend=backend, workers=2, build_cache=True, progress=False)
+            generate_set(s, rooms, backend=backend, workers=2, build_cache=False, progress=False)
+        finally:
+            if session is not None:
+                session.close()
         caches = {}
         for path in sorted((tmp_path / backend).glob("*.npz")):
             with np.load(path) as z:
