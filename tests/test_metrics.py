@@ -323,3 +323,16 @@ def test_a_report_rebuilds_from_its_kept_data_alone(tmp_path):
     with pytest.raises(CirnError, match="overlaps the results folder"):
         keep_report_data(data, data / "inside")
     assert (data / "zs-18-4" / "cirn" / "metrics.json").is_file()  # nothing removed
+
+
+def test_the_committed_report_is_what_its_committed_data_gives(tmp_path, monkeypatch):
+    """eval/REPORT.md is `cirn-mj report eval/report-data` of the committed copy of its
+    metrics and eval/REPORT_NOTES.md: a number edited by hand in the report, or data (or
+    notes) committed without the report written from them, fails here."""
+    from cirn_mj.eval.report import REPORT_DATA
+
+    repo = Path(__file__).resolve().parents[1]
+    monkeypatch.chdir(repo)  # the report names its data folder as given: relative, as committed
+    out = tmp_path / "REPORT.md"
+    write_report(REPORT_DATA, out, notes=repo / "eval" / "REPORT_NOTES.md")
+    assert out.read_text() == (repo / "eval" / "REPORT.md").read_text()
