@@ -14,7 +14,9 @@ A run lives in one folder: `config.json`; `log.jsonl` (one line per evaluation);
 `last.pt`, written atomically every `eval_every` updates with everything needed to continue
 exactly (weights, optimiser, env slots and generator states, recurrent states); `best.pt`,
 the weights that did best on the suite's val episodes (val scenes, seen classes, evaluation
-lengths; test scenes are never looked at); and `curve.png`. `--resume` continues from
+lengths; test scenes are never looked at); and `curve.png`, redrawn at a checkpoint when
+`CURVE_EVERY_S` have passed since the last drawing, and at the end (matplotlib takes some
+0.3 s a drawing, more than a short run's updates between checkpoints). `--resume` continues from
 `last.pt`, and a resumed run ends with the same weights as one never interrupted.
 
 Suites that train alike (`training_inputs`: the same train rooms, seen classes, episode length,
@@ -44,6 +46,7 @@ from cirn_mj.files import atomic_write
 from cirn_mj.provenance import machine
 from cirn_mj.train_config import TrainConfig
 
+CURVE_EVERY_S = 30.0  # the least wall time between two drawings of curve.png during a run
 
 def default_run_dir(agent: str, suite: str, seed: int) -> Path:
     from cirn_mj.navcache import cache_dir
@@ -158,6 +161,7 @@ class Trainer:
         from cirn_mj.vector_env import VectorObjectNavEnv
 
         self.cfg, self.out, self.progress = cfg, Path(out), progress
+        self._curves_drawn = -CURVE_EVERY_S  # the first checkpoint draws its curves
         self.cache_directory = cache_directory
         self.suite = load_suite(cfg.suite)
         if cfg.threads:
@@ -397,8 +401,15 @@ class Trainer:
         for selection in self.selections:
             lines = "".join(json.dumps(r) + "\n" for r in selection.log)
             atomic_write(selection.out / "log.jsonl", lines.encode())
-            plot_curve(selection.log, selection.out / "curve.png", f"{self.cfg.agent} on {selection.suite.name}")
+        if time.monotonic() - self._curves_drawn >= CURVE_EVERY_S:
+            self.draw_curves()
         return self.log[-1]
+
+    def draw_curves(self) -> None:
+        """Write every selection's `curve.png` from its log."""
+        for selection in self.selections:
+            plot_curve(selection.log, selection.out / "curve.png", f"{self.cfg.agent} on {selection.suite.name}")
+        self._curves_drawn = time.monotonic()
 
     def training_info(self, row: dict, selection: _Selection | None = None) -> dict:
         info = {"episodes": row["episodes"], "env_steps": row["env_steps"], "updates": row["updates"],
@@ -431,6 +442,7 @@ class Trainer:
                                     val_SR=f"{row['val_SR']:.1f}", best=f"{self.best_val:.1f}")
             if not self.log or self.log[-1]["updates"] != s.updates:
                 self.checkpoint()
+            self.draw_curves()  # the whole run's, however soon after the last drawing
         finally:
             bar.close()
         result = {"best_val_SR": self.best_val, **self.log[-1]}

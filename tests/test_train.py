@@ -72,7 +72,8 @@ def test_a_short_run_beats_random_on_its_val_episodes(caches, tmp_path):
 
 @pytest.mark.train
 def test_sigkill_and_resume_give_the_same_weights(caches, tmp_path, capsys):
-    cfg = small(episodes=3_000)
+    # 13 checkpoints in ~200 updates: killed after the first, resumed through the other twelve
+    cfg = small(episodes=3_000, eval_every=16)
     whole = train(cfg, out=tmp_path / "whole", progress=False)
     out = tmp_path / "killed"
     proc = subprocess.Popen([sys.executable, "-m", "cirn_mj.cli", *cli_args(cfg, out)],
