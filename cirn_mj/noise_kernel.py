@@ -46,7 +46,10 @@ def gaussian_table() -> np.ndarray:
     return np.array([inv((i + 0.5) / n) for i in range(n)], dtype=np.float32)
 
 
-_jit = numba.njit(cache=True, nogil=True)
+# error_model="numpy": a float division by zero would give inf, not raise, so numba checks
+# no divisor (none here can be zero: each is clamped away from it); the results are the same
+# bits, and the kernel some 10% faster
+_jit = numba.njit(cache=True, nogil=True, error_model="numpy")
 
 
 @_jit
@@ -161,8 +164,10 @@ def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, 
     phase = mix(np.uint64(PHASE))
     g_mask = np.uint64((1 << GAUSSIAN_BITS) - 1)
     cap = k_in + len(poisson_cdf)
-    # a view's candidates before the width cut: its detections still seen, then its false
-    # positives
+    # When a view's candidates (its detections still seen, then its false positives) cannot
+    # outnumber the output's slots, they are written in place; otherwise into these, and the
+    # width cut picks the ones that go out.
+    direct = cap <= k
     c_class = np.empty(cap, dtype=class_id.dtype)
     c_inst = np.empty(cap, dtype=instance.dtype)
     c_box = np.empty((cap, 4), dtype=boxes.dtype)
@@ -172,6 +177,11 @@ def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, 
     c_std, s_std = np.float32(center_std), np.float32(size_std)
     top = np.float32(size - 1)
     for v in range(n):
+        if direct:
+            d_class, d_inst, d_box = out_class[v], out_instance[v], out_boxes[v]
+            d_pix, d_dist = out_pixels[v], out_distance[v]
+        else:
+            d_class, d_inst, d_box, d_pix, d_dist = c_class, c_inst, c_box, c_pix, c_dist
         m = 0
         real = min(count[v], k_in)
         seed_phase = mix(phase ^ as_bits(seed[v]))
@@ -191,11 +201,11 @@ def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, 
             hh = max(ht * (np.float32(1.0) + s_std * gauss[h & g_mask]), np.float32(1.0)) * half
             lx = min(max(np.rint(cx - hw), np.float32(0.0)), top)
             ly = min(max(np.rint(cy - hh), np.float32(0.0)), top)
-            c_box[m, 0], c_box[m, 1] = lx, ly
-            c_box[m, 2] = min(max(np.rint(cx + hw), lx + 1), np.float32(size))
-            c_box[m, 3] = min(max(np.rint(cy + hh), ly + 1), np.float32(size))
-            c_class[m], c_inst[m] = class_id[v, i], inst
-            c_pix[m], c_dist[m] = pixels[v, i], distance[v, i]
+            d_box[m, 0], d_box[m, 1] = lx, ly
+            d_box[m, 2] = min(max(np.rint(cx + hw), lx + 1), np.float32(size))
+            d_box[m, 3] = min(max(np.rint(cy + hh), ly + 1), np.float32(size))
+            d_class[m], d_inst[m] = class_id[v, i], inst
+            d_pix[m], d_dist[m] = pixels[v, i], distance[v, i]
             m += 1
         if len(poisson_cdf) and real > 0:
             view_key = chain(FP_COUNT, seed[v], step[v], state[v])
@@ -212,36 +222,41 @@ def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, 
                 fh = min(max(np.rint(sh * np.exp(fp_size_std * gauss[(g >> _S32) & g_mask])), 4.0), size)
                 fx = np.floor(u_x * (size - fw + 1))
                 fy = np.floor(u_y * (size - fh + 1))
-                c_box[m, 0], c_box[m, 1], c_box[m, 2], c_box[m, 3] = fx, fy, fx + fw, fy + fh
-                c_class[m] = _count_at_most(confusion_cdf[class_id[v, src]], u_cls)
-                c_inst[m] = false_positive
+                d_box[m, 0], d_box[m, 1], d_box[m, 2], d_box[m, 3] = fx, fy, fx + fw, fy + fh
+                d_class[m] = _count_at_most(confusion_cdf[class_id[v, src]], u_cls)
+                d_inst[m] = false_positive
                 pix = np.rint(pixels[v, src] * (fw * fh) / (sw * sh))
-                c_pix[m] = min(max(pix, min_pixels), fw * fh)
-                c_dist[m] = distance[v, src]
+                d_pix[m] = min(max(pix, min_pixels), fw * fh)
+                d_dist[m] = distance[v, src]
                 m += 1
-        # too many for the width: the ones with fewest pixels go (ties: the later), the rest
-        # keep their order (as `rules.keep_most_visible` cuts)
-        out = 0
-        for a in range(m):
-            if m > k:
-                better = 0
-                for b in range(m):
-                    if c_pix[b] > c_pix[a] or (c_pix[b] == c_pix[a] and b < a):
-                        better += 1
-                if better >= k:
-                    continue
-            out_class[v, out], out_instance[v, out] = c_class[a], c_inst[a]
-            for d in range(4):
-                out_boxes[v, out, d] = c_box[a, d]
-            out_pixels[v, out], out_distance[v, out] = c_pix[a], c_dist[a]
-            out += 1
+        if direct:
+            out = m
+        else:
+            # too many for the width: the ones with fewest pixels go (ties: the later), the
+            # rest keep their order (as `rules.keep_most_visible` cuts)
+            out = 0
+            for a in range(m):
+                if m > k:
+                    better = 0
+                    for b in range(m):
+                        if c_pix[b] > c_pix[a] or (c_pix[b] == c_pix[a] and b < a):
+                            better += 1
+                    if better >= k:
+                        continue
+                out_class[v, out], out_instance[v, out] = c_class[a], c_inst[a]
+                for d in range(4):
+                    out_boxes[v, out, d] = c_box[a, d]
+                out_pixels[v, out], out_distance[v, out] = c_pix[a], c_dist[a]
+                out += 1
         out_count[v] = out
-        # padding as the envs pad (class and instance -1, zeros), one contiguous run per array
-        out_class[v, out:] = -1
-        out_instance[v, out:] = -1
-        out_boxes[v, out:, :] = 0
-        out_pixels[v, out:] = 0
-        out_distance[v, out:] = 0
+        # padding as the envs pad (class and instance -1, zeros)
+        for j in range(out, k):
+            out_class[v, j] = -1
+            out_instance[v, j] = -1
+            for d in range(4):
+                out_boxes[v, j, d] = 0
+            out_pixels[v, j] = 0
+            out_distance[v, j] = 0
 
 
 __all__ = ["apply_noise", "flicker_array", "gaussian_table", "hash_array"]
