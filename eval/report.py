@@ -394,20 +394,14 @@ def seed_groups(runs: list[Run]) -> list[list[Run]]:
 
 
 def _spread(group: list[Run], metrics_group: str, key: str) -> str:
-    """'mean ± std (shipped x)' over the seeds' L>=1 values (std with n - 1)."""
-    import numpy as np
-
-    values = [r.metrics[metrics_group]["L>=1"][key] for r in group if metrics_group in r.metrics]
-    if not values:
-        return "–"
-    text = f"{np.mean(values):.1f}" + (f" ± {np.std(values, ddof=1):.1f}" if len(values) > 1 else "")
-    shipped = group[0].metrics.get(metrics_group, {}).get("L>=1")
-    return text + (f" (shipped {shipped[key]:.1f})" if shipped else "")
+    """`_mean_std` of the seeds' L>=1 values, in the order of the table's seeds column (the
+    shipped seed first)."""
+    return _mean_std([r.metrics.get(metrics_group, {}).get("L>=1", {}).get(key) for r in group])
 
 
 def seeds_table(runs: list[Run], suites: dict) -> str:
     """Per test set, suite and agent evaluated from several training seeds: mean ± std over
-    the seeds of SR and SPL (L>=1, test and train classes) beside the shipped seed's; "" when
+    the seeds of SR and SPL (L>=1, test and train classes) and each seed's figure; "" when
     no agent has more than one seed."""
     order = {name: k for k, name in enumerate(set_names(runs))}
     suite_rank = {name: k for k, name in enumerate(_suite_order({r.suite for r in runs}, suites))}
@@ -568,22 +562,26 @@ def scaling_table(runs: list[Run]) -> str:
     rows = []
     for agent in _order(points):
         for rooms, budget in sorted(points[agent], key=lambda p: (p[1], p[0])):
-            ms = points[agent][(rooms, budget)]
-            cells = []
-            for g in GROUP_TITLES:
-                for k in ("SR", "SPL"):
-                    values = [m[g]["L>=1"][k] for m in ms if g in m]
-                    cells.append(_mean_std(values))
-            rows.append([DISPLAY.get(agent, agent), f"{rooms:,}", _episodes(budget), str(len(ms))] + cells)
+            ms = sorted(points[agent][(rooms, budget)], key=lambda m: m["training_seed"])
+            cells = [_mean_std([m.get(g, {}).get("L>=1", {}).get(k) for m in ms])
+                     for g in GROUP_TITLES for k in ("SR", "SPL")]
+            seeds = ", ".join(str(m["training_seed"]) for m in ms)
+            rows.append([DISPLAY.get(agent, agent), f"{rooms:,}", _episodes(budget), seeds] + cells)
     return _table(head, rows)
 
 
-def _mean_std(values) -> str:
+def _mean_std(each: list) -> str:
+    """'mean ± std' (std with n - 1) of the values that are not None, then, where there are
+    several, each value in parentheses in the given order ('–' for a missing one)."""
     import numpy as np
 
+    values = [v for v in each if v is not None]
     if not values:
         return "–"
-    return f"{np.mean(values):.1f}" + (f" ± {np.std(values, ddof=1):.1f}" if len(values) > 1 else "")
+    if len(each) == 1:
+        return f"{values[0]:.1f}"
+    text = f"{np.mean(values):.1f}" + (f" ± {np.std(values, ddof=1):.1f}" if len(values) > 1 else "")
+    return text + " (" + " / ".join("–" if v is None else f"{v:.1f}" for v in each) + ")"
 
 
 def scaling_plot(runs: list[Run], path: Path) -> Path:
@@ -683,7 +681,8 @@ def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
         parts += ["## Training seeds", "",
                   ("Learned agents evaluated from checkpoints of several training runs: mean ± "
                    "standard deviation (n − 1) over the seeds of SR and SPL in percent at L≥1, "
-                   "the shipped seed's figure (the run the tables above show) in parentheses."), "",
+                   "then each seed's figure in parentheses, in the order of the seeds column: the "
+                   "shipped seed (the run the tables above show) first."), "",
                   seeds, ""]
     if has_scaling(runs):
         scaling = scaling_plot(runs, out.with_name("scaling.png"))
@@ -692,7 +691,8 @@ def write_report(results_dir: str | Path, out: str | Path = "eval/REPORT.md",
                    "(the canonical 20 and the train splits of `procedural-1k` and `procedural-10k`, "
                    "selection on each set's val rooms, the paper's 900k-episode budget, and where "
                    "a budget column says so a longer one), evaluated on the same test rooms: "
-                   "mean ± std over seeds at L≥1."), "",
+                   "mean ± std over seeds at L≥1, then each seed's figure in the order of the "
+                   "seeds column."), "",
                   scaling_table(runs), "", f"![SR and SPL against training rooms]({scaling.name})", ""]
     from cirn_mj.eval.robustness import load_summaries, robustness_plot, robustness_section
 

@@ -250,7 +250,7 @@ def test_report_gives_the_spread_over_training_seeds(tmp_path):
     text = write_report(res, tmp_path / "REPORT.md")[0].read_text()
     seeds = text.split("## Training seeds")[1]
     srs = [fake_metrics(r, [1], "cirn")["test_class"]["L>=1"]["SR"] for r in (SPREAD, [10] * 8, [4] * 8)]
-    expected = f"{np.mean(srs):.1f} ± {np.std(srs, ddof=1):.1f} (shipped {srs[0]:.1f})"
+    expected = f"{np.mean(srs):.1f} ± {np.std(srs, ddof=1):.1f} ({srs[0]:.1f} / {srs[1]:.1f} / {srs[2]:.1f})"
     assert f"| canonical | `zs-18-4` | CIRN | 0 (shipped), 1, 2 | {expected} |" in seeds
     assert "| test-400 | `zs-18-4` | CIRN | 0 (shipped), 1 | " in seeds
     assert "random" not in seeds, "one seed only: no row"
@@ -291,9 +291,10 @@ def test_report_draws_the_scaling_curve_and_keeps_scaled_runs_out_of_the_seeds(t
     text = md.read_text()
     assert "## Scaling: more training rooms" in text and (tmp_path / "scaling.png").stat().st_size > 10_000
     row = next(line for line in text.splitlines() if line.startswith("| CIRN | 200 |"))
-    assert "| 900k | 2 |" in row and "75.0 ± 7.1" in row  # 14 and 16 of 20 per room: 70% and 80%
-    assert "| CIRN | 20 | 900k | 1 | 50.0 |" in text
-    assert "| CIRN | 20 | 2.7M | 1 | 90.0 |" in text  # the same seed, not merged with it
+    # 14 and 16 of 20 per room: 70% and 80%, each seed's after the mean
+    assert "| 900k | 0, 1 |" in row and "| 75.0 ± 7.1 (70.0 / 80.0) |" in row
+    assert "| CIRN | 20 | 900k | 0 | 50.0 |" in text
+    assert "| CIRN | 20 | 2.7M | 0 | 90.0 |" in text  # the same seed, not merged with it
     assert "## Training seeds" not in text  # neither the procedural-1k seeds nor a longer run
     assert "| CIRN | ours | 50.0" in text  # and the shipped canonical figure stays the tables'
 
