@@ -243,8 +243,18 @@ def build_caches(scenes: list[str], directory: Path | None = None, workers: int 
     # Rooms of a generated scene set: made (with their caches) on first use, in parallel.
     if directory == cache_dir():
         ensure_rooms(scenes, build_cache=True, workers=workers, progress=progress)
-    for name in scenes:  # bad names fail here, before any worker starts
-        load_scene(name)
-    jobs = [(name, str(directory), size) for name in scenes]
-    results = map_with_progress(_build_one, jobs, "building caches", workers=workers, progress=progress)
-    return results
+    # Up-to-date caches are found here, so that a run whose caches all exist starts no
+    # worker processes (spawning them costs most of a second); bad names fail here too.
+    results: dict[int, tuple[str, float, int]] = {}
+    missing = []
+    for k, name in enumerate(scenes):
+        scene = load_scene(name)
+        if _cache_path(scene, scene_key(scene, size), directory).exists():
+            results[k] = (scene.name, 0.0, -1)
+        else:
+            missing.append(k)
+    if missing:
+        jobs = [(scenes[k], str(directory), size) for k in missing]
+        built = map_with_progress(_build_one, jobs, "building caches", workers=workers, progress=progress)
+        results.update(zip(missing, built))
+    return [results[k] for k in range(len(scenes))]
