@@ -48,6 +48,7 @@ from cirn_mj.train_config import TrainConfig
 
 CURVE_EVERY_S = 30.0  # the least wall time between two drawings of curve.png during a run
 
+
 def default_run_dir(agent: str, suite: str, seed: int) -> Path:
     from cirn_mj.navcache import cache_dir
 
