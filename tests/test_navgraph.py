@@ -407,6 +407,33 @@ def test_cache_is_keyed_by_scene_contents(scene_copy, tmp_path):
     assert scene_key(moved, size=64) != scene_key(moved)
 
 
+def test_build_caches_starts_workers_only_for_missing_caches(scene_cache, navcache_dir, tmp_path,
+                                                           monkeypatch):
+    """Up-to-date caches are found in the calling process: an evaluation whose caches exist
+    starts no worker pool (spawning one costs most of a second), and one missing cache is
+    the only job handed to the workers."""
+    from cirn_mj import navcache
+
+    names = sorted(SCENES.values())
+    scene_cache(names[0])  # all four built into navcache_dir
+    handed: list[list] = []
+    real = navcache.map_with_progress
+
+    def spy(fn, jobs, *args, **kwargs):
+        handed.append([job[0] for job in jobs])
+        return real(fn, jobs, *args, **kwargs)
+
+    monkeypatch.setattr(navcache, "map_with_progress", spy)
+    assert [r[1:] for r in navcache.build_caches(names, navcache_dir, workers=2, progress=False)] \
+        == [(0.0, -1)] * 4 and handed == []
+    for path in navcache_dir.glob("*.npz"):
+        shutil.copy(path, tmp_path / path.name)
+    (tmp_path / navcache.cache_file_name(names[2], scene_key(load_scene(names[2])))).unlink()
+    results = navcache.build_caches(names, tmp_path, workers=1, progress=False)
+    assert handed == [[names[2]]]
+    assert [r[0] for r in results] == names and [r[2] > 0 for r in results] == [False, False, True, False]
+
+
 def test_parallel_build_after_rendering(tmp_path, scene_cache):
     """`build_caches` with worker processes, from a process that has already rendered (as
     any process that used an online env has): a forked worker could deadlock on a GL
