@@ -20,7 +20,7 @@ from cirn_mj.agents.learned import read_checkpoint, save_checkpoint
 from cirn_mj.errors import CirnError
 from cirn_mj.eval.metrics import compute_metrics
 from cirn_mj.eval.runner import run_episodes, specs_for
-from cirn_mj.train import TrainConfig, train
+from cirn_mj.train import TrainConfig, read_log, train
 
 from conftest import SCENES, run_cli
 
@@ -95,6 +95,22 @@ def test_sigkill_and_resume_give_the_same_weights(caches, tmp_path, capsys):
     timing = ("wall_s", "val_seconds")
     untimed = lambda log: [{k: v for k, v in r.items() if k not in timing} for r in json.loads(log)]  # noqa: E731
     assert untimed(a["log"]) == untimed(b["log"])
+
+
+@pytest.mark.train
+def test_the_curve_is_redrawn_at_most_every_interval_and_at_the_end(caches, tmp_path, monkeypatch):
+    import cirn_mj.train as training
+
+    drawn = []
+    monkeypatch.setattr(training, "plot_curve", lambda log, path, title: drawn.append(len(log)))
+    monkeypatch.setattr(training, "CURVE_EVERY_S", 1e9)
+    train(small(episodes=300), out=tmp_path / "slow", progress=False)
+    checkpoints = len(read_log(tmp_path / "slow"))
+    assert checkpoints > 2 and drawn == [1, checkpoints]  # the first checkpoint, then the end
+    drawn.clear()
+    monkeypatch.setattr(training, "CURVE_EVERY_S", 0.0)
+    train(small(episodes=300), out=tmp_path / "every", progress=False)
+    assert drawn == [*range(1, checkpoints + 1), checkpoints]
 
 
 @pytest.mark.train
