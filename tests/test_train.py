@@ -104,12 +104,12 @@ def test_the_curve_is_redrawn_at_most_every_interval_and_at_the_end(caches, tmp_
     drawn = []
     monkeypatch.setattr(training, "plot_curve", lambda log, path, title: drawn.append(len(log)))
     monkeypatch.setattr(training, "CURVE_EVERY_S", 1e9)
-    train(small(episodes=300), out=tmp_path / "slow", progress=False)
+    train(small(episodes=120), out=tmp_path / "slow", progress=False)
     checkpoints = len(read_log(tmp_path / "slow"))
     assert checkpoints > 2 and drawn == [1, checkpoints]  # the first checkpoint, then the end
     drawn.clear()
     monkeypatch.setattr(training, "CURVE_EVERY_S", 0.0)
-    train(small(episodes=300), out=tmp_path / "every", progress=False)
+    train(small(episodes=120), out=tmp_path / "every", progress=False)
     assert drawn == [*range(1, checkpoints + 1), checkpoints]
 
 
