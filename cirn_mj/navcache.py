@@ -80,6 +80,11 @@ def _cache_path(scene: Scene, key: str, directory: Path) -> Path:
     return directory / cache_file_name(scene.name, key)
 
 
+def _is_current(scene: Scene, directory: Path, size: int) -> bool:
+    """Whether `directory` holds the cache of the scene as it is now (its key's file)."""
+    return _cache_path(scene, scene_key(scene, size), directory).exists()
+
+
 def cache_file_name(name: str, key: str) -> str:
     return f"{name}-{key}.npz"
 
@@ -224,8 +229,7 @@ def unfindable_targets(scene: Scene, classes, size: int = IMAGE_SIZE) -> list[st
 def _build_one(args) -> tuple[str, float, int]:
     name, directory, size = args
     scene = load_scene(name)
-    path = _cache_path(scene, scene_key(scene, size), Path(directory))
-    if path.exists():
+    if _is_current(scene, Path(directory), size):
         return scene.name, 0.0, -1
     cache = build_scene_cache(scene, size)
     save_scene_cache(cache, Path(directory))
@@ -249,7 +253,7 @@ def build_caches(scenes: list[str], directory: Path | None = None, workers: int 
     missing = []
     for k, name in enumerate(scenes):
         scene = load_scene(name)
-        if _cache_path(scene, scene_key(scene, size), directory).exists():
+        if _is_current(scene, directory, size):
             results[k] = (scene.name, 0.0, -1)
         else:
             missing.append(k)
