@@ -152,13 +152,18 @@ def _count_at_most(cdf, u):
 
 
 @_jit
-def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, state,
-                detect_table, gauss, flicker_steps, center_std, size_std, poisson_cdf,
+def apply_noise(class_id, instance, boxes, pixels, distance, offset, count, k_in, seed, step,
+                state, detect_table, gauss, flicker_steps, center_std, size_std, poisson_cdf,
                 confusion_cdf, fp_size_std, size, min_pixels, false_positive,
                 out_class, out_instance, out_boxes, out_pixels, out_distance, out_count):
-    """The noisy observation of each view (see `cirn_mj.perception` for the model), written
-    into the `out_*` arrays (n, k_out), padding included; the input may be narrower."""
-    n, k_in = class_id.shape
+    """The noisy observation of each of the n views (see `cirn_mj.perception` for the model),
+    written into the `out_*` arrays (n, k), padding included.
+
+    The input detections are flat (rows; `boxes` (rows, 4)), in any layout: view v's are the
+    min(count[v], k_in) rows from offset[v]. So a vector env's table of every state's
+    detections is read where it lies, with no gathered copy per step, and stacked (n, k_in)
+    arrays are the same with offset[v] = v * k_in."""
+    n = len(count)
     k = out_class.shape[1]
     n_table = len(detect_table)
     phase = mix(np.uint64(PHASE))
@@ -168,11 +173,11 @@ def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, 
     # outnumber the output's slots, they are written in place; otherwise into these, and the
     # width cut picks the ones that go out.
     direct = cap <= k
-    c_class = np.empty(cap, dtype=class_id.dtype)
-    c_inst = np.empty(cap, dtype=instance.dtype)
-    c_box = np.empty((cap, 4), dtype=boxes.dtype)
-    c_pix = np.empty(cap, dtype=pixels.dtype)
-    c_dist = np.empty(cap, dtype=distance.dtype)
+    c_class = np.empty(cap, dtype=out_class.dtype)
+    c_inst = np.empty(cap, dtype=out_instance.dtype)
+    c_box = np.empty((cap, 4), dtype=out_boxes.dtype)
+    c_pix = np.empty(cap, dtype=out_pixels.dtype)
+    c_dist = np.empty(cap, dtype=out_distance.dtype)
     half = np.float32(0.5)
     c_std, s_std = np.float32(center_std), np.float32(size_std)
     top = np.float32(size - 1)
@@ -183,16 +188,18 @@ def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, 
         else:
             d_class, d_inst, d_box, d_pix, d_dist = c_class, c_inst, c_box, c_pix, c_dist
         m = 0
+        first = offset[v]
         real = min(count[v], k_in)
         seed_phase = mix(phase ^ as_bits(seed[v]))
         box_key = chain(BOX, seed[v], step[v], state[v])
         for i in range(real):
-            inst = instance[v, i]
-            p = detect_table[min(max(pixels[v, i], 0), n_table - 1)]
+            r = first + i
+            inst = instance[r]
+            p = detect_table[min(max(pixels[r], 0), n_table - 1)]
             if not flicker(mix(seed_phase ^ as_bits(inst)), step[v], flicker_steps) < p:
                 continue  # missed at this step
-            x1, y1 = np.float32(boxes[v, i, 0]), np.float32(boxes[v, i, 1])
-            x2, y2 = np.float32(boxes[v, i, 2]), np.float32(boxes[v, i, 3])
+            x1, y1 = np.float32(boxes[r, 0]), np.float32(boxes[r, 1])
+            x2, y2 = np.float32(boxes[r, 2]), np.float32(boxes[r, 3])
             h = mix(box_key ^ as_bits(inst))
             w, ht = x2 - x1, y2 - y1
             cx = half * (x1 + x2) + c_std * w * gauss[h >> _S48]
@@ -204,8 +211,8 @@ def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, 
             d_box[m, 0], d_box[m, 1] = lx, ly
             d_box[m, 2] = min(max(np.rint(cx + hw), lx + 1), np.float32(size))
             d_box[m, 3] = min(max(np.rint(cy + hh), ly + 1), np.float32(size))
-            d_class[m], d_inst[m] = class_id[v, i], inst
-            d_pix[m], d_dist[m] = pixels[v, i], distance[v, i]
+            d_class[m], d_inst[m] = class_id[r], inst
+            d_pix[m], d_dist[m] = pixels[r], distance[r]
             m += 1
         if len(poisson_cdf) and real > 0:
             view_key = chain(FP_COUNT, seed[v], step[v], state[v])
@@ -215,19 +222,19 @@ def apply_noise(class_id, instance, boxes, pixels, distance, count, seed, step, 
                 u_src, u_cls = two_uniforms(mix(key ^ np.uint64(FP_PICK)))
                 u_x, u_y = two_uniforms(mix(key ^ np.uint64(FP_PLACE)))
                 g = mix(key ^ np.uint64(FP_SIZE))
-                src = min(int(u_src * real), real - 1)
-                sw = max(np.float64(boxes[v, src, 2] - boxes[v, src, 0]), 1.0)
-                sh = max(np.float64(boxes[v, src, 3] - boxes[v, src, 1]), 1.0)
+                src = first + min(int(u_src * real), real - 1)
+                sw = max(np.float64(boxes[src, 2] - boxes[src, 0]), 1.0)
+                sh = max(np.float64(boxes[src, 3] - boxes[src, 1]), 1.0)
                 fw = min(max(np.rint(sw * np.exp(fp_size_std * gauss[g >> _S48])), 4.0), size)
                 fh = min(max(np.rint(sh * np.exp(fp_size_std * gauss[(g >> _S32) & g_mask])), 4.0), size)
                 fx = np.floor(u_x * (size - fw + 1))
                 fy = np.floor(u_y * (size - fh + 1))
                 d_box[m, 0], d_box[m, 1], d_box[m, 2], d_box[m, 3] = fx, fy, fx + fw, fy + fh
-                d_class[m] = _count_at_most(confusion_cdf[class_id[v, src]], u_cls)
+                d_class[m] = _count_at_most(confusion_cdf[class_id[src]], u_cls)
                 d_inst[m] = false_positive
-                pix = np.rint(pixels[v, src] * (fw * fh) / (sw * sh))
+                pix = np.rint(pixels[src] * (fw * fh) / (sw * sh))
                 d_pix[m] = min(max(pix, min_pixels), fw * fh)
-                d_dist[m] = distance[v, src]
+                d_dist[m] = distance[src]
                 m += 1
         if direct:
             out = m

@@ -68,6 +68,9 @@ FALSE_POSITIVE = -2  # instance id of a false positive (padding is -1)
 SEVERITIES = range(6)
 MODELS = ("gt", "noisy:0..5")
 DETECTION_KEYS = ("class_id", "instance", "boxes", "pixels", "distance")
+# what the envs observe (`env.pack_detections`), whatever the detections were stored as
+OBSERVED_DTYPES = {"class_id": np.int32, "instance": np.int32, "boxes": np.int32,
+                   "pixels": np.int32, "distance": np.float32}
 
 
 def is_false_positive(instance) -> np.ndarray:
@@ -219,6 +222,16 @@ class PerceptionModel:
         int): the same result as row of a batch with the same keys."""
         return obs
 
+    def apply_flat(self, detections: dict, offset, count, k_in: int, episode_seed, step, state,
+                   width: int) -> dict:
+        """`apply` on detections that lie flat, as a vector env's table of every state's
+        holds them: each of `detections`' arrays has one row per detection, and view v's
+        are the min(count[v], k_in) rows from offset[v]. Returns the detection keys and
+        `count`, stacked (N, `width`); the same as `apply` on the views stacked k_in wide.
+        Only models that change what is observed have it (a vector env gathers the ground
+        truth itself)."""
+        raise NotImplementedError(f"perception model {self.name!r} does not take flat detections")
+
     def __repr__(self) -> str:
         return f"<perception {self.name}>"
 
@@ -300,22 +313,29 @@ class NoisyPerception(PerceptionModel):
     def apply(self, obs, episode_seed, step, state, width=None):
         if self.severity == 0:
             return obs
+        n, k = np.shape(obs["class_id"])
+        flat = {key: np.asarray(obs[key]).reshape(n * k, *np.shape(obs[key])[2:])
+                for key in DETECTION_KEYS}
+        out = dict(obs)
+        out.update(self.apply_flat(flat, np.arange(n) * k, obs["count"], k, episode_seed, step,
+                                   state, k if width is None else int(width)))
+        return out
+
+    def apply_flat(self, detections, offset, count, k_in, episode_seed, step, state, width):
         from cirn_mj.noise_kernel import apply_noise, gaussian_table
 
         P = self.parameters
-        src = {key: np.asarray(obs[key]) for key in DETECTION_KEYS}
-        count = np.asarray(obs["count"])
-        n, k = src["class_id"].shape
+        count = np.ascontiguousarray(count)
+        n = len(count)
         keys = [np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=np.int64), (n,)))
                 for a in (episode_seed, step, state)]
-        k = k if width is None else int(width)
-        out = dict(obs)
-        for key in DETECTION_KEYS:  # the kernel writes every slot, padding included
-            out[key] = np.empty((n, k, *src[key].shape[2:]), src[key].dtype)
-        out["count"] = np.empty(n, count.dtype)
+        # the kernel writes every slot, padding included
+        out = {key: np.empty((n, width, *np.shape(detections[key])[1:]), OBSERVED_DTYPES[key])
+               for key in DETECTION_KEYS}
+        out["count"] = np.empty(n, np.int64)
         fp_cdf = self._poisson_cdf if P.fp_rate else np.zeros(0)
-        apply_noise(*(np.ascontiguousarray(src[key]) for key in DETECTION_KEYS),
-                    np.ascontiguousarray(count), *keys, self._detect_table, gaussian_table(),
+        apply_noise(*(detections[key] for key in DETECTION_KEYS), np.asarray(offset), count,
+                    int(k_in), *keys, self._detect_table, gaussian_table(),
                     float(P.flicker_steps), float(P.center_std), float(P.size_std), fp_cdf,
                     self._confusion_cdf, float(P.fp_size_std), self.size, MIN_PIXELS,
                     FALSE_POSITIVE, out["class_id"], out["instance"], out["boxes"],

@@ -6,7 +6,8 @@ most `MAX_DETECTIONS` per view), the same reward, success, termination and trunc
 flat tables over all states of all its scenes when it is built:
 
 - `next_state` (all states x 5), scenes' state ids shifted to one global range;
-- every state's detections, flat with offsets (observations are gathered per step);
+- every state's detections, flat with offsets (the ground truth is gathered per step; a
+  noisy perception model reads each view's rows where they lie, in one compiled pass);
 - per (state, target the scene can be asked for): the distance to the nearest goal (Done
   succeeds exactly where it is 0) and which class in view is the most similar to the target
   (the best similarity is looked up from it). These columns are the scene's own: a room uses
@@ -37,7 +38,7 @@ from cirn_mj.embeddings import load_embeddings
 from cirn_mj.errors import CirnError
 from cirn_mj.navcache import load_scene_cache, visible_instances
 from cirn_mj.navgraph import DEFAULT_START_RULE, UNREACHABLE, NavGraph, check_start_rule
-from cirn_mj.perception import as_perception
+from cirn_mj.perception import OBSERVED_DTYPES, as_perception
 from cirn_mj.rules import MAX_DETECTIONS, episode_length
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 
@@ -195,11 +196,18 @@ class VectorObjectNavEnv:
         rows[:, 8:10] = np.ascontiguousarray(distance, dtype=np.float32).view(np.int16).reshape(-1, 2)
         return rows
 
+    @staticmethod
+    def _row_fields(rows: np.ndarray) -> dict:
+        """The detection arrays of rows (..., ROW) C-contiguous, as views (no copy)."""
+        return {"class_id": rows[..., 0], "instance": rows[..., 1], "boxes": rows[..., 2:6],
+                "pixels": rows.view(np.int32)[..., 3], "distance": rows.view(np.float32)[..., 4]}
+
     def _flatten_detections(self, records: "_Rows", counts: "_Rows") -> None:
         shift = records.n
         # A last all-padding row (class and instance -1) is what every empty slot reads.
         records.add(self._detection_rows(np.array([-1]), np.array([-1]), np.zeros((1, 4)), np.zeros(1), np.zeros(1)))
         self._records = records.array()
+        self._table_fields = self._row_fields(self._records)
         self._pad_row = shift
         self.det_count = counts.array()
         # Where each state's rows start: int32 while the rows fit (half of int64's bytes).
@@ -302,18 +310,21 @@ class VectorObjectNavEnv:
         return slot, count
 
     def _observe(self) -> dict:
+        targets = {"target": self._target_ids[self.target],
+                   "target_name": self._target_names[self.target]}
+        if not self.perception.identity:
+            # The model reads each view's detections where they lie in the table: no
+            # gathered copy of the ground truth per step, only the noisy observation.
+            local = self.state - self.state_offsets[self.scene]  # the scene's own state id, as ObjectNavEnv's
+            seen = self.perception.apply_flat(
+                self._table_fields, self.det_offset[self.state], self.det_count[self.state],
+                self._gather_width, self.episode_seed, self.steps, local, width=self.max_detections)
+            return {"count": seen.pop("count"), **seen, **targets}
         slot, count = self._detection_slots(self.state)
         rec = np.take(self._records, slot, axis=0)  # (N, K, ROW) int16
-        obs = {"count": count.astype(np.int64), "class_id": rec[..., 0].astype(np.int32),
-               "instance": rec[..., 1].astype(np.int32), "boxes": rec[..., 2:6].astype(np.int32),
-               "pixels": np.ascontiguousarray(rec[..., 6:8]).view(np.int32)[..., 0],
-               "distance": np.ascontiguousarray(rec[..., 8:10]).view(np.float32)[..., 0],
-               "target": self._target_ids[self.target],
-               "target_name": self._target_names[self.target]}
-        if self.perception.identity:
-            return obs
-        local = self.state - self.state_offsets[self.scene]  # the scene's own state id, as ObjectNavEnv's
-        return self.perception.apply(obs, self.episode_seed, self.steps, local, width=self.max_detections)
+        return {"count": count.astype(np.int64),
+                **{key: np.ascontiguousarray(field, dtype=OBSERVED_DTYPES[key])
+                   for key, field in self._row_fields(rec).items()}, **targets}
 
     def _info(self, success: np.ndarray, dist: np.ndarray | None = None) -> dict:
         if dist is None:

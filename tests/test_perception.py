@@ -178,6 +178,37 @@ def test_batch_equals_one_by_one():
         assert single["count"] == expect["count"]
 
 
+def test_flat_detections_anywhere_in_a_table_equal_the_stacked_views():
+    """`apply_flat` (what the vector env calls on its table of every state's detections)
+    reads view v's rows from offset[v], whatever lies between them, in int16 rows as the
+    table stores them, cut at k_in: the same observation as `apply` on the views stacked
+    k_in wide."""
+    model = load_perception("noisy:5")
+    k_in = 12
+    source = make_obs(n=30, k=20, seed=4)  # up to 20 stored detections per view
+    stored = source["count"]
+    stacked = {key: source[key][:, :k_in] for key in KEYS}
+    stacked["count"] = np.minimum(stored, k_in)
+    rng = np.random.default_rng(9)
+    # rows: class, instance, x1, y1, x2, y2, then pixels and distance as two int16 each
+    table = rng.integers(-500, 500, size=(40 + int(stored.sum()) * 2, 10)).astype(np.int16)
+    fields = {"class_id": table[:, 0], "instance": table[:, 1], "boxes": table[:, 2:6],
+              "pixels": table.view(np.int32)[:, 3], "distance": table.view(np.float32)[:, 4]}
+    offset = np.zeros(30, dtype=np.int64)
+    at = 7
+    for v in rng.permutation(30):
+        offset[v] = at
+        for key in KEYS:
+            fields[key][at:at + stored[v]] = source[key][v, :stored[v]]
+        at += int(stored[v]) + int(rng.integers(0, 3))
+    keys = keys_for(30)
+    assert_same(model.apply_flat(fields, offset, stored, k_in, *keys, width=k_in + 4),
+                model.apply(stacked, *keys, width=k_in + 4))
+    assert (stored > k_in).any() and (stored < k_in).any()  # the cut, and short views
+    with pytest.raises(NotImplementedError, match="'gt'"):
+        load_perception("gt").apply_flat(fields, offset, stored, k_in, *keys, width=k_in)
+
+
 def test_noise_is_independent_of_the_other_detections():
     """An instance is seen or missed, and its box moved, whatever else the view holds."""
     model = load_perception("noisy:4")
