@@ -161,7 +161,8 @@ def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int =
         "vector_steps_per_s": vector_rate,
         "vector_noisy_steps_per_s": noisy_rate,
         "vector_noisy_ratio": noisy_rate / vector_rate,  # target >= 0.8 (issue 14)
-        # what the noise adds to an env step, in absolute terms (a training env step is ~50 us)
+        # what the noise adds to an env step, in absolute terms (a training env step is ~50 us);
+        # negative where the noisy path, which reads the table in place, beats the clean gather
         "vector_noise_ns_per_step": 1e9 * (1 / noisy_rate - 1 / vector_rate),
         "vector_noisy_perception": NOISY_PERCEPTION,
         "vector_envs": VECTOR_ENVS,
