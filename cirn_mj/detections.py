@@ -10,9 +10,9 @@ Boxes are in pixels of the image, `x1, y1, x2, y2` with x1/y1 inclusive and x2/y
 *exclusive* (numpy slice style: the instance's pixels lie in `labels[y1:y2, x1:x2]`, the box
 is `x2 - x1` pixels wide), rows counted from the top of the image.
 
-Everything is computed with numpy over the image's runs of equal labels (no per-instance
-Python loop), so that extraction costs about 0.1-0.2 ms at 300x300, a small fraction of
-the render.
+The image is cut into runs of equal labels with numpy, and one compiled pass over the runs
+(numba) tallies every label's pixels and box edges: about 0.06 ms at 300x300, a small
+fraction of the render.
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from cirn_mj.rules import MIN_PIXELS, view_sees_target
@@ -68,14 +69,39 @@ def aabb_distance(point: np.ndarray, aabbs: np.ndarray) -> np.ndarray:
     return np.sqrt(outside.sum(axis=1))
 
 
+@numba.njit(cache=True, nogil=True)
+def _tally_runs(starts, label, width, n_pixels, counts, low, high, first, last):
+    """Over the runs (`starts`: each run's first flat pixel, in order; `label`: its label,
+    0 for nothing): each label's pixel count into `counts` (zeroed by the caller), and its
+    lowest and highest stored row and first and last column (written from its first run on,
+    so only labels with a count are meaningful)."""
+    n = len(starts)
+    for j in range(n):
+        lab = label[j]
+        if lab == 0:
+            continue
+        start = starts[j]
+        length = (starts[j + 1] if j + 1 < n else n_pixels) - start
+        row = start // width
+        col = start - row * width
+        end_col = col + length - 1  # a run never crosses a row: every row begins one
+        if counts[lab] == 0:
+            low[lab], high[lab], first[lab], last[lab] = row, row, col, end_col
+        else:
+            low[lab] = min(low[lab], row)
+            high[lab] = max(high[lab], row)
+            first[lab] = min(first[lab], col)
+            last[lab] = max(last[lab], end_col)
+        counts[lab] += length
+
+
 class DetectionExtractor:
     """Reusable buffers for extracting detections from label images of one size.
 
     The image is cut into runs (horizontal stretches of one value); there are a couple of
-    thousand where there are 90,000 pixels, so after two cheap passes over the pixels
-    (compare neighbours, find run starts) all the work is on runs: a pixel count per label
-    is a `bincount` of run lengths, and box edges are the first and last True of small
-    label x row and label x column presence tables. Nothing is sorted.
+    thousand where there are 90,000 pixels, so after two cheap vectorised passes over the
+    pixels (compare neighbours, find run starts) all the work is on runs: one compiled pass
+    (`_tally_runs`) gives each label's pixel count and box edges. Nothing is sorted.
 
     `flip_rows=True` takes images stored bottom row first (as `glReadPixels` returns them)
     and reports boxes in top-down rows all the same, so the caller need not flip.
@@ -95,9 +121,8 @@ class DetectionExtractor:
         self._starts_run = np.empty(n_pixels, dtype=bool)
         self._shifted = np.empty(n_pixels, dtype=np.uint16)
         self._n_labels = len(self.class_ids) + 1
-        self._rows = np.zeros((self._n_labels, self.height), dtype=bool)
-        self._first_col = np.zeros((self._n_labels, self.width), dtype=bool)
-        self._last_col = np.zeros((self._n_labels, self.width), dtype=bool)
+        # per label: pixel count, lowest and highest stored row, first and last column
+        self._tally = np.zeros((5, self._n_labels), dtype=np.int64)
 
     def __call__(self, labels: np.ndarray, camera_pos: np.ndarray) -> Detections:
         """Detections in `labels` (H, W) ints, -1 = nothing, seen from `camera_pos` (3,)."""
@@ -132,43 +157,23 @@ class DetectionExtractor:
 
     def _from_runs(self, starts: np.ndarray, label: np.ndarray,
                    camera_pos: np.ndarray) -> Detections:
-        """`starts`: first pixel of every run; `label`: its instance index + 1 (0: none).
-
-        No sorting: pixel counts are a `bincount` over runs weighted by their lengths, and
-        box edges come from small (labels x rows) and (labels x columns) presence tables
-        filled by fancy assignment, whose first and last True per row are the box edges.
-        """
+        """`starts`: first pixel of every run; `label`: its instance index + 1 (0: none)."""
         H, W = self.height, self.width
-        lengths = np.empty_like(starts)  # runs tile the image: each ends where the next starts
-        np.subtract(starts[1:], starts[:-1], out=lengths[:-1])
-        lengths[-1] = H * W - starts[-1]
-        counts = np.bincount(label, weights=lengths, minlength=self._n_labels)
-        counts[0] = 0  # label 0: nothing, or the room's shell
-        big = np.flatnonzero(counts >= self.min_pixels)
+        counts, low, high, first, last = self._tally
+        counts.fill(0)
+        _tally_runs(starts, label, W, H * W, counts, low, high, first, last)
+        big = np.flatnonzero(counts >= self.min_pixels)  # label 0 (nothing, the shell) has 0
         if len(big) == 0:
             return Detections.empty(H, W)
-        row = starts // W
-        col = starts - row * W
-        rows, first_col, last_col = self._rows, self._first_col, self._last_col
-        rows.fill(False)
-        first_col.fill(False)
-        last_col.fill(False)
-        # Flat indices: much cheaper than 2-D fancy indexing for a few thousand runs.
-        rows.reshape(-1)[label * H + row] = True
-        at_col = label * W + col
-        first_col.reshape(-1)[at_col] = True
-        last_col.reshape(-1)[at_col + (lengths - 1)] = True
-        low = rows[big].argmax(axis=1)  # lowest stored row holding the label
-        high = (H - 1) - rows[big, ::-1].argmax(axis=1)
         boxes = np.empty((len(big), 4), dtype=np.int32)
-        boxes[:, 0] = first_col[big].argmax(axis=1)
-        boxes[:, 2] = W - last_col[big, ::-1].argmax(axis=1)  # exclusive
+        boxes[:, 0] = first[big]
+        boxes[:, 2] = last[big] + 1  # exclusive
         if self.flip_rows:  # stored row r is image row H - 1 - r
-            boxes[:, 1] = (H - 1) - high
-            boxes[:, 3] = H - low
+            boxes[:, 1] = (H - 1) - high[big]
+            boxes[:, 3] = H - low[big]
         else:
-            boxes[:, 1] = low
-            boxes[:, 3] = high + 1
+            boxes[:, 1] = low[big]
+            boxes[:, 3] = high[big] + 1
         instance = (big - 1).astype(np.int32)
         return Detections(instance=instance, class_id=self.class_ids[instance], boxes=boxes,
                           pixels=counts[big].astype(np.int32),
