@@ -104,29 +104,82 @@ def visible_instances(offsets, det_instance, det_pixels, det_distance, n_instanc
     return visible
 
 
+class SceneViews:
+    """A scene's navigation-graph cells and transitions (MuJoCo's collision checks) with an
+    open renderer of its views: what both scene generation's findability check and the
+    cache need, made once. Scene generation checks a room with one and hands it on, so
+    that `cirn-mj generate` caches the room it accepted without building both again.
+    Use as a context manager or call `close`."""
+
+    def __init__(self, scene: Scene, size: int = IMAGE_SIZE, optimise: bool = True):
+        self._start = time.perf_counter()
+        self.scene, self.size = scene, int(size)
+        self.key = scene_key(scene, self.size)  # now, while the scene's files are on disk
+        self.cells, self.next_state = build_transitions(scene)
+        self.renderer = SceneRenderer(scene, self.size, optimise=optimise)
+
+    def unfindable(self, classes) -> list[str]:
+        """The classes of `classes` that no episode could find (`unfindable_targets`).
+
+        Only views from cells whose horizontal distance to an instance's AABB is at most the
+        success distance can succeed, so those are rendered, nearest first, until one does:
+        typically a few views per class instead of the whole cache's.
+        """
+        points = self.cells.astype(np.float64) * GRID
+        missing = []
+        for cls in classes:
+            instances = [k for k, inst in enumerate(self.scene.instances) if inst.cls == cls]
+            if not instances:
+                missing.append(cls)
+                continue
+            boxes = self.scene.aabbs[instances]
+            # Horizontal distance of each cell to the nearest instance's footprint.
+            dx = np.maximum(np.maximum(boxes[:, 0] - points[:, :1], points[:, :1] - boxes[:, 3]), 0)
+            dy = np.maximum(np.maximum(boxes[:, 1] - points[:, 1:], points[:, 1:] - boxes[:, 4]), 0)
+            near = np.hypot(dx, dy).min(axis=1)
+            order = [c for c in np.argsort(near, kind="stable") if near[c] <= SUCCESS_DISTANCE]
+            target = CLASS_ID[cls]
+            if not any(self.renderer.detect(Pose(*points[c], 45.0 * h, v)).sees(target)
+                       for c in order for h in range(HEADINGS) for v in HORIZONS):
+                missing.append(cls)
+        return missing
+
+    def cache(self) -> SceneCache:
+        """The scene's cache (not saved): every state's detections and the visibility table.
+        Its `build_seconds` count from this object's construction."""
+        graph_stub = NavGraph(self.cells, self.next_state, np.zeros((0, 0), bool), self.scene.class_ids)
+        offsets = np.zeros(graph_stub.n_states + 1, dtype=np.int64)
+        parts = []
+        for s in range(graph_stub.n_states):
+            det = self.renderer.detect(Pose(*graph_stub.pose_of(s)))
+            parts.append(det)
+            offsets[s + 1] = offsets[s] + len(det)
+        det_instance = np.concatenate([d.instance for d in parts]).astype(np.int16) if parts else np.zeros(0, np.int16)
+        det_boxes = np.concatenate([d.boxes for d in parts]).astype(np.int16).reshape(-1, 4)
+        det_pixels = np.concatenate([d.pixels for d in parts]).astype(np.int32)
+        det_distance = np.concatenate([d.distance for d in parts]).astype(np.float32)
+        visible = visible_instances(offsets, det_instance, det_pixels, det_distance, len(self.scene.instances))
+        graph = NavGraph(self.cells, self.next_state, visible, self.scene.class_ids)
+        return SceneCache(self.scene, self.key, graph, offsets, det_instance, det_boxes,
+                          det_pixels, det_distance, time.perf_counter() - self._start)
+
+    def close(self) -> None:
+        self.renderer.close()
+
+    def __enter__(self) -> SceneViews:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
 def build_scene_cache(scene: Scene | str, size: int = IMAGE_SIZE,
                       optimise: bool = True) -> SceneCache:
     """Build (without saving) the cache of one scene: graph, detections, visibility.
     `optimise=False` renders without `SceneRenderer`'s speed-ups (same bytes; for tests)."""
     scene = scene if isinstance(scene, Scene) else load_scene(scene)
-    start = time.perf_counter()
-    cells, next_state = build_transitions(scene)
-    graph_stub = NavGraph(cells, next_state, np.zeros((0, 0), bool), scene.class_ids)
-    offsets = np.zeros(graph_stub.n_states + 1, dtype=np.int64)
-    parts = []
-    with SceneRenderer(scene, size, optimise=optimise) as renderer:
-        for s in range(graph_stub.n_states):
-            det = renderer.detect(Pose(*graph_stub.pose_of(s)))
-            parts.append(det)
-            offsets[s + 1] = offsets[s] + len(det)
-    det_instance = np.concatenate([d.instance for d in parts]).astype(np.int16) if parts else np.zeros(0, np.int16)
-    det_boxes = np.concatenate([d.boxes for d in parts]).astype(np.int16).reshape(-1, 4)
-    det_pixels = np.concatenate([d.pixels for d in parts]).astype(np.int32)
-    det_distance = np.concatenate([d.distance for d in parts]).astype(np.float32)
-    visible = visible_instances(offsets, det_instance, det_pixels, det_distance, len(scene.instances))
-    graph = NavGraph(cells, next_state, visible, scene.class_ids)
-    return SceneCache(scene, scene_key(scene, size), graph, offsets, det_instance, det_boxes,
-                      det_pixels, det_distance, time.perf_counter() - start)
+    with SceneViews(scene, size, optimise) as views:
+        return views.cache()
 
 
 def cache_bytes(cache: SceneCache) -> bytes:
@@ -198,32 +251,9 @@ def load_scene_cache(scene: Scene | str, directory: Path | None = None, build: b
 def unfindable_targets(scene: Scene, classes, size: int = IMAGE_SIZE) -> list[str]:
     """The classes of `classes` that no episode could find in `scene`: absent, or visible
     by the success rule (detected, within `SUCCESS_DISTANCE`) from no state of its
-    navigation graph. Scene generation rejects layouts for which this is not empty.
-
-    Only views from cells whose horizontal distance to an instance's AABB is at most the
-    success distance can succeed, so those are rendered, nearest first, until one does:
-    typically a few views per class instead of the whole cache's.
-    """
-    cells, _ = build_transitions(scene)
-    points = cells.astype(np.float64) * GRID
-    missing = []
-    with SceneRenderer(scene, size) as renderer:
-        for cls in classes:
-            instances = [k for k, inst in enumerate(scene.instances) if inst.cls == cls]
-            if not instances:
-                missing.append(cls)
-                continue
-            boxes = scene.aabbs[instances]
-            # Horizontal distance of each cell to the nearest instance's footprint.
-            dx = np.maximum(np.maximum(boxes[:, 0] - points[:, :1], points[:, :1] - boxes[:, 3]), 0)
-            dy = np.maximum(np.maximum(boxes[:, 1] - points[:, 1:], points[:, 1:] - boxes[:, 4]), 0)
-            near = np.hypot(dx, dy).min(axis=1)
-            order = [c for c in np.argsort(near, kind="stable") if near[c] <= SUCCESS_DISTANCE]
-            target = CLASS_ID[cls]
-            if not any(renderer.detect(Pose(*points[c], 45.0 * h, v)).sees(target)
-                       for c in order for h in range(HEADINGS) for v in HORIZONS):
-                missing.append(cls)
-    return missing
+    navigation graph. Scene generation rejects layouts for which this is not empty."""
+    with SceneViews(scene, size) as views:
+        return views.unfindable(classes)
 
 
 def _build_one(args) -> tuple[str, float, int]:

@@ -55,25 +55,35 @@ def make_room(job) -> RoomFiles:
     from cirn_mj.navcache import build_scene_cache, cache_bytes
     from cirn_mj.scene import load_scene
     from cirn_mj.scenegen.meshes import write_meshes
-    from cirn_mj.scenegen.pipeline import generate_scene, manifest_bytes
+    from cirn_mj.scenegen.pipeline import generate_checked, manifest_bytes
+    from cirn_mj.sim import IMAGE_SIZE
 
     room, files, build_cache, size = job
     start = time.perf_counter()
+    views = None
     if files is None:
-        scene = generate_scene(room.room_type, room.seed, split=room.split, name=room.name)
+        scene, views = generate_checked(room.room_type, room.seed, split=room.split, name=room.name)
         xml, manifest = scene.xml.encode(), manifest_bytes(scene.manifest)
     else:
         xml, manifest = files
     generated = time.perf_counter()
     key = data = None
-    if build_cache:
-        with tempfile.TemporaryDirectory(prefix="cirn-mj-room-") as tmp:
-            folder = Path(tmp)
-            write_meshes(folder / "meshes")
-            (folder / f"{room.name}.xml").write_bytes(xml)
-            (folder / f"{room.name}.json").write_bytes(manifest)
-            cache = build_scene_cache(load_scene(folder / f"{room.name}.xml"), size)
+    try:
+        if build_cache and views is not None and size == IMAGE_SIZE:
+            # the graph and renderer of generation's findability check (same scene bytes)
+            cache = views.cache()
             key, data = cache.key, cache_bytes(cache)
+        elif build_cache:
+            with tempfile.TemporaryDirectory(prefix="cirn-mj-room-") as tmp:
+                folder = Path(tmp)
+                write_meshes(folder / "meshes")
+                (folder / f"{room.name}.xml").write_bytes(xml)
+                (folder / f"{room.name}.json").write_bytes(manifest)
+                cache = build_scene_cache(load_scene(folder / f"{room.name}.xml"), size)
+                key, data = cache.key, cache_bytes(cache)
+    finally:
+        if views is not None:
+            views.close()
     return RoomFiles(room, xml, manifest, key, data, generated - start,
                      time.perf_counter() - generated)
 

@@ -5,7 +5,7 @@
 Validation asks for every target class of the room type, at least `MIN_CLASSES` classes,
 enough free floor (a 2-D estimate), and then, on the composed MJCF, that every target is
 *findable*: visible by the success rule from some state of the navigation graph that
-MuJoCo's collision checks give the agent (`navcache.unfindable_targets`).
+MuJoCo's collision checks give the agent (`navcache.SceneViews.unfindable`).
 
 Every stage draws from a child of `SeedSequence([seed, attempt])`, so a change to how many
 numbers one stage draws does not shift what the others draw. A scene that fails validation
@@ -19,6 +19,7 @@ import json
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import cv2
 import mujoco
@@ -36,6 +37,9 @@ from cirn_mj.scenegen.shell import footprint_stage, style_stage, walls_stage
 from cirn_mj.scenegen.spec import SceneLayout
 from cirn_mj.sim import AGENT_RADIUS
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, check_room_type
+
+if TYPE_CHECKING:  # navcache renders, so it is imported only once a layout has passed
+    from cirn_mj.navcache import SceneViews
 
 # 0.2.0: scenes whose targets cannot all be found from the navigation graph are rejected.
 GENERATOR_VERSION = "0.2.0"
@@ -139,6 +143,16 @@ def _attempt(room_type: str, seed: int, split: str, attempt: int) -> SceneLayout
 def generate_scene(room_type: str, seed: int, split: str = "custom", name: str | None = None
                    ) -> GeneratedScene:
     """One scene of `room_type`, fully determined by `seed` (a non-negative integer)."""
+    scene, views = generate_checked(room_type, seed, split, name)
+    views.close()
+    return scene
+
+
+def generate_checked(room_type: str, seed: int, split: str = "custom", name: str | None = None
+                     ) -> tuple[GeneratedScene, SceneViews]:
+    """`generate_scene`, and the accepted scene's `navcache.SceneViews` (its graph and an
+    open renderer, made for the findability check), still open: the caller closes it, and
+    may build the room's cache with it first."""
     check_room_type(room_type)
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise CirnError(f"seed must be a non-negative integer, got {seed!r}")
@@ -175,22 +189,29 @@ def generate_scene(room_type: str, seed: int, split: str = "custom", name: str |
                           for p in layout.placements],
         }
         scene = GeneratedScene(name, layout, xml, manifest)
-        missing = _unfindable(scene)
+        views = _views(scene)
+        try:
+            missing = views.unfindable(TARGETS[room_type])
+        except BaseException:
+            views.close()
+            raise
         if missing:
+            views.close()
             reasons.append(f"targets not findable from the navigation graph: {missing}")
             continue
-        return scene
+        return scene, views
     raise RuntimeError(f"no valid {room_type} scene for seed {seed} in {MAX_ATTEMPTS} attempts; "
                        f"last reasons: {reasons[-3:]}")
 
 
-def _unfindable(scene: GeneratedScene) -> list[str]:
-    """Targets of the scene that no state of its navigation graph sees (see module doc)."""
-    from cirn_mj.navcache import unfindable_targets  # needs GL: only once a layout passed
+def _views(scene: GeneratedScene):
+    """The scene's `navcache.SceneViews`, for the findability check (see module doc): built
+    from the scene written to a temporary folder, which it no longer needs once made."""
+    from cirn_mj.navcache import SceneViews
     from cirn_mj.scene import load_scene
 
     with tempfile.TemporaryDirectory(prefix="cirn-mj-validate-") as tmp:
-        return unfindable_targets(load_scene(write_scene(scene, tmp)), TARGETS[scene.layout.room_type])
+        return SceneViews(load_scene(write_scene(scene, tmp)))
 
 
 def manifest_bytes(manifest: dict) -> bytes:
