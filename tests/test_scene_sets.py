@@ -162,6 +162,33 @@ def test_generated_rooms_are_their_seeds_and_a_tampered_room_is_regenerated(tmp_
     assert again["generated"] == 1 and victim.read_bytes() == good
 
 
+@pytest.mark.scenegen
+def test_a_room_cached_as_it_is_generated_has_the_cache_of_its_files(tmp_path, monkeypatch):
+    """Generation caches an accepted room with its findability check's graph and renderer
+    (`navcache.SceneViews`): the cache must be the one built afresh from the room's files."""
+    import io
+
+    import numpy as np
+
+    from cirn_mj.navcache import build_scene_cache, cache_bytes
+    from cirn_mj.scene import load_scene
+    from cirn_mj.scenegen.meshes import write_meshes
+    from cirn_mj.set_generation import make_room
+
+    monkeypatch.setenv("CIRN_MJ_CACHE", str(tmp_path))
+    room = tiny().rooms()[0]
+    made = make_room((room, None, True, 300))
+    assert (made.xml, made.manifest) == _expected_bytes(room)
+    (tmp_path / f"{room.name}.xml").write_bytes(made.xml)
+    (tmp_path / f"{room.name}.json").write_bytes(made.manifest)
+    write_meshes(tmp_path / "meshes")
+    fresh = build_scene_cache(load_scene(tmp_path / f"{room.name}.xml"))
+    assert made.cache_key == fresh.key
+    with np.load(io.BytesIO(made.cache)) as a, np.load(io.BytesIO(cache_bytes(fresh))) as b:
+        assert a.files == b.files
+        assert all(np.array_equal(a[k], b[k]) for k in a.files if k != "meta")  # meta: timings
+
+
 @pytest.mark.ray
 @pytest.mark.scenegen
 def test_ray_backend_writes_the_same_bytes_as_local(tmp_path, monkeypatch):
