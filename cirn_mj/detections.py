@@ -11,7 +11,7 @@ Boxes are in pixels of the image, `x1, y1, x2, y2` with x1/y1 inclusive and x2/y
 is `x2 - x1` pixels wide), rows counted from the top of the image.
 
 The image is cut into runs of equal labels with numpy, and one compiled pass over the runs
-(numba) tallies every label's pixels and box edges: about 0.06 ms at 300x300, a small
+(numba) tallies every label's pixels and box edges: about 0.1 ms at 300x300, a small
 fraction of the render.
 """
 
