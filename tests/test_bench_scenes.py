@@ -113,3 +113,38 @@ def test_bench_scenes_command_prints_json_and_a_summary(capsys, monkeypatch):
     assert run_cli(capsys, "bench", "scenes", "--rooms", "0").stdout.startswith("training on procedural-10k: n/a")
     bad = run_cli(capsys, "bench", "scenes", "--rooms", "-1")
     assert bad.returncode == 2 and "--rooms must be 0" in bad.stderr and "-1" in bad.stderr
+
+
+SAMPLED = """
+name = "sampled"
+title = "five rooms, sampled"
+tag = "sampled"
+generator_version = "{version}"
+[rooms.bathroom]
+test = {{ count = 3, first_seed = 993000 }}
+[rooms.kitchen]
+val = {{ count = 2, first_seed = 994000 }}
+"""
+
+
+@pytest.mark.scenegen
+def test_a_sets_generation_time_is_measured_on_every_kth_room_of_each_range(navcache_dir):
+    """`eval/time_set_generation.py`: every k-th room of each (room type, split), made in a
+    temporary folder, and the whole set's hours at the sample's rate."""
+    from cirn_mj.errors import CirnError
+    from cirn_mj.scene_sets import parse_scene_set
+    from cirn_mj.scenegen.pipeline import GENERATOR_VERSION
+    from eval.time_set_generation import main, time_sample
+
+    s = parse_scene_set(SAMPLED.format(version=GENERATOR_VERSION), "'sampled.toml'")
+    before = os.environ.get("CIRN_MJ_CACHE")
+    out = time_sample(s, every=2, workers=1, progress=False)
+    assert out["sample_rooms"] == 3 and out["sample_by_type"] == {"bathroom": 2, "kitchen": 1}
+    assert out["set_rooms"] == 5
+    assert out["set_hours"] == pytest.approx(5 * out["seconds"] / 3 / 3600, rel=0.05)
+    assert out["rooms_per_s"] > 0 and out["cache_s_per_room"] > 0
+    assert os.environ.get("CIRN_MJ_CACHE") == before
+    assert not (navcache_dir / "scene_sets" / "sampled").exists()
+    with pytest.raises(CirnError, match="--every 0 must be at least 1"):
+        time_sample(s, every=0)
+    assert main(["--set", "canonical"]) == 2

@@ -90,7 +90,7 @@ def _phases(scene_set: SceneSet, rooms: int) -> dict[str, list]:
 
 
 @contextmanager
-def _temporary_data_folder():
+def temporary_data_folder():
     """`$CIRN_MJ_CACHE` pointed at a fresh temporary folder, removed and restored afterwards."""
     before = os.environ.get("CIRN_MJ_CACHE")
     with tempfile.TemporaryDirectory(prefix="cirn-mj-bench-scenes-") as tmp:
@@ -148,7 +148,7 @@ def bench_generation(rooms: int = 12, ray: bool = True, local: bool = True) -> d
     phases = _phases(scene_set, rooms)
     out: dict = {"rooms": rooms, "room_types": [r.room_type for r in phases["single"]],
                  "workers": WORKERS}
-    with _temporary_data_folder():
+    with temporary_data_folder():
         single_s, single = _timed(scene_set, phases["single"], "single")
         single_rate = rooms / single_s
         out.update({"generate_s_per_scene": single["generate_s_per_room"],

@@ -204,7 +204,7 @@ def generate_checked(room_type: str, seed: int, split: str = "custom", name: str
                        f"last reasons: {reasons[-3:]}")
 
 
-def _views(scene: GeneratedScene):
+def _views(scene: GeneratedScene) -> SceneViews:
     """The scene's `navcache.SceneViews`, for the findability check (see module doc): built
     from the scene written to a temporary folder, which it no longer needs once made."""
     from cirn_mj.navcache import SceneViews
