@@ -1,6 +1,6 @@
 """How long generating and caching a whole scene set takes, measured on a sample of it.
 
-    python -m eval.time_set_generation [--set procedural-10k] [--every 10] [--workers 2]
+    python -m cirn_mj.eval.time_set_generation [--set procedural-10k] [--every 10] [--workers 2]
                                        [--backend local|ray] [--json]
 
 makes every `every`-th room of each room type and split of the set (so the sample has the

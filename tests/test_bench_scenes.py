@@ -129,12 +129,12 @@ val = {{ count = 2, first_seed = 994000 }}
 
 @pytest.mark.scenegen
 def test_a_sets_generation_time_is_measured_on_every_kth_room_of_each_range(navcache_dir):
-    """`eval/time_set_generation.py`: every k-th room of each (room type, split), made in a
+    """`cirn_mj.eval.time_set_generation`: every k-th room of each (room type, split), made in a
     temporary folder, and the whole set's hours at the sample's rate."""
     from cirn_mj.errors import CirnError
     from cirn_mj.scene_sets import parse_scene_set
     from cirn_mj.scenegen.pipeline import GENERATOR_VERSION
-    from eval.time_set_generation import main, time_sample
+    from cirn_mj.eval.time_set_generation import main, time_sample
 
     s = parse_scene_set(SAMPLED.format(version=GENERATOR_VERSION), "'sampled.toml'")
     before = os.environ.get("CIRN_MJ_CACHE")
