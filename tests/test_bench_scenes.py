@@ -20,13 +20,19 @@ TRAIN_KEYS = {"train_set", "train_rooms", "train_baseline_rooms", "train_rss_gib
               "train_baseline_rss_gib", "train_steps_per_s", "train_baseline_steps_per_s",
               "train_steps_ratio", "train_note"}
 
+def throwaway_set(name: str, tag: str, rooms: str):
+    """A scene set declared inline for this generator (`rooms`: its [rooms.*] tables)."""
+    from cirn_mj.scene_sets import parse_scene_set
+    from cirn_mj.scenegen.pipeline import GENERATOR_VERSION
+
+    head = (f'name = "{name}"\ntitle = "a test set"\ntag = "{tag}"\n'
+            f'generator_version = "{GENERATOR_VERSION}"\n')
+    return parse_scene_set(head + rooms, f"'{name}'")
+
+
 TINY_TRAIN = """
-name = "bench-tiny"
-title = "one train room"
-tag = "benchtiny"
-generator_version = "{version}"
 [rooms.bathroom]
-train = {{ count = 1, first_seed = 992000 }}
+train = { count = 1, first_seed = 992000 }
 """
 
 
@@ -72,11 +78,9 @@ def test_train_fields_are_null_with_a_note_when_the_set_is_not_generated():
 @pytest.mark.scenegen
 @pytest.mark.train
 def test_train_memory_and_speed_on_a_generated_set(scene_cache):
-    from cirn_mj.scene_sets import parse_scene_set
-    from cirn_mj.scenegen.pipeline import GENERATOR_VERSION
     from cirn_mj.set_generation import generate_set
 
-    tiny = parse_scene_set(TINY_TRAIN.format(version=GENERATOR_VERSION), "'bench-tiny'")
+    tiny = throwaway_set("bench-tiny", "benchtiny", TINY_TRAIN)
     baseline = ["bathroom_test_00"]
     scene_cache(baseline[0])
     assert bench_train_sets(tiny, baseline=baseline)["train_note"] == \
@@ -116,14 +120,10 @@ def test_bench_scenes_command_prints_json_and_a_summary(capsys, monkeypatch):
 
 
 SAMPLED = """
-name = "sampled"
-title = "five rooms, sampled"
-tag = "sampled"
-generator_version = "{version}"
 [rooms.bathroom]
-test = {{ count = 3, first_seed = 993000 }}
+test = { count = 3, first_seed = 993000 }
 [rooms.kitchen]
-val = {{ count = 2, first_seed = 994000 }}
+val = { count = 2, first_seed = 994000 }
 """
 
 
@@ -132,11 +132,9 @@ def test_a_sets_generation_time_is_measured_on_every_kth_room_of_each_range(navc
     """`cirn_mj.eval.time_set_generation`: every k-th room of each (room type, split), made in a
     temporary folder, and the whole set's hours at the sample's rate."""
     from cirn_mj.errors import CirnError
-    from cirn_mj.scene_sets import parse_scene_set
-    from cirn_mj.scenegen.pipeline import GENERATOR_VERSION
     from cirn_mj.eval.time_set_generation import main, time_sample
 
-    s = parse_scene_set(SAMPLED.format(version=GENERATOR_VERSION), "'sampled.toml'")
+    s = throwaway_set("sampled", "sampled", SAMPLED)
     before = os.environ.get("CIRN_MJ_CACHE")
     out = time_sample(s, every=2, workers=1, progress=False)
     assert out["sample_rooms"] == 3 and out["sample_by_type"] == {"bathroom": 2, "kitchen": 1}
