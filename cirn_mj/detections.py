@@ -11,8 +11,8 @@ Boxes are in pixels of the image, `x1, y1, x2, y2` with x1/y1 inclusive and x2/y
 is `x2 - x1` pixels wide), rows counted from the top of the image.
 
 The image is cut into runs of equal labels with numpy, and one compiled pass over the runs
-(numba) tallies every label's pixels and box edges: about 0.1 ms at 300x300, a small
-fraction of the render.
+(`cirn_mj.detection_kernel`, numba) tallies every label's pixels and box edges: about 0.1 ms
+at 300x300, a small fraction of the render.
 """
 
 from __future__ import annotations
@@ -20,7 +20,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 
 from cirn_mj.rules import MIN_PIXELS, view_sees_target
@@ -69,39 +68,14 @@ def aabb_distance(point: np.ndarray, aabbs: np.ndarray) -> np.ndarray:
     return np.sqrt(outside.sum(axis=1))
 
 
-@numba.njit(cache=True, nogil=True)
-def _tally_runs(starts, label, width, n_pixels, counts, low, high, first, last):
-    """Over the runs (`starts`: each run's first flat pixel, in order; `label`: its label,
-    0 for nothing): each label's pixel count into `counts` (zeroed by the caller), and its
-    lowest and highest stored row and first and last column (written from its first run on,
-    so only labels with a count are meaningful)."""
-    n = len(starts)
-    for j in range(n):
-        lab = label[j]
-        if lab == 0:
-            continue
-        start = starts[j]
-        length = (starts[j + 1] if j + 1 < n else n_pixels) - start
-        row = start // width
-        col = start - row * width
-        end_col = col + length - 1  # a run never crosses a row: every row begins one
-        if counts[lab] == 0:
-            low[lab], high[lab], first[lab], last[lab] = row, row, col, end_col
-        else:
-            low[lab] = min(low[lab], row)
-            high[lab] = max(high[lab], row)
-            first[lab] = min(first[lab], col)
-            last[lab] = max(last[lab], end_col)
-        counts[lab] += length
-
-
 class DetectionExtractor:
     """Reusable buffers for extracting detections from label images of one size.
 
     The image is cut into runs (horizontal stretches of one value); there are a couple of
     thousand where there are 90,000 pixels, so after two cheap vectorised passes over the
     pixels (compare neighbours, find run starts) all the work is on runs: one compiled pass
-    (`_tally_runs`) gives each label's pixel count and box edges. Nothing is sorted.
+    (`detection_kernel.tally_runs`) gives each label's pixel count and box edges. Nothing is
+    sorted.
 
     `flip_rows=True` takes images stored bottom row first (as `glReadPixels` returns them)
     and reports boxes in top-down rows all the same, so the caller need not flip.
@@ -120,6 +94,11 @@ class DetectionExtractor:
         n_pixels = self.height * self.width
         self._starts_run = np.empty(n_pixels, dtype=bool)
         self._shifted = np.empty(n_pixels, dtype=np.uint16)
+        # numba is imported here, with the first extractor, not by whoever imports this module
+        # (the CLI's start-up, `--help` included)
+        from cirn_mj.detection_kernel import tally_runs
+
+        self._tally_runs = tally_runs
         self._n_labels = len(self.class_ids) + 1
         # per label: pixel count, lowest and highest stored row, first and last column
         self._tally = np.zeros((5, self._n_labels), dtype=np.int64)
@@ -161,7 +140,7 @@ class DetectionExtractor:
         H, W = self.height, self.width
         counts, low, high, first, last = self._tally
         counts.fill(0)
-        _tally_runs(starts, label, W, H * W, counts, low, high, first, last)
+        self._tally_runs(starts, label, W, H * W, counts, low, high, first, last)
         big = np.flatnonzero(counts >= self.min_pixels)  # label 0 (nothing, the shell) has 0
         if len(big) == 0:
             return Detections.empty(H, W)
