@@ -55,6 +55,13 @@ def time_sample(scene_set: SceneSet | str = "procedural-10k", every: int = 10, w
             "set_hours": total * seconds / len(sample) / 3600, "machine": machine()}
 
 
+def _every(k: int) -> str:
+    if k == 1:
+        return "every room"
+    suffix = "th" if 10 <= k % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th")
+    return f"every {k}{suffix}"
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--set", default="procedural-10k", help="a generated scene set")
@@ -72,7 +79,7 @@ def main(argv=None) -> int:
         print(json.dumps(out))
     else:
         print(f"{out['sample_rooms']:,} of {out['set']}'s {out['set_rooms']:,} rooms "
-              f"(every {out['every']}th) in {out['seconds'] / 60:.1f} min on {out['workers']} "
+              f"({_every(out['every'])}) in {out['seconds'] / 60:.1f} min on {out['workers']} "
               f"{out['backend']} workers: {out['rooms_per_s']:.3f} rooms/s, the whole set "
               f"{out['set_hours']:.2f} h")
     return 0
