@@ -10,9 +10,9 @@ Boxes are in pixels of the image, `x1, y1, x2, y2` with x1/y1 inclusive and x2/y
 *exclusive* (numpy slice style: the instance's pixels lie in `labels[y1:y2, x1:x2]`, the box
 is `x2 - x1` pixels wide), rows counted from the top of the image.
 
-The image is cut into runs of equal labels with numpy, and one compiled pass over the runs
-(`cirn_mj.detection_kernel`, numba) tallies every label's pixels and box edges: about 0.1 ms
-at 300x300, a small fraction of the render.
+One compiled pass over the image (`cirn_mj.detection_kernel`, numba) cuts it into runs of
+equal labels and tallies every label's pixels and box edges: about 0.05 ms at 300x300, a
+small fraction of the render.
 """
 
 from __future__ import annotations
@@ -60,21 +60,19 @@ class Detections:
 
 def aabb_distance(point: np.ndarray, aabbs: np.ndarray) -> np.ndarray:
     """Distance from `point` (3,) to the closest point of each box of `aabbs` (n, 6)."""
-    point = np.asarray(point, dtype=np.float64)
-    # Per axis, how far the point lies outside the box's slab (0 inside); cheaper than clip.
-    outside = np.maximum(aabbs[:, :3] - point, point - aabbs[:, 3:])
-    np.maximum(outside, 0.0, out=outside)
-    outside *= outside
-    return np.sqrt(outside.sum(axis=1))
+    from cirn_mj.detection_kernel import box_distances  # numba, on first use
+
+    return box_distances(np.asarray(point, dtype=np.float64),
+                         np.ascontiguousarray(aabbs, dtype=np.float64).reshape(-1, 6))
 
 
 class DetectionExtractor:
     """Reusable buffers for extracting detections from label images of one size.
 
     The image is cut into runs (horizontal stretches of one value); there are a couple of
-    thousand where there are 90,000 pixels, so after two cheap vectorised passes over the
-    pixels (compare neighbours, find run starts) all the work is on runs: one compiled pass
-    (`detection_kernel.tally_runs`) gives each label's pixel count and box edges. Nothing is
+    thousand where there are 90,000 pixels. One compiled pass over the pixels
+    (`detection_kernel.extract`, which compares whole words where it can) finds the runs,
+    tallies each label's pixel count and box edges and returns the detections. Nothing is
     sorted.
 
     `flip_rows=True` takes images stored bottom row first (as `glReadPixels` returns them)
@@ -84,22 +82,22 @@ class DetectionExtractor:
     def __init__(self, class_ids: Sequence[int] | np.ndarray, aabbs: np.ndarray,
                  height: int, width: int, min_pixels: int = MIN_PIXELS, flip_rows: bool = False):
         self.class_ids = np.asarray(class_ids, dtype=np.int32)
-        self.aabbs = np.asarray(aabbs, dtype=np.float64).reshape(-1, 6)
+        self.aabbs = np.ascontiguousarray(aabbs, dtype=np.float64).reshape(-1, 6)
         if len(self.aabbs) != len(self.class_ids):
             raise ValueError("class_ids and aabbs must have one entry per instance")
         if len(self.class_ids) >= 2 ** 16 - 1:
             raise ValueError(f"at most {2 ** 16 - 2} instances; got {len(self.class_ids)}")
         self.height, self.width, self.min_pixels = int(height), int(width), int(min_pixels)
         self.flip_rows = bool(flip_rows)
-        n_pixels = self.height * self.width
-        self._starts_run = np.empty(n_pixels, dtype=bool)
-        self._shifted = np.empty(n_pixels, dtype=np.uint16)
+        self._shifted = np.empty(self.height * self.width, dtype=np.uint16)
         # numba is imported here, with the first extractor, not by whoever imports this module
         # (the CLI's start-up, `--help` included)
-        from cirn_mj.detection_kernel import tally_runs
+        from cirn_mj.detection_kernel import LANES, extract
 
-        self._tally_runs = tally_runs
+        self._extract, self._lanes = extract, LANES
+        self._no_words = np.zeros(0, dtype=np.uint64)
         self._n_labels = len(self.class_ids) + 1
+        self._identity = np.arange(self._n_labels, dtype=np.intp)  # label + 1 -> itself
         # per label: pixel count, lowest and highest stored row, first and last column
         self._tally = np.zeros((5, self._n_labels), dtype=np.int64)
 
@@ -111,53 +109,29 @@ class DetectionExtractor:
             raise ValueError(f"labels must lie in -1..{len(self.class_ids) - 1}, one per "
                              f"instance; got {labels.min()}..{labels.max()}")
         np.add(labels.reshape(-1), 1, out=self._shifted, casting="unsafe")  # -1 -> 0
-        starts = self._run_starts(self._shifted)
-        return self._from_runs(starts, self._shifted[starts].astype(np.intp), camera_pos)
+        return self._detections(self._shifted, self._identity, 0xFFFF, camera_pos)
 
     def from_segment_ids(self, ids: np.ndarray, lookup: np.ndarray,
                          camera_pos: np.ndarray) -> Detections:
-        """Detections in a flat image of segment ids, `lookup[id]` = instance index + 1 (0:
-        nothing; ids past its end read its last entry). Runs are cut on the ids themselves,
-        so only one id per run is looked up. `ids` should be contiguous: comparing
-        neighbours in a strided array is much slower.
+        """Detections in a flat image of segment ids (uint16, or uint32 RGBA pixels whose
+        alpha lies above `SEGMENT_ID_MASK`), `lookup[id]` = instance index + 1 (0: nothing;
+        ids past its end read its last entry). `ids` should be contiguous.
         """
-        starts = self._run_starts(ids)
-        segment = ids[starts]
-        if segment.dtype.itemsize > 3:  # whole RGBA pixels: alpha above the id bits
-            segment &= SEGMENT_ID_MASK
-        return self._from_runs(starts, np.take(lookup, segment, mode="clip"), camera_pos)
+        return self._detections(ids, lookup, SEGMENT_ID_MASK, camera_pos)
 
-    def _run_starts(self, values: np.ndarray) -> np.ndarray:
-        """Flat indices where a run begins: the value changes, or a new row begins."""
-        starts_run = self._starts_run
-        np.not_equal(values[1:], values[:-1], out=starts_run[1:])
-        starts_run[:: self.width] = True  # every row begins a run (starts_run[0] included)
-        return np.flatnonzero(starts_run)
-
-    def _from_runs(self, starts: np.ndarray, label: np.ndarray,
-                   camera_pos: np.ndarray) -> Detections:
-        """`starts`: first pixel of every run; `label`: its instance index + 1 (0: none)."""
-        H, W = self.height, self.width
-        counts, low, high, first, last = self._tally
-        counts.fill(0)
-        self._tally_runs(starts, label, W, H * W, counts, low, high, first, last)
-        big = np.flatnonzero(counts >= self.min_pixels)  # label 0 (nothing, the shell) has 0
-        if len(big) == 0:
-            return Detections.empty(H, W)
-        boxes = np.empty((len(big), 4), dtype=np.int32)
-        boxes[:, 0] = first[big]
-        boxes[:, 2] = last[big] + 1  # exclusive
-        if self.flip_rows:  # stored row r is image row H - 1 - r
-            boxes[:, 1] = (H - 1) - high[big]
-            boxes[:, 3] = H - low[big]
-        else:
-            boxes[:, 1] = low[big]
-            boxes[:, 3] = high[big] + 1
-        instance = (big - 1).astype(np.int32)
+    def _detections(self, ids: np.ndarray, lookup: np.ndarray, mask: int,
+                    camera_pos: np.ndarray) -> Detections:
+        lanes = self._lanes.get(ids.itemsize)
+        # Whole words only where every row is a whole number of aligned words.
+        words = (ids.view(np.uint64) if lanes is not None and ids.flags.c_contiguous
+                 and (self.width * ids.itemsize) % 8 == 0 and ids.ctypes.data % 8 == 0
+                 else self._no_words)
+        instance, boxes, pixels, distance = self._extract(
+            ids, words, lanes if lanes is not None else np.uint64(0), lookup, mask, self.width,
+            self._tally, self.min_pixels, self.flip_rows, self.aabbs,
+            np.asarray(camera_pos, dtype=np.float64))
         return Detections(instance=instance, class_id=self.class_ids[instance], boxes=boxes,
-                          pixels=counts[big].astype(np.int32),
-                          distance=aabb_distance(camera_pos, self.aabbs[instance]),
-                          height=H, width=W)
+                          pixels=pixels, distance=distance, height=self.height, width=self.width)
 
 
 def extract_detections(labels: np.ndarray, instances, camera_pos,

@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cirn_mj.detections import Detections
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
 from cirn_mj.geometry import GRID
@@ -30,7 +31,7 @@ from cirn_mj.parallel import map_with_progress
 from cirn_mj.provenance import mujoco_version
 from cirn_mj.rules import MIN_PIXELS, SUCCESS_DISTANCE, keep_most_visible, within_reach
 from cirn_mj.scene import Scene, load_scene
-from cirn_mj.sim import IMAGE_SIZE, Pose, SceneRenderer
+from cirn_mj.sim import IMAGE_SIZE, Pose, SceneRenderer, compile_with_agent
 from cirn_mj.taxonomy import CLASS_ID
 
 CACHE_VERSION = 1
@@ -115,15 +116,26 @@ class SceneViews:
         self._start = time.perf_counter()
         self.scene, self.size = scene, int(size)
         self.key = scene_key(scene, self.size)  # now, while the scene's files are on disk
-        self.cells, self.next_state = build_transitions(scene)
-        self.renderer = SceneRenderer(scene, self.size, optimise=optimise)
+        model = compile_with_agent(scene, self.size)  # one compile for both
+        self.cells, self.next_state = build_transitions(scene, model)
+        self.renderer = SceneRenderer(scene, self.size, model=model, optimise=optimise)
+        # states -> poses (the visibility table is the cache's to make)
+        self._graph = NavGraph(self.cells, self.next_state, np.zeros((0, 0), bool), scene.class_ids)
+        self._seen: dict[int, Detections] = {}  # the findability check's views, for the cache
+
+    def detect(self, state: int) -> Detections:
+        """The detections of a state's view: rendered, or kept from the findability check
+        (the scene is static, so a view renders the same each time)."""
+        seen = self._seen.pop(state, None)
+        return seen if seen is not None else self.renderer.detect(Pose(*self._graph.pose_of(state)))
 
     def unfindable(self, classes) -> list[str]:
         """The classes of `classes` that no episode could find (`unfindable_targets`).
 
         Only views from cells whose horizontal distance to an instance's AABB is at most the
         success distance can succeed, so those are rendered, nearest first, until one does:
-        typically a few views per class instead of the whole cache's.
+        typically a few views per class instead of the whole cache's. The views rendered
+        are kept for `cache`.
         """
         points = self.cells.astype(np.float64) * GRID
         missing = []
@@ -139,19 +151,25 @@ class SceneViews:
             near = np.hypot(dx, dy).min(axis=1)
             order = [c for c in np.argsort(near, kind="stable") if near[c] <= SUCCESS_DISTANCE]
             target = CLASS_ID[cls]
-            if not any(self.renderer.detect(Pose(*points[c], 45.0 * h, v)).sees(target)
-                       for c in order for h in range(HEADINGS) for v in HORIZONS):
+            if not any(self._check(NavGraph.state_of(int(c), h, v), target)
+                       for c in order for h in range(HEADINGS) for v in range(len(HORIZONS))):
                 missing.append(cls)
         return missing
+
+    def _check(self, state: int, target: int) -> bool:
+        """Whether the state's view sees `target` by the success rule (the view is kept)."""
+        if state not in self._seen:
+            self._seen[state] = self.renderer.detect(Pose(*self._graph.pose_of(state)))
+        return self._seen[state].sees(target)
 
     def cache(self) -> SceneCache:
         """The scene's cache (not saved): every state's detections and the visibility table.
         Its `build_seconds` count from this object's construction."""
-        graph_stub = NavGraph(self.cells, self.next_state, np.zeros((0, 0), bool), self.scene.class_ids)
-        offsets = np.zeros(graph_stub.n_states + 1, dtype=np.int64)
+        n_states = self._graph.n_states
+        offsets = np.zeros(n_states + 1, dtype=np.int64)
         parts = []
-        for s in range(graph_stub.n_states):
-            det = self.renderer.detect(Pose(*graph_stub.pose_of(s)))
+        for s in range(n_states):
+            det = self.detect(s)
             parts.append(det)
             offsets[s + 1] = offsets[s] + len(det)
         det_instance = np.concatenate([d.instance for d in parts]).astype(np.int16) if parts else np.zeros(0, np.int16)

@@ -21,7 +21,7 @@ import mujoco
 import numpy as np
 
 from cirn_mj.errors import unknown
-from cirn_mj.geometry import GRID
+from cirn_mj.geometry import GRID, points_in_polygon
 from cirn_mj.scene import Scene
 from cirn_mj.rules import DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
 from cirn_mj.sim import AGENT_GEOM, AGENT_JOINTS, compile_with_agent
@@ -56,8 +56,8 @@ def heading_step(heading: int) -> tuple[int, int]:
 class CollisionChecker:
     """Whether the agent's cylinder at (x, y) touches any scene geom, by MuJoCo."""
 
-    def __init__(self, scene: Scene):
-        self.model = compile_with_agent(scene)
+    def __init__(self, scene: Scene, model: mujoco.MjModel | None = None):
+        self.model = model if model is not None else compile_with_agent(scene)
         self.data = mujoco.MjData(self.model)
         self._qx = self.model.jnt_qposadr[self.model.joint(AGENT_JOINTS[0]).id]
         self._qy = self.model.jnt_qposadr[self.model.joint(AGENT_JOINTS[1]).id]
@@ -223,13 +223,16 @@ class NavGraph:
         return path + [DONE]
 
 
-def build_transitions(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
-    """Free cells (largest move-connected group) and the (n_states, 5) transition table."""
-    checker = CollisionChecker(scene)
+def build_transitions(scene: Scene, model: mujoco.MjModel | None = None
+                      ) -> tuple[np.ndarray, np.ndarray]:
+    """Free cells (largest move-connected group) and the (n_states, 5) transition table.
+    `model`: the scene compiled with the agent (`compile_with_agent`), when the caller has it."""
+    checker = CollisionChecker(scene, model)
     x0, y0, x1, y1 = scene.bounds
-    candidates = [(i, j) for i in range(math.ceil(x0 / GRID), math.floor(x1 / GRID) + 1)
-                  for j in range(math.ceil(y0 / GRID), math.floor(y1 / GRID) + 1)
-                  if scene.contains(i * GRID, j * GRID)]
+    i, j = np.meshgrid(np.arange(math.ceil(x0 / GRID), math.floor(x1 / GRID) + 1),
+                       np.arange(math.ceil(y0 / GRID), math.floor(y1 / GRID) + 1), indexing="ij")
+    inside = points_in_polygon(i * GRID, j * GRID, scene.footprint)
+    candidates = [(int(a), int(b)) for a, b in zip(i[inside], j[inside])]
     free = [c for c in candidates if not checker.collides(c[0] * GRID, c[1] * GRID)]
     free_set = set(free)
     moves: dict[tuple[int, int], list[tuple[int, int] | None]] = {}

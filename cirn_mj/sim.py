@@ -154,25 +154,28 @@ class _FrustumCull:
     that float32 rounding in GL cannot matter.
 
     It writes the `segid` field of the scene's mjvGeom structs in place, through a strided
-    view: a Python loop over geoms per view would cost more than culling saves. `of` checks
-    that layout against the bindings and returns None (no culling) if it does not hold.
+    view, in one compiled pass per view (`cull_kernel.hide_outside`): a Python loop over
+    geoms would cost more than culling saves. `of` checks that layout against the bindings
+    and returns None (no culling) if it does not hold.
     """
 
     PAD_RELATIVE, PAD_METRES = 1e-3, 1e-2
 
     def __init__(self, segid: np.ndarray, pos: np.ndarray, radii: np.ndarray,
                  tangents: np.ndarray):
+        from cirn_mj.cull_kernel import hide_outside  # numba, with the first renderer
+
+        self._hide_outside = hide_outside
         self._segid, self._pos = segid, pos  # views of the geoms' segid and pos fields
-        self._centers = np.ones((len(pos), 4))  # x, y, z, 1: one product gives distances
-        # A centre this far outside a plane (or farther) is out of view; columns: planes.
-        self._limit = np.repeat(-radii[:, None], 4, axis=1)
-        self._tangents = [float(t) for t in tangents]  # right, left, top, bottom half-angles
+        self._radii = radii
+        # tan of the right, left, top and bottom half-angles
+        self._tangents = np.asarray(tangents, dtype=np.float64)
         self.refresh()
 
     def refresh(self) -> None:
         """Read the geoms' positions and segids again (after mjv_updateScene)."""
         self._shown = self._segid.copy()
-        self._centers[:, :3] = self._pos
+        self._centers = self._pos.astype(np.float64)
 
     @classmethod
     def of(cls, model: mujoco.MjModel, scn: mujoco.MjvScene) -> _FrustumCull | None:
@@ -232,30 +235,8 @@ class _FrustumCull:
 
     def hide_outside(self, pos: np.ndarray, forward: np.ndarray, up: np.ndarray) -> None:
         """Set segid -1 on the geoms outside the view from `pos` (the rest as they were)."""
-        # Plain floats: a dozen numpy calls on 3-vectors would cost more than the culling
-        # saves. The camera frame as mjr_lookAt builds it: forward, side = forward x up,
-        # then the true up = side x forward.
-        fx, fy, fz = (float(v) for v in forward)
-        ux, uy, uz = (float(v) for v in up)
-        n = math.sqrt(fx * fx + fy * fy + fz * fz)
-        fx, fy, fz = fx / n, fy / n, fz / n
-        sx, sy, sz = fy * uz - fz * uy, fz * ux - fx * uz, fx * uy - fy * ux
-        n = math.sqrt(sx * sx + sy * sy + sz * sz)
-        sx, sy, sz = sx / n, sy / n, sz / n
-        vx, vy, vz = sy * fz - sz * fy, sz * fx - sx * fz, sx * fy - sy * fx
-        px, py, pz = (float(v) for v in pos)
-        # Inward unit normals of the right, left, top and bottom planes (tan * forward -+
-        # side or up), with the offset that makes each column a signed distance.
-        planes = []
-        for t, (ax, ay, az) in zip(self._tangents, ((-sx, -sy, -sz), (sx, sy, sz),
-                                                     (-vx, -vy, -vz), (vx, vy, vz))):
-            nx, ny, nz = t * fx + ax, t * fy + ay, t * fz + az
-            n = math.sqrt(nx * nx + ny * ny + nz * nz)
-            nx, ny, nz = nx / n, ny / n, nz / n
-            planes.append((nx, ny, nz, -(nx * px + ny * py + nz * pz)))
-        distance = self._centers @ np.array(planes).T  # (n, 4)
-        outside = (distance < self._limit).any(axis=1)
-        self._segid[:] = np.where(outside, -1, self._shown)
+        self._hide_outside(self._segid, self._shown, self._centers, self._radii,
+                           self._tangents, pos, forward, up)
 
     def restore(self) -> None:
         """Every segid as mjv_updateScene set it (for anyone reading the scene later)."""

@@ -76,7 +76,7 @@ def test_a_too_narrow_frustum_is_caught(pair, monkeypatch):
     """Culling against half the field of view drops geoms that are in view: the id
     comparison must notice (this is what would happen with a wrong plane or radius)."""
     scene, plain, fast = pair
-    monkeypatch.setattr(fast._cull, "_tangents", [0.5 * t for t in fast._cull._tangents])
+    monkeypatch.setattr(fast._cull, "_tangents", 0.5 * fast._cull._tangents)
     assert any(not np.array_equal(ids(plain, p), ids(fast, p)) for p in graph_poses(scene, 7))
 
 

@@ -51,6 +51,26 @@ def test_l_shaped_footprint_contains(scene_xml):
     assert not scene.contains(3.0, 2.5)
 
 
+def test_points_in_polygon_is_the_crossing_test_point_by_point():
+    """The vectorised test gives what the one-point crossing test gives (in plain Python
+    floats here), on grid points that lie on edges and corners as well as between them."""
+    from cirn_mj.geometry import points_in_polygon
+
+    def crossing(x, y, polygon):
+        inside = False
+        for i in range(len(polygon)):
+            (x1, y1), (x2, y2) = polygon[i], polygon[(i + 1) % len(polygon)]
+            if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
+                inside = not inside
+        return inside
+
+    polygon = [(0.0, 0.0), (4.0, 0.0), (4.0, 2.0), (2.0, 2.0), (2.0, 3.0), (0.3, 3.1)]
+    x, y = np.meshgrid(np.arange(-0.5, 4.6, 0.25), np.arange(-0.5, 3.6, 0.05))
+    expected = np.array([[crossing(a, b, polygon) for a, b in zip(r, c)] for r, c in zip(x, y)])
+    assert np.array_equal(points_in_polygon(x, y, polygon), expected)
+    assert expected.any() and not expected.all()
+
+
 def test_compile_resolves_meshes_and_adds_agent(scene_xml, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path.parent)  # mesh paths must not depend on the working directory
     scene = load_scene(scene_xml)

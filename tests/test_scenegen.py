@@ -80,6 +80,29 @@ def test_regenerating_gives_identical_bytes(spec, tmp_path):
         assert mesh.read_bytes() == (SCENES / "meshes" / mesh.name).read_bytes()
 
 
+def test_number_text_is_dm_controls():
+    """compose's fast number formatting writes what dm_control's own (`np.savetxt`) does,
+    for the kinds of values scenes hold: floats of every magnitude and sign, integers,
+    zeros below a threshold, at the file precision and others."""
+    from dm_control.mjcf import attribute
+
+    from cirn_mj.scenegen.compose import DM_CONTROL_TEXT
+
+    rng = np.random.default_rng(0)
+    values = [rng.normal(size=3) * 10.0 ** rng.integers(-7, 8), rng.integers(-500, 500, size=4),
+              np.array([0.0, -0.0, 1e-12, 0.25, 2.5e-5, 123456789.0]), np.array([0.1 + 0.2])]
+    for value in values:
+        for precision, zero in ((6, 0), (3, 0), (6, 1e-6)):
+            arr = attribute.Array.__new__(attribute.Array)
+            arr._value = np.array(value)
+            args = dict(precision=precision, zero_threshold=zero)
+            assert arr.to_xml_string(**args) == DM_CONTROL_TEXT["array"](arr, **args)
+            for v in np.ravel(value)[:3]:
+                flt = attribute.Float.__new__(attribute.Float)
+                flt._value = float(v)
+                assert flt.to_xml_string(**args) == DM_CONTROL_TEXT["float"](flt, **args)
+
+
 @pytest.mark.slow
 def test_regenerating_the_whole_canonical_set(tmp_path):
     _same_simulator()

@@ -175,6 +175,38 @@ def test_extractor_on_random_blobs(flip):
     assert_matches_reference(dets, seg, min_pixels=3)
 
 
+@pytest.mark.parametrize("width", [52, 53])  # rows of whole uint64 words, and not
+def test_segment_ids_match_the_reference_word_by_word_or_not(width):
+    """`from_segment_ids` on uint16 ids (read a word of four at a time where rows allow)
+    and on uint32 RGBA pixels with alpha above the ids, against the label image's
+    reference. Long runs, one-pixel runs and ids past the lookup's end all occur."""
+    rng = np.random.default_rng(5)
+    h, n = 29, 5
+    lookup = np.array([0, 0, 1, 2, 3, 4, 5, 0])  # ids 2..6: instances 0..4; 1, 7, past: none
+    ids = np.ones((h, width), dtype=np.uint16)
+    for _ in range(12):
+        y, x = rng.integers(0, h - 2), rng.integers(0, width - 2)
+        ids[y:y + rng.integers(1, 12), x:x + rng.integers(1, 30)] = rng.integers(0, 10)
+    ids[rng.random((h, width)) < 0.03] = 9  # single pixels past the lookup: nothing
+    seg = np.take(lookup, ids, mode="clip") - 1
+    extractor = DetectionExtractor(np.arange(n), np.zeros((n, 6)), h, width, min_pixels=2)
+    for pixels in (ids.reshape(-1), (ids.astype(np.uint32) | 0xFF000000).reshape(-1)):
+        dets = extractor.from_segment_ids(pixels, lookup, np.zeros(3))
+        assert_matches_reference(dets, seg, min_pixels=2)
+
+
+def test_distances_are_numpys_to_the_bit():
+    """The compiled distance adds the squares in numpy's order, so that caches built by
+    any version agree: checked against numpy's own expression of it."""
+    rng = np.random.default_rng(2)
+    for _ in range(200):
+        point = rng.normal(size=3) * 3
+        low = rng.normal(size=(7, 3)) * 2
+        boxes = np.concatenate([low, low + rng.random((7, 3))], axis=1)
+        outside = np.maximum(np.maximum(boxes[:, :3] - point, point - boxes[:, 3:]), 0.0)
+        assert np.array_equal(aabb_distance(point, boxes), np.sqrt((outside ** 2).sum(axis=1)))
+
+
 def test_extractor_rejects_bad_labels():
     extractor = DetectionExtractor([0, 1], np.zeros((2, 6)), 4, 4)
     with pytest.raises(ValueError, match="-1..1"):

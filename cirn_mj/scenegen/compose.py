@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import re
 
+import numpy as np
 from dm_control import mjcf
+from dm_control.mjcf import attribute as mjcf_attribute
 
 from cirn_mj.scenegen.meshes import mesh_assets
 from cirn_mj.scenegen.shell import DOOR_HEIGHT, WALL_HEIGHT, WALL_THICKNESS
@@ -19,6 +21,35 @@ from cirn_mj.scenegen.spec import SceneLayout
 OBJECT_GROUP = 1  # object geoms; the shell is group 0
 SHELL_PREFIX = "shell_"
 XML_PRECISION = 6
+
+
+def _array_text(self, prefix_root=None, *, precision=XML_PRECISION, zero_threshold=0, **kwargs):
+    """dm_control's `Array.to_xml_string`, without `np.savetxt`: that writes each number as
+    `fmt % (v,)` followed by a space, which is what this joins, for a tenth of the cost.
+    Serialising a room's MJCF formats some two thousand arrays, so it was most of the
+    time `to_xml` took (tests/test_scenegen.py holds the two to the same text)."""
+    if self._value is None:
+        return None
+    value = self._value
+    if zero_threshold:
+        value = np.copy(value)
+        value[np.abs(value) < zero_threshold] = 0
+    fmt = f"%.{precision:d}g"
+    return " ".join([fmt % v for v in value.tolist()])
+
+
+def _float_text(self, prefix_root=None, *, precision=XML_PRECISION, zero_threshold=0, **kwargs):
+    """dm_control's `Float.to_xml_string` in the same way (`np.savetxt` of `[value]`)."""
+    if self._value is None:
+        return None
+    value = 0.0 if abs(self._value) < zero_threshold else self._value
+    return f"%.{precision:d}g" % np.float64(value)
+
+
+# The dm-control version the project pins (pyproject.toml) formats numbers as above.
+DM_CONTROL_TEXT = {"array": mjcf_attribute.Array.to_xml_string, "float": mjcf_attribute.Float.to_xml_string}
+mjcf_attribute.Array.to_xml_string = _array_text
+mjcf_attribute.Float.to_xml_string = _float_text
 SMALL_FRICTION = (1.0, 0.02, 0.005)  # sliding, torsional, rolling
 
 
@@ -136,9 +167,13 @@ def to_xml(root: mjcf.RootElement, meshdir: str | None = "meshes") -> str:
     xml = xml.replace(' class="/"', "")
     xml = re.sub(r"\s*<default>\s*<default/>\s*</default>", "", xml)
     xml = re.sub(r"\s*<default>\s*</default>", "", xml)
-    if meshdir:
-        xml = xml.replace("<compiler ", f'<compiler meshdir="{meshdir}" ', 1)
-    return xml
+    return with_meshdir(xml, meshdir) if meshdir else xml
+
+
+def with_meshdir(xml: str, meshdir: str = "meshes") -> str:
+    """The text of `to_xml(root, meshdir=None)` as `to_xml(root, meshdir)` writes it (so that
+    a scene is serialised once for both its file and an in-memory compile)."""
+    return xml.replace("<compiler ", f'<compiler meshdir="{meshdir}" ', 1)
 
 
 def mesh_files(root: mjcf.RootElement) -> dict[str, bytes]:

@@ -27,8 +27,8 @@ import numpy as np
 
 from cirn_mj.errors import CirnError
 from cirn_mj.files import atomic_write
-from cirn_mj.geometry import GRID
-from cirn_mj.scenegen.compose import compose, mesh_files, to_xml
+from cirn_mj.geometry import GRID, points_in_polygon
+from cirn_mj.scenegen.compose import compose, mesh_files, to_xml, with_meshdir
 from cirn_mj.scenegen.furnish import furnish_stage
 from cirn_mj.scenegen.meshes import write_meshes
 from cirn_mj.scenegen.planner import PlacementError, RoomPlanner
@@ -92,7 +92,7 @@ def reachable_fraction(layout: SceneLayout, aabbs: dict[str, list[float]], res: 
     w, h = int(round((x1 - x0) / res)), int(round((y1 - y0) / res))
     xs = x0 + (np.arange(w) + 0.5) * res
     ys = y0 + (np.arange(h) + 0.5) * res
-    blocked = np.array([[not layout.footprint.contains(x, y) for x in xs] for y in ys], np.uint8)
+    blocked = (~points_in_polygon(xs[None, :], ys[:, None], layout.footprint.polygon)).astype(np.uint8)
     blocked = np.pad(blocked, 1, constant_values=1)
     for box in aabbs.values():
         if box[2] > AGENT_HEIGHT:
@@ -167,8 +167,9 @@ def generate_checked(room_type: str, seed: int, split: str = "custom", name: str
             continue
         root = compose(layout, name)
         assets = mesh_files(root)
-        xml = to_xml(root)
-        aabbs = instance_aabbs(to_xml(root, meshdir=None), assets, [p.name for p in layout.placements])
+        bare = to_xml(root, meshdir=None)  # for the in-memory compile; the file's names meshes/
+        xml = with_meshdir(bare)
+        aabbs = instance_aabbs(bare, assets, [p.name for p in layout.placements])
         reach = reachable_fraction(layout, aabbs)
         if reach < MIN_REACHABLE:
             reasons.append(f"reachable floor {reach:.2f}")
