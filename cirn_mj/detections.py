@@ -98,6 +98,7 @@ class DetectionExtractor:
         self._no_words = np.zeros(0, dtype=np.uint64)
         self._n_labels = len(self.class_ids) + 1
         self._identity = np.arange(self._n_labels, dtype=np.intp)  # label + 1 -> itself
+        self._checked_lookup = None  # the last segment lookup found in range (the renderer's)
         # per label: pixel count, lowest and highest stored row, first and last column
         self._tally = np.zeros((5, self._n_labels), dtype=np.int64)
 
@@ -117,6 +118,12 @@ class DetectionExtractor:
         alpha lies above `SEGMENT_ID_MASK`), `lookup[id]` = instance index + 1 (0: nothing;
         ids past its end read its last entry). `ids` should be contiguous.
         """
+        if lookup is not self._checked_lookup:  # the compiled pass writes where it points
+            if (lookup.ndim != 1 or len(lookup) == 0
+                    or not 0 <= lookup.min() <= lookup.max() < self._n_labels):
+                raise ValueError("a segment lookup holds instance index + 1, "
+                                 f"0..{self._n_labels - 1}")
+            self._checked_lookup = lookup
         return self._detections(ids, lookup, SEGMENT_ID_MASK, camera_pos)
 
     def _detections(self, ids: np.ndarray, lookup: np.ndarray, mask: int,

@@ -193,6 +193,8 @@ def test_segment_ids_match_the_reference_word_by_word_or_not(width):
     for pixels in (ids.reshape(-1), (ids.astype(np.uint32) | 0xFF000000).reshape(-1)):
         dets = extractor.from_segment_ids(pixels, lookup, np.zeros(3))
         assert_matches_reference(dets, seg, min_pixels=2)
+    with pytest.raises(ValueError, match="0..5"):  # would write past the tallies
+        extractor.from_segment_ids(ids.reshape(-1), np.array([0, 6]), np.zeros(3))
 
 
 def test_distances_are_numpys_to_the_bit():

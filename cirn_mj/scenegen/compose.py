@@ -4,6 +4,11 @@ The same composition serves two purposes: with `free_small=True` small objects g
 joints (the settling stage drops them); without, every body is static and the result is the
 scene file. Render speed is designed in here: no MSAA, modest tessellation of curved
 primitives, no shadows, one geom per visible part.
+
+Importing this module replaces dm_control's number formatting (`Array` and `Float`
+attributes' `to_xml_string`, which go through `np.savetxt`) with the same text made
+directly: serialising a room formats thousands of arrays, and the test suite holds the
+two to the same text.
 """
 
 from __future__ import annotations
@@ -46,10 +51,14 @@ def _float_text(self, prefix_root=None, *, precision=XML_PRECISION, zero_thresho
     return f"%.{precision:d}g" % np.float64(value)
 
 
-# The dm-control version the project pins (pyproject.toml) formats numbers as above.
-DM_CONTROL_TEXT = {"array": mjcf_attribute.Array.to_xml_string, "float": mjcf_attribute.Float.to_xml_string}
+# The dm-control version the project pins (pyproject.toml) formats numbers as above; its own
+# methods are kept for the test that holds the two together (and survive a reload).
+DM_CONTROL_TEXT = getattr(mjcf_attribute, "_cirn_savetxt_text", None) or {
+    "array": mjcf_attribute.Array.to_xml_string, "float": mjcf_attribute.Float.to_xml_string}
+mjcf_attribute._cirn_savetxt_text = DM_CONTROL_TEXT
 mjcf_attribute.Array.to_xml_string = _array_text
 mjcf_attribute.Float.to_xml_string = _float_text
+
 SMALL_FRICTION = (1.0, 0.02, 0.005)  # sliding, torsional, rolling
 
 

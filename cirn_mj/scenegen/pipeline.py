@@ -92,7 +92,8 @@ def reachable_fraction(layout: SceneLayout, aabbs: dict[str, list[float]], res: 
     w, h = int(round((x1 - x0) / res)), int(round((y1 - y0) / res))
     xs = x0 + (np.arange(w) + 0.5) * res
     ys = y0 + (np.arange(h) + 0.5) * res
-    blocked = (~points_in_polygon(xs[None, :], ys[:, None], layout.footprint.polygon)).astype(np.uint8)
+    inside = points_in_polygon(xs[None, :], ys[:, None], layout.footprint.polygon)
+    blocked = (~inside).astype(np.uint8)
     blocked = np.pad(blocked, 1, constant_values=1)
     for box in aabbs.values():
         if box[2] > AGENT_HEIGHT:
