@@ -236,7 +236,9 @@ class ObjectNavEnv(gym.Env):
         if self.continuous:
             self._pose = Pose(*graph.pose_of(state))
             self._mover(name).reset(self._pose, self._episode_seed)
-            self._poses = [self._pose]
+            # the trajectory as info reports it, kept as tuples: copying a list each step is
+            # cheap where converting every pose of a long episode each step was not
+            self._pose_tuples = [self._pose.astuple()]
         self._geodesic = float(self.goal_metres(name, target_id)[state])
         self._path_m = 0.0
         self._start = state
@@ -258,7 +260,7 @@ class ObjectNavEnv(gym.Env):
             self._state = self.graph.nearest_state(*self._pose.astuple())
             self._path_m += float(np.hypot(self._pose.x - before.x, self._pose.y - before.y))
             if action != rules.DONE:
-                self._poses.append(self._pose)
+                self._pose_tuples.append(self._pose.astuple())
         else:
             before = self._state
             self._state = rules.next_states(self.graph.next_state, self._state, action)
@@ -373,7 +375,7 @@ class ObjectNavEnv(gym.Env):
                 "geodesic_m": self._geodesic, "path_m": self._path_m}
         if self.continuous:
             info["pose"] = self._pose.astuple()
-            info["poses"] = [p.astuple() for p in self._poses]
+            info["poses"] = list(self._pose_tuples)
             # Bodies the motion model can move (physics: pushable objects): position, quaternion.
             info["objects"] = self._movers[self.scene_name].object_poses()
         return info

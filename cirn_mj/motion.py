@@ -329,10 +329,11 @@ class PhysicsMover(Mover):
         self._pushed_ids = [m.body(b).id for b in self.pushed_objects]
         self.renderer = SceneRenderer(scene, size, model=self.model, data=self.data)
         self._instance_of = {inst.body: k for k, inst in enumerate(scene.instances)}
-        self._aabb0 = {b: scene.instances[self._instance_of[b]].aabb for b in self.pushed_objects}
         mujoco.mj_forward(m, self.data)
-        self._pose0 = {b: (self.data.xpos[i].copy(), self.data.xmat[i].reshape(3, 3).copy())
-                       for b, i in zip(self.pushed_objects, self._pushed_ids)}
+        # Each pushable object's box corners in its body's frame, as the scene placed it.
+        self._corners = {b: body_corners(scene.instances[self._instance_of[b]].aabb,
+                                         self.data.xpos[i], self.data.xmat[i].reshape(3, 3))
+                         for b, i in zip(self.pushed_objects, self._pushed_ids)}
         self.pose: Pose | None = None
         self.bumped = False  # whether the last action tripped the bumper, and where
         self.bumped_at: tuple[float, float] | None = None
@@ -414,9 +415,8 @@ class PhysicsMover(Mover):
         """Move the renderer's geoms and the moved objects' boxes to where they are now."""
         aabbs = {}
         for body, i in zip(self.pushed_objects, self._pushed_ids):
-            pos0, rot0 = self._pose0[body]
-            pos, rot = self.data.xpos[i], self.data.xmat[i].reshape(3, 3)
-            aabbs[self._instance_of[body]] = _moved_aabb(self._aabb0[body], pos0, rot0, pos, rot)
+            aabbs[self._instance_of[body]] = moved_aabb(self._corners[body], self.data.xpos[i],
+                                                        self.data.xmat[i].reshape(3, 3))
         self.renderer.sync(aabbs)
 
     def object_poses(self) -> dict[str, list[float]]:
@@ -435,12 +435,18 @@ class PhysicsMover(Mover):
         self.renderer.close()
 
 
-def _moved_aabb(aabb, pos0, rot0, pos, rot) -> np.ndarray:
-    """The world AABB of a box that was `aabb` with its body at (pos0, rot0) and is now at
-    (pos, rot): its corners carried along, boxed again."""
+def body_corners(aabb, pos, rot) -> np.ndarray:
+    """The 8 corners of a world AABB in the frame of a body at (pos, rot), for `moved_aabb`
+    (computed once per body: the physics mover boxes its pushed objects every step)."""
     lo, hi = np.asarray(aabb[:3]), np.asarray(aabb[3:])
     corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
-    moved = (corners - pos0) @ rot0 @ rot.T + pos  # body frame, then the new world frame
+    return (corners - pos) @ rot
+
+
+def moved_aabb(corners, pos, rot) -> np.ndarray:
+    """The world AABB of a body's box (`body_corners`) with the body now at (pos, rot): its
+    corners carried along, boxed again."""
+    moved = corners @ rot.T + pos
     return np.concatenate([moved.min(axis=0), moved.max(axis=0)])
 
 

@@ -31,7 +31,7 @@ import numpy as np
 
 from cirn_mj.agents.states import cirn_state, class_boxes, similarity_table, stack_observations
 from cirn_mj.env import pack_detections
-from cirn_mj.motion import _moved_aabb  # the physics mover's boxing of a moved body
+from cirn_mj.motion import body_corners, moved_aabb  # the physics mover's boxing of a moved body
 from cirn_mj.rules import view_sees_target
 from cirn_mj.errors import CirnError
 from cirn_mj.navcache import SceneCache, load_scene_cache
@@ -229,9 +229,8 @@ class _Home:
     index: int  # scene instance index
     pos: np.ndarray  # model.body_pos (its world position: a child of the world body)
     quat: np.ndarray  # model.body_quat
-    xpos: np.ndarray  # world position and rotation after kinematics, as the physics mover's
-    xmat: np.ndarray  # reference pose (`motion.PhysicsMover._pose0`)
     aabb: np.ndarray  # the instance's AABB there
+    corners: np.ndarray  # its corners in the body's frame there (`motion.body_corners`)
 
 
 class MovedObjects:
@@ -240,7 +239,7 @@ class MovedObjects:
     The viewer's model has the pushable objects as plain bodies without joints, children of
     the world body, so each one's world pose is its `body_pos` / `body_quat`: `place` writes
     them, runs `mj_kinematics` and `SceneRenderer.sync` with the moved instances' AABBs (boxed
-    as the physics mover boxes them, `motion._moved_aabb`), so detections, their distances
+    as the physics mover boxes them, `motion.moved_aabb`), so detections, their distances
     and `render_rgb` (which rebuilds its scene from the same model and data) show the bodies
     there. Bodies at their home pose are left alone, so a step where nothing moved renders
     exactly as a grid view does; `place({})` puts everything back."""
@@ -270,8 +269,8 @@ class MovedObjects:
                             "body, so the viewer cannot move it where the episode's track says")
         # Read before this body is ever moved: the renderer's data holds the built scene.
         aabb = np.array(self.renderer.scene.instances[index].aabb, dtype=np.float64)
-        home = _Home(i, index, m.body_pos[i].copy(), m.body_quat[i].copy(), d.xpos[i].copy(),
-                     d.xmat[i].reshape(3, 3).copy(), aabb)
+        home = _Home(i, index, m.body_pos[i].copy(), m.body_quat[i].copy(), aabb,
+                     body_corners(aabb, d.xpos[i], d.xmat[i].reshape(3, 3)))
         self._homes[body] = home
         return home
 
@@ -306,8 +305,8 @@ class MovedObjects:
         mujoco.mj_camlight(m, d)
         for body in target:
             home = self._homes[body]
-            aabbs[home.index] = _moved_aabb(home.aabb, home.xpos, home.xmat, d.xpos[home.body],
-                                            d.xmat[home.body].reshape(3, 3))
+            aabbs[home.index] = moved_aabb(home.corners, d.xpos[home.body],
+                                           d.xmat[home.body].reshape(3, 3))
         self.renderer.sync(aabbs)
         self.moved = target
 

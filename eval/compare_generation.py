@@ -1,0 +1,165 @@
+"""How much faster (or slower) this checkout generates and caches rooms than an older commit,
+measured so that the machine's drift cannot tell them apart.
+
+    python -m cirn_mj.eval.compare_generation --against COMMIT [--set procedural-10k]
+        [--rooms 30] [--every 300] [--start 0] [--mode side-by-side|alternate] [--json]
+
+The development VMs' speed moves by a fifth within minutes, so timing one version after the
+other compares the machine with itself as much as the code. Here both versions run at once:
+the older commit checked out into a temporary git worktree, each in a long-lived process of
+its own (after one warm-up room), on the same rooms (`--rooms` of the set, every `--every`-th
+from `--start`):
+
+- `side-by-side` (the default): each process makes all the rooms, both at the same time, one
+  core each, as two workers of `cirn-mj generate` share the machine. (The older code's time is
+  if anything flattered: once the faster one is done, it runs alone.)
+- `alternate`: one room at a time, taking turns, so one process never shares the machine
+  (what one worker sees).
+
+Only `set_generation.make_room` and the scene sets' names are used in the older tree, so any
+commit since scene sets exist can be compared. Prints each version's seconds a room (and its
+generating and caching shares) and `ratio`, this checkout's time over the older one's.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from cirn_mj.errors import CirnError
+from cirn_mj.provenance import machine
+
+# Runs in each version's own tree: reads room indices, makes the rooms, reports the seconds.
+_WORKER = r"""
+import json, sys, time
+from cirn_mj.scene_sets import load_scene_set
+from cirn_mj.set_generation import make_room
+rooms = load_scene_set(sys.argv[1]).rooms()
+make_room((rooms[int(sys.argv[2])], None, True, 300))  # warm up: imports, compiled kernels
+print("ready", flush=True)
+for line in sys.stdin:
+    start, generate, cache = time.perf_counter(), 0.0, 0.0
+    for k in line.split():
+        room = make_room((rooms[int(k)], None, True, 300))
+        generate, cache = generate + room.generate_s, cache + room.cache_s
+    print(json.dumps([time.perf_counter() - start, generate, cache]), flush=True)
+"""
+MODES = ("side-by-side", "alternate")
+
+
+def _repository() -> Path:
+    here = Path(__file__).resolve().parent
+    try:
+        top = subprocess.run(["git", "rev-parse", "--show-toplevel"], cwd=here, check=True,
+                             capture_output=True, text=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        raise CirnError("compare_generation needs a git checkout of cirn-mj (it checks the "
+                        "older commit out beside this one)") from None
+    return Path(top)
+
+
+def compare(against: str, scene_set: str = "procedural-10k", rooms: int = 30, every: int = 300,
+            start: int = 0, mode: str = "side-by-side") -> dict:
+    """Time this checkout against commit `against` on the same rooms (see module doc)."""
+    from cirn_mj.scene_sets import load_scene_set
+
+    if mode not in MODES:
+        raise CirnError(f"--mode {mode!r} is not one of {', '.join(MODES)}")
+    if rooms < 1 or every < 1 or start < 0:
+        raise CirnError(f"--rooms {rooms} and --every {every} must be at least 1, --start "
+                        f"{start} at least 0")
+    available = load_scene_set(scene_set).count()
+    indices = list(range(start, start + every * rooms, every))
+    if indices[-1] >= available:
+        raise CirnError(f"--start {start} + --every {every} x --rooms {rooms} passes the "
+                        f"{available} rooms of scene set {scene_set!r}")
+    repo = _repository()
+    resolved = subprocess.run(["git", "rev-parse", "--verify", f"{against}^{{commit}}"], cwd=repo,
+                              capture_output=True, text=True)
+    if resolved.returncode != 0:
+        raise CirnError(f"--against {against!r} is not a commit of {repo}")
+    commit = resolved.stdout.strip()
+    with tempfile.TemporaryDirectory(prefix="cirn-mj-compare-") as tmp:
+        tree = Path(tmp) / "older"
+        subprocess.run(["git", "worktree", "add", "--detach", "--quiet", str(tree), commit],
+                       cwd=repo, check=True, capture_output=True)
+        try:
+            return {"against": commit, "set": scene_set, "rooms": rooms, "every": every,
+                    "start": start, "mode": mode, **_run(tree, repo, scene_set, indices, mode),
+                    "machine": machine()}
+        finally:
+            subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=repo,
+                           capture_output=True)
+
+
+def _run(older: Path, newer: Path, scene_set: str, indices: list[int], mode: str) -> dict:
+    warm = str(indices[0] + 1)
+    procs = {}
+    for name, tree in (("older", older), ("this", newer)):
+        env = dict(os.environ, PYTHONPATH=str(tree))  # its cirn_mj before the installed one
+        procs[name] = subprocess.Popen([sys.executable, "-c", _WORKER, scene_set, warm],
+                                       stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+                                       env=env, cwd=tree)
+    try:
+        for name, proc in procs.items():
+            if proc.stdout.readline().strip() != "ready":
+                raise RuntimeError(f"the {name} version's worker did not start")
+        totals = {name: [0.0, 0.0, 0.0] for name in procs}
+        if mode == "side-by-side":
+            for proc in procs.values():
+                proc.stdin.write(" ".join(map(str, indices)) + "\n")
+                proc.stdin.flush()
+            for name, proc in procs.items():
+                totals[name] = json.loads(proc.stdout.readline())
+        else:
+            for n, k in enumerate(indices):  # who goes first alternates too
+                for name in (("older", "this") if n % 2 == 0 else ("this", "older")):
+                    procs[name].stdin.write(f"{k}\n")
+                    procs[name].stdin.flush()
+                    row = json.loads(procs[name].stdout.readline())
+                    totals[name] = [a + b for a, b in zip(totals[name], row)]
+    finally:
+        for proc in procs.values():
+            proc.stdin.close()
+            proc.wait(timeout=60)
+    out = {}
+    for name, (wall, generate, cache) in totals.items():
+        out[name] = {"s_per_room": wall / len(indices), "generate_s_per_room": generate / len(indices),
+                     "cache_s_per_room": cache / len(indices)}
+    out["ratio"] = totals["this"][0] / totals["older"][0]
+    return out
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--against", required=True, help="the older commit (any git revision)")
+    parser.add_argument("--set", default="procedural-10k", help="scene set whose rooms are made")
+    parser.add_argument("--rooms", type=int, default=30)
+    parser.add_argument("--every", type=int, default=300, help="every k-th room of the set")
+    parser.add_argument("--start", type=int, default=0, help="index of the first room")
+    parser.add_argument("--mode", default="side-by-side", help=" or ".join(MODES))
+    parser.add_argument("--json", action="store_true", help="print the result as JSON")
+    args = parser.parse_args(argv)
+    try:
+        result = compare(args.against, args.set, args.rooms, args.every, args.start, args.mode)
+    except CirnError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    if args.json:
+        print(json.dumps(result))
+    else:
+        for name in ("older", "this"):
+            r = result[name]
+            print(f"{name:>5}: {r['s_per_room']:.3f} s a room (generate {r['generate_s_per_room']:.3f}, "
+                  f"cache {r['cache_s_per_room']:.3f})")
+        print(f"ratio (this / older): {result['ratio']:.3f} over {result['rooms']} rooms, {result['mode']}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
