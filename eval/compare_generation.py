@@ -32,6 +32,7 @@ import tempfile
 from pathlib import Path
 
 from cirn_mj.errors import CirnError
+from cirn_mj.eval.script_output import print_result
 from cirn_mj.provenance import machine
 
 # Runs in each version's own tree: reads room indices, makes the rooms, reports the seconds.
@@ -145,21 +146,17 @@ def main(argv=None) -> int:
     parser.add_argument("--mode", default="side-by-side", help=" or ".join(MODES))
     parser.add_argument("--json", action="store_true", help="print the result as JSON")
     args = parser.parse_args(argv)
-    try:
-        result = compare(args.against, args.set, args.rooms, args.every, args.start, args.mode)
-    except CirnError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
-    if args.json:
-        print(json.dumps(result))
-    else:
-        for name in ("older", "this"):
-            r = result[name]
-            print(f"{name:>5}: {r['s_per_room']:.3f} s a room (generate {r['generate_s_per_room']:.3f}, "
-                  f"cache {r['cache_s_per_room']:.3f})")
-        print(f"ratio (this / older): {result['ratio']:.3f} over {result['rooms']} rooms, {result['mode']}")
-    return 0
+    return print_result(lambda: compare(args.against, args.set, args.rooms, args.every,
+                                        args.start, args.mode), args.json, _text)
 
+
+def _text(result: dict) -> str:
+    lines = [f"{name:>5}: {r['s_per_room']:.3f} s a room (generate "
+             f"{r['generate_s_per_room']:.3f}, cache {r['cache_s_per_room']:.3f})"
+             for name, r in ((n, result[n]) for n in ("older", "this"))]
+    lines.append(f"ratio (this / older): {result['ratio']:.3f} over {result['rooms']} rooms, "
+                 f"{result['mode']}")
+    return "\n".join(lines)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -15,7 +15,6 @@ measures the steady rate that a run over thousands sees.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 
@@ -24,6 +23,7 @@ from cirn_mj.errors import CirnError
 from cirn_mj.provenance import machine
 from cirn_mj.scene_sets import SceneSet, load_scene_set
 from cirn_mj.set_generation import generate_set
+from cirn_mj.eval.script_output import print_result
 
 
 def time_sample(scene_set: SceneSet | str = "procedural-10k", every: int = 10, workers: int = 2,
@@ -70,20 +70,15 @@ def main(argv=None) -> int:
     parser.add_argument("--backend", default="local", help="local or ray")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
-    try:
-        out = time_sample(args.set, args.every, args.workers, args.backend, progress=not args.json)
-    except CirnError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
-    if args.json:
-        print(json.dumps(out))
-    else:
-        print(f"{out['sample_rooms']:,} of {out['set']}'s {out['set_rooms']:,} rooms "
-              f"({_every(out['every'])}) in {out['seconds'] / 60:.1f} min on {out['workers']} "
-              f"{out['backend']} workers: {out['rooms_per_s']:.3f} rooms/s, the whole set "
-              f"{out['set_hours']:.2f} h")
-    return 0
+    return print_result(lambda: time_sample(args.set, args.every, args.workers, args.backend,
+                                            progress=not args.json), args.json, _text)
 
+
+def _text(out: dict) -> str:
+    return (f"{out['sample_rooms']:,} of {out['set']}'s {out['set_rooms']:,} rooms "
+            f"({_every(out['every'])}) in {out['seconds'] / 60:.1f} min on {out['workers']} "
+            f"{out['backend']} workers: {out['rooms_per_s']:.3f} rooms/s, the whole set "
+            f"{out['set_hours']:.2f} h")
 
 if __name__ == "__main__":
     sys.exit(main())
