@@ -18,12 +18,18 @@ from `--start`):
 
 Only `set_generation.make_room` and the scene sets' names are used in the older tree, so any
 commit since scene sets exist can be compared. Prints each version's seconds a room (and its
-generating and caching shares) and `ratio`, this checkout's time over the older one's.
+generating and caching shares), `ratio`, this checkout's time over the older one's, and
+whether the two made the same rooms: `identical`, with the names of any that differ in
+`differing` (a room's digest covers its MJCF, manifest, cache key and every cache array; the
+cache file's own bytes carry the time it was zipped and its metadata how long it took). Exit status 1 when any differs.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
+import inspect
+import io
 import json
 import os
 import subprocess
@@ -35,8 +41,34 @@ from cirn_mj.errors import CirnError
 from cirn_mj.eval.script_output import print_result
 from cirn_mj.provenance import machine
 
-# Runs in each version's own tree: reads room indices, makes the rooms, reports the seconds.
-_WORKER = r"""
+
+
+def room_digest(room) -> str:
+    """sha256 over what `make_room` made of a room: its files, cache key and cache arrays
+    (the cache's metadata without its build time)."""
+    import json
+
+    import numpy as np
+
+    digest = hashlib.sha256()
+    for part in (room.xml, room.manifest, (room.cache_key or "").encode()):
+        digest.update(len(part).to_bytes(8, "little") + part)
+    if room.cache is not None:
+        with np.load(io.BytesIO(room.cache)) as arrays:
+            for name in sorted(arrays.files):
+                array = arrays[name]
+                if name == "meta":
+                    meta = json.loads(array.tobytes())
+                    meta.pop("build_seconds")
+                    array = np.frombuffer(json.dumps(meta, sort_keys=True).encode(), np.uint8)
+                digest.update(f"{name} {array.dtype.str} {array.shape}".encode())
+                digest.update(np.ascontiguousarray(array).tobytes())
+    return digest.hexdigest()
+
+
+# Runs in each version's own tree: reads room indices, makes the rooms, reports the seconds
+# and each room's digest (`room_digest`'s source goes along, so both trees use this one).
+_WORKER = "import hashlib, io\n" + inspect.getsource(room_digest) + r"""
 import json, sys, time
 from cirn_mj.scene_sets import load_scene_set
 from cirn_mj.set_generation import make_room
@@ -44,11 +76,12 @@ rooms = load_scene_set(sys.argv[1]).rooms()
 make_room((rooms[int(sys.argv[2])], None, True, 300))  # warm up: imports, compiled kernels
 print("ready", flush=True)
 for line in sys.stdin:
-    start, generate, cache = time.perf_counter(), 0.0, 0.0
+    start, generate, cache, digests = time.perf_counter(), 0.0, 0.0, []
     for k in line.split():
         room = make_room((rooms[int(k)], None, True, 300))
         generate, cache = generate + room.generate_s, cache + room.cache_s
-    print(json.dumps([time.perf_counter() - start, generate, cache]), flush=True)
+        digests.append(room_digest(room))
+    print(json.dumps([time.perf_counter() - start, generate, cache, digests]), flush=True)
 """
 MODES = ("side-by-side", "alternate")
 
@@ -110,7 +143,7 @@ def _run(older: Path, newer: Path, scene_set: str, indices: list[int], mode: str
         for name, proc in procs.items():
             if proc.stdout.readline().strip() != "ready":
                 raise RuntimeError(f"the {name} version's worker did not start")
-        totals = {name: [0.0, 0.0, 0.0] for name in procs}
+        totals = {name: [0.0, 0.0, 0.0, []] for name in procs}
         if mode == "side-by-side":
             for proc in procs.values():
                 proc.stdin.write(" ".join(map(str, indices)) + "\n")
@@ -129,10 +162,16 @@ def _run(older: Path, newer: Path, scene_set: str, indices: list[int], mode: str
             proc.stdin.close()
             proc.wait(timeout=60)
     out = {}
-    for name, (wall, generate, cache) in totals.items():
+    for name, (wall, generate, cache, _) in totals.items():
         out[name] = {"s_per_room": wall / len(indices), "generate_s_per_room": generate / len(indices),
                      "cache_s_per_room": cache / len(indices)}
     out["ratio"] = totals["this"][0] / totals["older"][0]
+    from cirn_mj.scene_sets import load_scene_set
+
+    rooms = load_scene_set(scene_set).rooms()
+    out["differing"] = [rooms[k].name for k, a, b in
+                        zip(indices, totals["older"][3], totals["this"][3]) if a != b]
+    out["identical"] = not out["differing"]
     return out
 
 
@@ -147,7 +186,8 @@ def main(argv=None) -> int:
     parser.add_argument("--json", action="store_true", help="print the result as JSON")
     args = parser.parse_args(argv)
     return print_result(lambda: compare(args.against, args.set, args.rooms, args.every,
-                                        args.start, args.mode), args.json, _text)
+                                        args.start, args.mode), args.json, _text,
+                        status=lambda result: 0 if result["identical"] else 1)
 
 
 def _text(result: dict) -> str:
@@ -156,6 +196,9 @@ def _text(result: dict) -> str:
              for name, r in ((n, result[n]) for n in ("older", "this"))]
     lines.append(f"ratio (this / older): {result['ratio']:.3f} over {result['rooms']} rooms, "
                  f"{result['mode']}")
+    lines.append("outputs: the same rooms, files and caches" if result["identical"] else
+                 f"outputs DIFFER in {len(result['differing'])} of {result['rooms']} rooms: "
+                 + ", ".join(result["differing"]))
     return "\n".join(lines)
 
 if __name__ == "__main__":

@@ -10,12 +10,14 @@ from collections.abc import Callable
 from cirn_mj.errors import CirnError
 
 
-def print_result(measure: Callable[[], dict], as_json: bool, text: Callable[[dict], str]) -> int:
-    """Run `measure()` and print its result (`json.dumps`, or `text(result)`); the exit status."""
+def print_result(measure: Callable[[], dict], as_json: bool, text: Callable[[dict], str],
+                 status: Callable[[dict], int] = lambda result: 0) -> int:
+    """Run `measure()` and print its result (`json.dumps`, or `text(result)`); the exit status
+    (`status(result)` once printed: a check the result failed)."""
     try:
         result = measure()
     except CirnError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
     print(json.dumps(result) if as_json else text(result))
-    return 0
+    return status(result)

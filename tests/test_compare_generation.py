@@ -3,11 +3,16 @@ same rooms at once. Here the older commit is HEAD itself, on one small room."""
 
 from __future__ import annotations
 
+import io
+import json
+
+import numpy as np
 import pytest
 
 from cirn_mj.errors import CirnError
-from cirn_mj.eval.compare_generation import compare, main
+from cirn_mj.eval.compare_generation import compare, main, room_digest
 from cirn_mj.scene_sets import load_scene_set
+from cirn_mj.set_generation import RoomFiles
 
 
 def first_bathroom() -> int:
@@ -23,6 +28,23 @@ def test_a_checkout_against_its_own_head_makes_the_same_rooms(mode):
         times = result[name]
         assert times["s_per_room"] >= times["generate_s_per_room"] + times["cache_s_per_room"] > 0
     assert result["ratio"] == pytest.approx(result["this"]["s_per_room"] / result["older"]["s_per_room"])
+    assert result["identical"] and result["differing"] == []
+
+
+def _room(xml=b"<mujoco/>", distance=(1.5, 2.0), seconds=1.0):
+    buffer = io.BytesIO()
+    meta = json.dumps({"version": 1, "key": "k", "build_seconds": seconds}).encode()
+    np.savez_compressed(buffer, meta=np.frombuffer(meta, np.uint8),
+                        det_distance=np.array(distance, np.float32))
+    return RoomFiles(load_scene_set("procedural-10k").rooms()[0], xml, b"{}", "k",
+                     buffer.getvalue(), 0.1, 0.2)
+
+
+def test_a_room_digest_sees_files_and_arrays_but_not_the_build_time():
+    digest = room_digest(_room())
+    assert room_digest(_room(seconds=7.5)) == digest  # and a zip written at another time
+    assert room_digest(_room(xml=b"<mujoco />")) != digest
+    assert room_digest(_room(distance=(1.5, np.nextafter(np.float32(2), np.float32(3))))) != digest
 
 
 def test_bad_input_is_one_sentence(capsys):

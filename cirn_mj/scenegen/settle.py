@@ -48,11 +48,19 @@ def simulate_to_rest(model: mujoco.MjModel, data: mujoco.MjData, max_seconds: fl
     return False
 
 
-def settle_stage(layout: SceneLayout) -> tuple[Placement, ...]:
-    """The layout's placements with small objects at their rest poses; fallen ones dropped."""
+def free_world(layout: SceneLayout) -> tuple[mujoco.MjModel, mujoco.MjData]:
+    """`free_model` and its state at the planned poses (forwarded: every body placed)."""
     model = free_model(layout)
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
+    return model, data
+
+
+def settle_stage(layout: SceneLayout, world: tuple[mujoco.MjModel, mujoco.MjData] | None = None
+                 ) -> tuple[Placement, ...]:
+    """The layout's placements with small objects at their rest poses; fallen ones dropped.
+    `world`: the layout's `free_world`, if already made (it is simulated here)."""
+    model, data = world if world is not None else free_world(layout)
     simulate_to_rest(model, data)
     settled = []
     for p in layout.placements:
@@ -73,9 +81,7 @@ def settle_stage(layout: SceneLayout) -> tuple[Placement, ...]:
 def rest_report(layout: SceneLayout, seconds: float = 0.5) -> dict[str, float]:
     """How far the baked scene is from rest: the deepest contact penetration at the baked
     poses, and the largest displacement of a small object after `seconds` of simulation."""
-    model = free_model(layout)
-    data = mujoco.MjData(model)
-    mujoco.mj_forward(model, data)
+    model, data = free_world(layout)
     depth = max([-data.contact[i].dist for i in range(data.ncon)] + [0.0])
     start = data.xpos.copy()
     while data.time < seconds:
