@@ -2,9 +2,8 @@
 
 The simulator is part of the benchmark. The committed scenes were settled by MuJoCo's
 physics, the caches were rendered by its renderer and the checkpoints were trained on
-those caches, so a different MuJoCo (or dm_control, which composes the MJCF) can change
-the scene bytes and, through them, every number downstream. `pyproject.toml` pins
-`mujoco` and `dm-control` to `PINNED`; the canonical scene index and every cache key
+those caches, so a different MuJoCo can change the scene bytes and, through them, every
+number downstream. `pyproject.toml` pins `mujoco` to `PINNED`; the canonical scene index and every cache key
 record the MuJoCo version that made them, and `simulator_mismatch` turns a mismatch into one
 sentence naming both versions instead of a diff at some byte of an MJCF file.
 """
@@ -17,9 +16,9 @@ from importlib import metadata
 
 # The versions the committed scenes, caches, episodes and checkpoints were made with.
 # Keep in step with pyproject.toml (a test checks the two agree).
-PINNED = {"mujoco": "4.0.1", "dm-control": "1.0.52"}
+PINNED = {"mujoco": "4.0.1"}
 # Versions that bear on results without being pinned exactly: recorded beside results.
-RESULT_PACKAGES = ("mujoco", "dm-control", "numpy", "numba", "torch")
+RESULT_PACKAGES = ("mujoco", "numpy", "numba", "torch")
 
 
 def installed_version(package: str) -> str | None:
@@ -55,5 +54,5 @@ def simulator_mismatch(recorded: str | None, what: str) -> str | None:
     if recorded is None or recorded == running:
         return None
     return (f"{what} were made with MuJoCo {recorded} but MuJoCo {running} is installed; "
-            f"install the pinned simulator (pip install mujoco=={PINNED['mujoco']} "
-            f"dm-control=={PINNED['dm-control']}) to reproduce them")
+            f"install the pinned simulator (pip install mujoco=={PINNED['mujoco']}) to "
+            f"reproduce them")

@@ -48,12 +48,12 @@ def _same_simulator() -> None:
 
 def test_the_simulator_is_pinned_to_what_made_the_scenes():
     index = json.loads((SCENES / "index.json").read_text())
-    assert (index["mujoco"], index["dm-control"]) == (PINNED["mujoco"], PINNED["dm-control"])
+    assert index["mujoco"] == PINNED["mujoco"]
     pyproject = (SCENES.parent / "pyproject.toml").read_text()
     for package, version in PINNED.items():
         assert f'"{package}=={version}"' in pyproject, f"pyproject.toml must pin {package}=={version}"
     _same_simulator()
-    assert installed_version("dm-control") == PINNED["dm-control"]
+    assert installed_version("mujoco") == PINNED["mujoco"]
 
 
 def test_a_simulator_mismatch_is_one_sentence(monkeypatch):
@@ -80,27 +80,24 @@ def test_regenerating_gives_identical_bytes(spec, tmp_path):
         assert mesh.read_bytes() == (SCENES / "meshes" / mesh.name).read_bytes()
 
 
-def test_number_text_is_dm_controls():
-    """compose's fast number formatting writes what dm_control's own (`np.savetxt`) does,
-    for the kinds of values scenes hold: floats of every magnitude and sign, integers,
-    zeros below a threshold, at the file precision and others."""
-    from dm_control.mjcf import attribute
+def test_mjcf_text_is_in_schema_order_with_numbers_as_six_digits():
+    """compose writes attributes in the schema's order whatever order they are given in,
+    numbers as %.6g (rounded, not truncated; no -0 from _f), and refuses an attribute it
+    has no place for rather than writing it somewhere."""
+    from cirn_mj.scenegen.compose import Element, _f, to_xml
 
-    from cirn_mj.scenegen.compose import DM_CONTROL_TEXT
-
-    rng = np.random.default_rng(0)
-    values = [rng.normal(size=3) * 10.0 ** rng.integers(-7, 8), rng.integers(-500, 500, size=4),
-              np.array([0.0, -0.0, 1e-12, 0.25, 2.5e-5, 123456789.0]), np.array([0.1 + 0.2])]
-    for value in values:
-        for precision, zero in ((6, 0), (3, 0), (6, 1e-6)):
-            arr = attribute.Array.__new__(attribute.Array)
-            arr._value = np.array(value)
-            args = dict(precision=precision, zero_threshold=zero)
-            assert arr.to_xml_string(**args) == DM_CONTROL_TEXT["array"](arr, **args)
-            for v in np.ravel(value)[:3]:
-                flt = attribute.Float.__new__(attribute.Float)
-                flt._value = float(v)
-                assert flt.to_xml_string(**args) == DM_CONTROL_TEXT["float"](flt, **args)
+    root = Element("mujoco", {"model": "a&b"})
+    body = root.add("worldbody").add("body", quat=(1.0, 0.0, 0.0, 0.0), name="b", pos=_f((-0.0, 1e-5, 2.2)))
+    body.add("geom", rgba=(0.1 + 0.2, 1, 0.5, 1.0), group=1, type="box", size=(1234567.0, 0.5, 2.0))
+    body.add("freejoint", name="f")
+    assert to_xml(root, meshdir=None) == (
+        '<mujoco model="a&amp;b">\n  <worldbody>\n'
+        '    <body name="b" pos="0 1e-05 2.2" quat="1 0 0 0">\n'
+        '      <geom type="box" group="1" size="1.23457e+06 0.5 2" rgba="0.3 1 0.5 1"/>\n'
+        '      <freejoint name="f"/>\n    </body>\n  </worldbody>\n</mujoco>\n')
+    body.add("geom", density=1000.0)
+    with pytest.raises(ValueError, match="density"):
+        to_xml(root)
 
 
 @pytest.mark.slow

@@ -45,11 +45,10 @@ def write_index(out_dir: str | Path) -> None:
     simulator versions that made them (settling runs MuJoCo's physics, so another MuJoCo
     gives other bytes)."""
     from cirn_mj.files import atomic_write
-    from cirn_mj.provenance import installed_version, mujoco_version
+    from cirn_mj.provenance import mujoco_version
     from cirn_mj.scenegen.pipeline import GENERATOR_VERSION
 
-    index = {"generator_version": GENERATOR_VERSION, "mujoco": mujoco_version(),
-             "dm-control": installed_version("dm-control"), "scenes": {}}
+    index = {"generator_version": GENERATOR_VERSION, "mujoco": mujoco_version(), "scenes": {}}
     for c in canonical_scenes():
         index["scenes"].setdefault(c.split, {}).setdefault(c.room_type, []).append(c.name)
     atomic_write(Path(out_dir) / "index.json", (json.dumps(index, indent=1) + "\n").encode())
