@@ -10,6 +10,8 @@ from __future__ import annotations
 import ctypes
 import importlib
 import os
+import threading
+from collections.abc import Callable
 
 from cirn_mj.errors import CirnError
 
@@ -70,3 +72,77 @@ def make_context(width: int, height: int):
         raise CirnError(f"cannot create an off-screen OpenGL context with MUJOCO_GL={backend!r} "
                         f"({error}); {_INSTALL_HINT}") from error
     return context
+
+
+# --- contexts kept for the next renderer, and the calls made once a view ---------------------
+
+# Idle contexts by (thread, width, height): a context stays current in the thread that used
+# it, so only that thread may take it again. A few per thread and size are plenty: renderers
+# come and go one room after another.
+_IDLE: dict[tuple[int, int, int], list] = {}
+_IDLE_PER_KEY = 2
+
+
+def acquire_context(width: int, height: int):
+    """A current off-screen GL context of at least `width` x `height`: one this thread gave
+    back (`release_context`), or a new one.
+
+    llvmpipe compiles the shaders a context draws with for that context: `MjrContext` took
+    89 ms in a fresh context against 1.2 in a used one (kitchen_test_00, 2026-12-18), and
+    the first views after it are slower too. MuJoCo sets the GL state it draws with on every render, and a
+    renderer frees its own buffers before it gives the context back (the caches are the
+    same, as `compare_generation` checks)."""
+    idle = _IDLE.get((threading.get_ident(), width, height))
+    if idle:
+        context = idle.pop()
+        context.make_current()
+        return context
+    return make_context(width, height)
+
+
+def release_context(context, width: int, height: int) -> None:
+    """Give back a context from `acquire_context` (its renderer's GL objects freed)."""
+    idle = _IDLE.setdefault((threading.get_ident(), width, height), [])
+    if len(idle) < _IDLE_PER_KEY:
+        idle.append(context)
+    else:
+        context.free()
+
+
+def _egl():
+    library = ctypes.CDLL("libEGL.so.1")
+    library.eglGetCurrentContext.restype = ctypes.c_void_p
+    library.eglGetProcAddress.restype = ctypes.c_void_p
+    library.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+    return library
+
+
+def current_switch(context) -> Callable[[], None]:
+    """`context.make_current`, skipped while `context` is already current in the calling
+    thread (EGL; with other backends it switches every time). A renderer makes its context
+    current before every view, in case another one drew in between; the check is one
+    plain C call where the switch goes through PyOpenGL's wrappers."""
+    handle = getattr(context, "_context", None)  # mujoco.egl.GLContext's EGLContext
+    if os.environ.get("MUJOCO_GL", "egl").lower() != "egl" or handle is None:
+        return context.make_current
+    mine = ctypes.cast(handle, ctypes.c_void_p).value
+    current = _egl().eglGetCurrentContext
+
+    def make_current() -> None:
+        if current() != mine:
+            context.make_current()
+
+    return make_current
+
+
+def gl_function(name: str, *argtypes):
+    """The GL entry point `name` (returning nothing) as a plain ctypes function, without
+    PyOpenGL's argument conversion and `glGetError` after every call; None where the
+    backend does not hand out entry points this way (EGL does)."""
+    if os.environ.get("MUJOCO_GL", "egl").lower() != "egl":
+        return None
+    try:
+        address = _egl().eglGetProcAddress(name.encode())
+    except (OSError, AttributeError):
+        return None
+    return ctypes.CFUNCTYPE(None, *argtypes)(address) if address else None

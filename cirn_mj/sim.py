@@ -34,7 +34,7 @@ import numpy as np
 
 from cirn_mj.detections import MIN_PIXELS, SEGMENT_ID_MASK, DetectionExtractor, Detections
 from cirn_mj.errors import CirnError
-from cirn_mj.gl import make_context
+from cirn_mj.gl import acquire_context, current_switch, gl_function, release_context
 from cirn_mj.scene import Scene, load_scene
 
 AGENT_RADIUS = 0.2
@@ -287,10 +287,16 @@ class _SegmentTarget:
             raise RuntimeError("segmentation framebuffer incomplete")
         # Rows of 2 * size bytes, unpadded (MuJoCo's context sets the same for its RGB rows).
         gl.glPixelStorei(self._PACK_ALIGNMENT, 1)
-        # Per view: PyOpenGL's raw entry points, without its argument conversion.
-        from OpenGL.raw.GL.VERSION.GL_1_0 import glReadPixels
-        from OpenGL.raw.GL.VERSION.GL_3_0 import glBindFramebuffer
-        self._bind_fbo, self._read_pixels = glBindFramebuffer, glReadPixels
+        # Per view: the plain entry points where the backend hands them out, else PyOpenGL's
+        # raw ones (without its argument conversion, with its error check).
+        uint, int_ = ctypes.c_uint, ctypes.c_int
+        self._bind_fbo = gl_function("glBindFramebuffer", uint, uint)
+        self._read_pixels = gl_function("glReadPixels", int_, int_, int_, int_, uint, uint,
+                                        ctypes.c_void_p)
+        if self._bind_fbo is None or self._read_pixels is None:
+            from OpenGL.raw.GL.VERSION.GL_1_0 import glReadPixels
+            from OpenGL.raw.GL.VERSION.GL_3_0 import glBindFramebuffer
+            self._bind_fbo, self._read_pixels = glBindFramebuffer, glReadPixels
 
     @classmethod
     def make(cls, size: int, mujoco_fbo: int, ids: np.ndarray) -> _SegmentTarget | None:
@@ -326,8 +332,9 @@ class _SegmentTarget:
 class SceneRenderer:
     """Off-screen renderer of a scene's ego views: RGB, instance segmentation, detections.
 
-    Owns an OpenGL context (made current before every call, so several renderers and
-    `mujoco.Renderer`s can live in one process). Use as a context manager or call `close`.
+    Holds an OpenGL context (made current before every call, so several renderers and
+    `mujoco.Renderer`s can live in one process), taken from and given back to this thread's
+    idle ones (`gl.acquire_context`). Use as a context manager or call `close`.
     """
 
     def __init__(self, scene: Scene | str | os.PathLike, size: int = IMAGE_SIZE,
@@ -346,7 +353,8 @@ class SceneRenderer:
         self.data = data if data is not None else mujoco.MjData(self.model)
         self.instances = self.scene.instances
 
-        self._gl = make_context(self.size, self.size)
+        self._gl = acquire_context(self.size, self.size)
+        self._make_current = current_switch(self._gl)
         self._con = mujoco.MjrContext(self.model, mujoco.mjtFontScale.mjFONTSCALE_150)
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._con)
         self._rect = mujoco.MjrRect(0, 0, self.size, self.size)
@@ -371,7 +379,8 @@ class SceneRenderer:
             flags[flag] = 0
         # mjr_render renders from the average of the two eye cameras; overwriting both with
         # the same pose gives a mono view. The frustum (fovy, near, far) stays as computed.
-        self._eyes = (self._seg_scene.camera[0], self._seg_scene.camera[1])
+        self._eyes = tuple((eye.pos, eye.forward, eye.up)  # views of the structs' fields
+                           for eye in (self._seg_scene.camera[0], self._seg_scene.camera[1]))
         self._segid_to_shifted = self._segment_lookup()
         # `optimise` (the default) turns on the speed-ups that leave every id as it was:
         # frustum culling and a framebuffer of the segmentation pass's own (`_FrustumCull`,
@@ -428,7 +437,7 @@ class SceneRenderer:
     def sync(self, aabbs: dict[int, np.ndarray] | None = None) -> None:
         """Show the world as `data` holds it now (objects that moved), with the boxes of the
         instances in `aabbs` (index -> world AABB) replaced, for the detections' distances."""
-        self._gl.make_current()
+        self._make_current()
         ngeom = self._seg_scene.ngeom
         mujoco.mjv_updateScene(self.model, self.data, self._option, None, self._camera,
                                mujoco.mjtCatBit.mjCAT_ALL, self._seg_scene)
@@ -443,12 +452,12 @@ class SceneRenderer:
 
     def _render_ids(self, pose: Pose) -> np.ndarray:
         """Flat segment colour ids of the view (0: background), bottom row first as GL reads."""
-        self._gl.make_current()
+        self._make_current()
         pos, forward, up = pose.camera_pos, pose.forward, pose.up
-        for eye in self._eyes:
-            eye.pos[:] = pos
-            eye.forward[:] = forward
-            eye.up[:] = up
+        for eye_pos, eye_forward, eye_up in self._eyes:
+            eye_pos[:] = pos
+            eye_forward[:] = forward
+            eye_up[:] = up
         if self._target is not None:
             self._target.bind()
         try:
@@ -500,7 +509,7 @@ class SceneRenderer:
 
     def render_rgb(self, pose: Pose) -> np.ndarray:
         """(H, W, 3) uint8 colour image, top row first, lit as MuJoCo lights the scene."""
-        self._gl.make_current()
+        self._make_current()
         set_pose(self.model, self.data, pose)
         mujoco.mjv_updateScene(self.model, self.data, self._option, None, self._camera,
                                mujoco.mjtCatBit.mjCAT_ALL, self._rgb_scene)
@@ -513,13 +522,13 @@ class SceneRenderer:
 
     def close(self) -> None:
         if self._con is not None:
-            self._gl.make_current()
+            self._make_current()
             if self._target is not None:
                 self._target.free()
                 self._target = None
             self._con.free()
             self._con = None
-            self._gl.free()
+            release_context(self._gl, self.size, self.size)
 
     def __enter__(self) -> SceneRenderer:
         return self

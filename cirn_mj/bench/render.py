@@ -60,10 +60,10 @@ def time_limit(renderer: SceneRenderer, poses: Sequence[Pose]) -> float:
     mujoco.mjr_readPixels(pixels, None, rect, con)
     start = time.perf_counter()
     for pos, forward, up in frames:
-        for eye in eyes:
-            eye.pos[:] = pos
-            eye.forward[:] = forward
-            eye.up[:] = up
+        for eye_pos, eye_forward, eye_up in eyes:
+            eye_pos[:] = pos
+            eye_forward[:] = forward
+            eye_up[:] = up
         mujoco.mjr_render(rect, scn, con)
         mujoco.mjr_readPixels(pixels, None, rect, con)
     return time.perf_counter() - start
