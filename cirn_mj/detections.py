@@ -96,6 +96,7 @@ class DetectionExtractor:
 
         self._extract, self._lanes = extract, LANES
         self._no_words = np.zeros(0, dtype=np.uint64)
+        self._words_of, self._words = None, self._no_words  # the last image and its words
         self._n_labels = len(self.class_ids) + 1
         self._identity = np.arange(self._n_labels, dtype=np.intp)  # label + 1 -> itself
         self._checked_lookup = None  # the last segment lookup found in range (the renderer's)
@@ -129,10 +130,13 @@ class DetectionExtractor:
     def _detections(self, ids: np.ndarray, lookup: np.ndarray, mask: int,
                     camera_pos: np.ndarray) -> Detections:
         lanes = self._lanes.get(ids.itemsize)
-        # Whole words only where every row is a whole number of aligned words.
-        words = (ids.view(np.uint64) if lanes is not None and ids.flags.c_contiguous
-                 and (self.width * ids.itemsize) % 8 == 0 and ids.ctypes.data % 8 == 0
-                 else self._no_words)
+        if ids is not self._words_of:  # a renderer hands in the same buffer every view
+            # Whole words only where every row is a whole number of aligned words.
+            self._words = (ids.view(np.uint64) if lanes is not None and ids.flags.c_contiguous
+                           and (self.width * ids.itemsize) % 8 == 0
+                           and ids.ctypes.data % 8 == 0 else self._no_words)
+            self._words_of = ids
+        words = self._words
         instance, boxes, pixels, distance = self._extract(
             ids, words, lanes if lanes is not None else np.uint64(0), lookup, mask, self.width,
             self._tally, self.min_pixels, self.flip_rows, self.aabbs,

@@ -78,6 +78,8 @@ class CollisionChecker:
         d.qpos[self._qx], d.qpos[self._qy] = x, y
         mujoco.mj_kinematics(self.model, d)
         mujoco.mj_collision(self.model, d)
+        if d.ncon == 0:  # most sweep points: nothing to look through
+            return False
         contacts = d.contact[: d.ncon]
         touching = ((contacts.geom1 == self._geom) | (contacts.geom2 == self._geom)) \
             & (contacts.dist < 0)
