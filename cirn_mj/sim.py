@@ -25,6 +25,7 @@ draws into a framebuffer of its own, sized and formatted for ids (`_SegmentTarge
 from __future__ import annotations
 
 import ctypes
+import functools
 import math
 import os
 from dataclasses import dataclass
@@ -83,14 +84,24 @@ class Pose:
 
     @property
     def forward(self) -> np.ndarray:
-        h, p = math.radians(self.heading_deg), math.radians(self.horizon_deg)
-        return np.array([math.cos(h) * math.cos(p), math.sin(h) * math.cos(p), -math.sin(p)])
+        """The camera's viewing direction (read-only: shared by poses that look alike)."""
+        return _camera_axes(self.heading_deg, self.horizon_deg)[0]
 
     @property
     def up(self) -> np.ndarray:
         """The camera's up vector: forward pitched up by 90 degrees (never ill-defined)."""
-        h, p = math.radians(self.heading_deg), math.radians(self.horizon_deg)
-        return np.array([math.cos(h) * math.sin(p), math.sin(h) * math.sin(p), math.cos(p)])
+        return _camera_axes(self.heading_deg, self.horizon_deg)[1]
+
+
+@functools.lru_cache(maxsize=4096)
+def _camera_axes(heading_deg: float, horizon_deg: float) -> tuple[np.ndarray, np.ndarray]:
+    """forward and up of a camera at `heading_deg`, `horizon_deg`, made once per direction:
+    a room's cache renders each of its 16 directions a hundred times and more."""
+    h, p = math.radians(heading_deg), math.radians(horizon_deg)
+    forward = np.array([math.cos(h) * math.cos(p), math.sin(h) * math.cos(p), -math.sin(p)])
+    up = np.array([math.cos(h) * math.sin(p), math.sin(h) * math.sin(p), math.cos(p)])
+    forward.flags.writeable = up.flags.writeable = False
+    return forward, up
 
 
 def add_agent(spec: mujoco.MjSpec) -> None:
@@ -450,10 +461,10 @@ class SceneRenderer:
 
     # --- rendering -----------------------------------------------------------------------
 
-    def _render_ids(self, pose: Pose) -> np.ndarray:
-        """Flat segment colour ids of the view (0: background), bottom row first as GL reads."""
+    def _render_ids(self, pos: np.ndarray, forward: np.ndarray, up: np.ndarray) -> np.ndarray:
+        """Flat segment colour ids of the view from a camera at `pos` looking along `forward`
+        (a pose's `camera_pos`, `forward`, `up`), bottom row first as GL reads; 0: nothing."""
         self._make_current()
-        pos, forward, up = pose.camera_pos, pose.forward, pose.up
         for eye_pos, eye_forward, eye_up in self._eyes:
             eye_pos[:] = pos
             eye_forward[:] = forward
@@ -487,17 +498,19 @@ class SceneRenderer:
 
     def detect(self, pose: Pose) -> Detections:
         """The instances visible from `pose`, with boxes, pixel counts and distances."""
-        return self._extract.from_segment_ids(self._render_ids(pose), self._segid_to_shifted,
-                                              pose.camera_pos)
+        pos = pose.camera_pos
+        return self._extract.from_segment_ids(self._render_ids(pos, pose.forward, pose.up),
+                                              self._segid_to_shifted, pos)
 
     def render_segmentation(self, pose: Pose) -> np.ndarray:
         """(H, W) int32 instance index per pixel, top row first; -1 for nothing or the shell."""
-        return self._labels(self._render_ids(pose))
+        return self._labels(self._render_ids(pose.camera_pos, pose.forward, pose.up))
 
     def detect_and_segment(self, pose: Pose) -> tuple[Detections, np.ndarray]:
         """`detect` and `render_segmentation` of one view from a single render."""
-        ids = self._render_ids(pose)
-        det = self._extract.from_segment_ids(ids, self._segid_to_shifted, pose.camera_pos)
+        pos = pose.camera_pos
+        ids = self._render_ids(pos, pose.forward, pose.up)
+        det = self._extract.from_segment_ids(ids, self._segid_to_shifted, pos)
         return det, self._labels(ids)
 
     def _labels(self, ids: np.ndarray) -> np.ndarray:

@@ -28,7 +28,8 @@ def graph_poses(scene, step: int) -> list[Pose]:
 
 def ids(renderer: SceneRenderer, pose: Pose) -> np.ndarray:
     """The view's segment ids as plain integers (the plain path's pixels carry alpha)."""
-    return renderer._render_ids(pose).astype(np.uint32) & SEGMENT_ID_MASK
+    view = renderer._render_ids(pose.camera_pos, pose.forward, pose.up)
+    return view.astype(np.uint32) & SEGMENT_ID_MASK
 
 
 def same_detections(a, b) -> bool:

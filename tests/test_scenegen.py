@@ -197,6 +197,39 @@ def test_settling_bakes_simulated_rest_poses():
 
 
 @pytest.mark.scenegen
+def test_a_layout_rejected_before_settling_fails_the_full_check_too():
+    """The floor check before settling uses the fixed pieces only; where it rejects an
+    attempt, settling it and checking every box (as before that shortcut) rejects it too,
+    with the fixed pieces' boxes exactly as the final check sees them."""
+    from cirn_mj.scenegen.compose import compose, mesh_files, to_xml
+    from cirn_mj.scenegen.pipeline import body_aabbs, instance_aabbs, reachable_fraction
+    from cirn_mj.scenegen.planner import PlacementError
+    from cirn_mj.scenegen.settle import free_world, settle_stage
+
+    rejected = 0
+    for seed in range(40):
+        try:
+            layout = plan_layout("kitchen", seed)
+        except PlacementError:
+            continue
+        world = free_world(layout)
+        fixed = [p.name for p in layout.placements if p.kind != "small"]
+        early = body_aabbs(*world, fixed)
+        if reachable_fraction(layout, early) >= MIN_REACHABLE:
+            continue
+        settled = layout.with_placements(settle_stage(layout, world))
+        root = compose(settled, "check")
+        boxes = instance_aabbs(to_xml(root, meshdir=None), mesh_files(root),
+                               [p.name for p in settled.placements])
+        assert {name: boxes[name] for name in fixed} == early
+        assert reachable_fraction(settled, boxes) <= reachable_fraction(layout, early) < MIN_REACHABLE
+        rejected += 1
+        if rejected == 3:
+            break
+    assert rejected == 3
+
+
+@pytest.mark.scenegen
 def test_seed_changes_the_scene_and_same_seed_does_not():
     a, b, c = generate_scene("bedroom", 1), generate_scene("bedroom", 1), generate_scene("bedroom", 2)
     assert a.xml == b.xml and manifest_bytes(a.manifest) == manifest_bytes(b.manifest)
