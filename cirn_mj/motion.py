@@ -399,15 +399,19 @@ class PhysicsMover(Mover):
         n = d.ncon
         if n == 0:
             return False
-        geom, dist = d.contact.geom[:n], d.contact.dist[:n]
+        contact = d.contact  # the bindings make a new view of the list at every access
+        geom = contact.geom[:n]
         mine = geom == self._agent_geom  # (n, 2): which side of each contact is the agent
-        near = mine.any(axis=1) & (dist < CONTACT_MARGIN)
+        near = mine.any(axis=1)
+        if not near.any():  # most steps: only the objects touch what they stand on
+            return False
+        near &= contact.dist[:n] < CONTACT_MARGIN
         if not near.any():
             return False
         agent_first = mine[near, 0]
         other = np.where(agent_first, geom[near, 1], geom[near, 0])
         # MuJoCo's contact normal points from geom1 to geom2: turn it to point away from the agent.
-        normal = d.contact.frame[:n][near, :2] * np.where(agent_first, 1.0, -1.0)[:, None]
+        normal = contact.frame[:n][near, :2] * np.where(agent_first, 1.0, -1.0)[:, None]
         ahead = normal @ np.asarray(direction) > 0.25 * np.hypot(normal[:, 0], normal[:, 1])
         return bool((self._fixed_geom[other] & ahead).any())
 

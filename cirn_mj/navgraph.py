@@ -14,6 +14,7 @@ where it could not walk to the rest of the room.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -143,10 +144,17 @@ class NavGraph:
     def nearest_state(self, x: float, y: float, heading_deg: float, horizon_deg: float) -> int:
         """The graph state closest to a continuous pose: the nearest free cell, the nearest
         of the headings and of the horizons (continuous motion reads goal distances here)."""
-        d2 = (self.cells[:, 0] * GRID - x) ** 2 + (self.cells[:, 1] * GRID - y) ** 2
+        metres = self._cell_metres
+        d2 = (metres[:, 0] - x) ** 2 + (metres[:, 1] - y) ** 2
         heading = int(round(heading_deg / 45.0)) % HEADINGS
         horizon = int(np.argmin([abs(h - horizon_deg) for h in HORIZONS]))
         return self.state_of(int(np.argmin(d2)), heading, horizon)
+
+    @functools.cached_property
+    def _cell_metres(self) -> np.ndarray:
+        """(n_cells, 2) each cell's x, y in metres (`nearest_state` reads it every physics
+        action; the graph's cells never change)."""
+        return self.cells * GRID
 
     def cell_xy(self, states) -> np.ndarray:
         """(n, 2) metres: the position of each state's cell."""
