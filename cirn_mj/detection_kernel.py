@@ -9,7 +9,8 @@ import numba
 import numpy as np
 
 # A pixel value repeated in every lane of a uint64 word, by pixel size in bytes.
-LANES = {2: np.uint64(0x0001_0001_0001_0001), 4: np.uint64(0x0000_0001_0000_0001)}
+LANES = {1: np.uint64(0x0101_0101_0101_0101), 2: np.uint64(0x0001_0001_0001_0001),
+         4: np.uint64(0x0000_0001_0000_0001)}
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
@@ -36,9 +37,11 @@ def tally_segments(ids, words, lanes, lookup, mask, width, tally):
 
     `ids` (flat, row after row of `width`): a pixel's label is `lookup[ids & mask]` (0 for
     nothing). Runs are cut on the ids themselves, so one id per run is looked up. `words`,
-    when not empty, is `ids` seen as uint64 (rows a whole number of words): a word equal to
-    the current run's id in every lane (`id * lanes`) is skipped whole, so the pass costs
-    about one comparison per word, not per pixel; runs are some 60 pixels long here.
+    when not empty, is the whole of `ids` seen as uint64: a word equal to the current run's
+    id in every lane (`id * lanes`) is skipped whole, so the pass costs about one comparison
+    per word, not per pixel; runs are some 60 pixels long here. A row need not be a whole
+    number of words (300 one-byte ids): the pixels before its first whole word and after
+    its last are compared one by one.
     """
     height = len(ids) // width
     per_word = len(ids) // len(words) if len(words) else 0
@@ -47,21 +50,28 @@ def tally_segments(ids, words, lanes, lookup, mask, width, tally):
         end = base + width
         value = ids[base]
         start = base
+        i = base + 1  # the next pixel to compare
         if per_word:
-            repeated = numba.uint64(value) * lanes
-            for w in range(base // per_word, end // per_word):
-                if words[w] == repeated:
-                    continue
-                for i in range(w * per_word, (w + 1) * per_word):
+            first, last = (i + per_word - 1) // per_word, end // per_word  # whole words
+            if first < last:
+                for i in range(base + 1, first * per_word):
                     if ids[i] != value:
                         _add_run(value, row, start - base, i - 1 - base, lookup, mask, tally)
                         value, start = ids[i], i
-                        repeated = numba.uint64(value) * lanes
-        else:
-            for i in range(base + 1, end):
-                if ids[i] != value:
-                    _add_run(value, row, start - base, i - 1 - base, lookup, mask, tally)
-                    value, start = ids[i], i
+                repeated = numba.uint64(value) * lanes
+                for w in range(first, last):
+                    if words[w] == repeated:
+                        continue
+                    for i in range(w * per_word, (w + 1) * per_word):
+                        if ids[i] != value:
+                            _add_run(value, row, start - base, i - 1 - base, lookup, mask, tally)
+                            value, start = ids[i], i
+                            repeated = numba.uint64(value) * lanes
+                i = last * per_word
+        for i in range(i, end):
+            if ids[i] != value:
+                _add_run(value, row, start - base, i - 1 - base, lookup, mask, tally)
+                value, start = ids[i], i
         _add_run(value, row, start - base, width - 1, lookup, mask, tally)
 
 

@@ -115,7 +115,7 @@ class DetectionExtractor:
 
     def from_segment_ids(self, ids: np.ndarray, lookup: np.ndarray,
                          camera_pos: np.ndarray) -> Detections:
-        """Detections in a flat image of segment ids (uint16, or uint32 RGBA pixels whose
+        """Detections in a flat image of segment ids (uint8, uint16, or uint32 RGBA pixels whose
         alpha lies above `SEGMENT_ID_MASK`), `lookup[id]` = instance index + 1 (0: nothing;
         ids past its end read its last entry). `ids` should be contiguous.
         """
@@ -131,10 +131,10 @@ class DetectionExtractor:
                     camera_pos: np.ndarray) -> Detections:
         lanes = self._lanes.get(ids.itemsize)
         if ids is not self._words_of:  # a renderer hands in the same buffer every view
-            # Whole words only where every row is a whole number of aligned words.
+            # Words where the whole image is a whole number of aligned words.
             self._words = (ids.view(np.uint64) if lanes is not None and ids.flags.c_contiguous
-                           and (self.width * ids.itemsize) % 8 == 0
-                           and ids.ctypes.data % 8 == 0 else self._no_words)
+                           and ids.nbytes % 8 == 0 and ids.ctypes.data % 8 == 0
+                           else self._no_words)
             self._words_of = ids
         words = self._words
         instance, boxes, pixels, distance = self._extract(

@@ -204,14 +204,19 @@ def cache_bytes(cache: SceneCache) -> bytes:
     """The `.npz` file of a cache, as bytes (so that a Ray task can hand a cache back)."""
     meta = {"version": CACHE_VERSION, "scene": cache.scene.name, "key": cache.key,
             "build_seconds": cache.build_seconds, "mujoco": mujoco_version()}
+    arrays = {"meta": np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8),
+              "cells": cache.graph.cells, "next_state": cache.graph.next_state,
+              "visible": np.packbits(cache.graph.visible, axis=1),
+              "n_instances": np.int64(cache.graph.visible.shape[1]),
+              "det_offsets": cache.det_offsets, "det_instance": cache.det_instance,
+              "det_boxes": cache.det_boxes, "det_pixels": cache.det_pixels,
+              "det_distance": cache.det_distance}
+    # np.savez_compressed's archive at zlib's fastest level: 16 -> 4 ms a room, 5% larger
     buffer = io.BytesIO()
-    np.savez_compressed(buffer, meta=np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8),
-                        cells=cache.graph.cells, next_state=cache.graph.next_state,
-                        visible=np.packbits(cache.graph.visible, axis=1),
-                        n_instances=np.int64(cache.graph.visible.shape[1]),
-                        det_offsets=cache.det_offsets, det_instance=cache.det_instance,
-                        det_boxes=cache.det_boxes, det_pixels=cache.det_pixels,
-                        det_distance=cache.det_distance)
+    with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED, compresslevel=1) as archive:
+        for name, array in arrays.items():
+            with archive.open(f"{name}.npy", "w", force_zip64=True) as member:
+                np.lib.format.write_array(member, np.asanyarray(array), allow_pickle=False)
     return buffer.getvalue()
 
 

@@ -63,6 +63,7 @@ class CollisionChecker:
         self._qx = self.model.jnt_qposadr[self.model.joint(AGENT_JOINTS[0]).id]
         self._qy = self.model.jnt_qposadr[self.model.joint(AGENT_JOINTS[1]).id]
         self._geom = self.model.geom(AGENT_GEOM).id
+        self._qpos = self.data.qpos  # a view of the data's buffer, made once (not per check)
         self._cache: dict[tuple[int, int], bool] = {}
 
     def collides(self, x: float, y: float) -> bool:
@@ -76,7 +77,7 @@ class CollisionChecker:
     def touches(self, x: float, y: float) -> bool:
         """Whether the cylinder at exactly (x, y) overlaps a scene geom (continuous poses)."""
         d = self.data
-        d.qpos[self._qx], d.qpos[self._qy] = x, y
+        self._qpos[self._qx], self._qpos[self._qy] = x, y
         mujoco.mj_kinematics(self.model, d)
         mujoco.mj_collision(self.model, d)
         if d.ncon == 0:  # most sweep points: nothing to look through
@@ -87,9 +88,22 @@ class CollisionChecker:
         return bool(np.any(touching))
 
     def path_free(self, a: tuple[float, float], b: tuple[float, float]) -> bool:
+        """Whether the cylinder touches nothing at points at most `SWEEP_STEP` apart from
+        `a` to `b` (both included, from `a` on; the first touch ends the sweep)."""
         n = max(1, math.ceil(math.dist(a, b) / SWEEP_STEP))
-        return not any(self.collides(a[0] + (b[0] - a[0]) * t / n, a[1] + (b[1] - a[1]) * t / n)
-                       for t in range(n + 1))
+        # `collides` inlined (a scene's graph sweeps some 5,000 points): the same points,
+        # keys and order
+        ax, ay, dx, dy = a[0], a[1], b[0] - a[0], b[1] - a[1]
+        cache, touches = self._cache, self.touches
+        for t in range(n + 1):
+            x, y = ax + dx * t / n, ay + dy * t / n
+            key = (round(x * 1000), round(y * 1000))
+            hit = cache.get(key)
+            if hit is None:
+                hit = cache[key] = touches(x, y)
+            if hit:
+                return False
+        return True
 
 
 @dataclass
@@ -245,11 +259,11 @@ def build_transitions(scene: Scene, model: mujoco.MjModel | None = None
     candidates = [(int(a), int(b)) for a, b in zip(i[inside], j[inside])]
     free = [c for c in candidates if not checker.collides(c[0] * GRID, c[1] * GRID)]
     free_set = set(free)
+    steps = [heading_step(h) for h in range(HEADINGS)]
     moves: dict[tuple[int, int], list[tuple[int, int] | None]] = {}
     for c in free:
         row = []
-        for h in range(HEADINGS):
-            di, dj = heading_step(h)
+        for di, dj in steps:
             n = (c[0] + di, c[1] + dj)
             ok = n in free_set and checker.path_free((c[0] * GRID, c[1] * GRID),
                                                      (n[0] * GRID, n[1] * GRID))
@@ -274,16 +288,20 @@ def build_transitions(scene: Scene, model: mujoco.MjModel | None = None
             best = group
     cells = sorted(best)
     index = {c: k for k, c in enumerate(cells)}
+    # The table at once, axes (cell, heading, horizon) in `NavGraph.state_of`'s order.
+    ahead = np.array([[-1 if t is None else index[t] for t in moves[c]] for c in cells],
+                     dtype=np.int64).reshape(len(cells), HEADINGS, 1)
+    k = np.arange(len(cells)).reshape(-1, 1, 1)
+    h = np.arange(HEADINGS).reshape(1, -1, 1)
+    v = np.arange(len(HORIZONS)).reshape(1, 1, -1)
+    state = NavGraph.state_of(k, h, v)
     nxt = np.empty((len(cells) * STATES_PER_CELL, DONE), dtype=np.int32)
-    for k, c in enumerate(cells):
-        for h in range(HEADINGS):
-            for v in range(len(HORIZONS)):
-                s = NavGraph.state_of(k, h, v)
-                target = moves[c][h]
-                nxt[s, MOVE_AHEAD] = NavGraph.state_of(index[target], h, v) if target else s
-                nxt[s, ROTATE_LEFT] = NavGraph.state_of(k, (h + 1) % HEADINGS, v)
-                nxt[s, ROTATE_RIGHT] = NavGraph.state_of(k, (h - 1) % HEADINGS, v)
-                nxt[s, LOOK_UP] = NavGraph.state_of(k, h, max(v - 1, 0))
-                nxt[s, LOOK_DOWN] = NavGraph.state_of(k, h, min(v + 1, len(HORIZONS) - 1))
+    columns = {MOVE_AHEAD: np.where(ahead >= 0, NavGraph.state_of(ahead, h, v), state),
+               ROTATE_LEFT: NavGraph.state_of(k, (h + 1) % HEADINGS, v),
+               ROTATE_RIGHT: NavGraph.state_of(k, (h - 1) % HEADINGS, v),
+               LOOK_UP: NavGraph.state_of(k, h, np.maximum(v - 1, 0)),
+               LOOK_DOWN: NavGraph.state_of(k, h, np.minimum(v + 1, len(HORIZONS) - 1))}
+    for action, column in columns.items():
+        nxt[:, action] = np.broadcast_to(column, state.shape).reshape(-1)
     return np.array(cells, dtype=np.int32).reshape(-1, 2), nxt
 

@@ -16,6 +16,7 @@ from cirn_mj.navcache import build_scene_cache, cache_bytes
 from cirn_mj.navgraph import NavGraph, build_transitions
 from cirn_mj.scene import load_scene
 from cirn_mj.sim import Pose, SceneRenderer
+from synthetic_scene import write_synthetic_scene
 
 SCENES = ("bathroom_test_00", "kitchen_test_00")  # the smallest bathroom; a busy kitchen
 
@@ -50,6 +51,24 @@ def test_speed_ups_are_on(pair):
     _, plain, fast = pair
     assert fast._cull is not None and fast._target is not None
     assert plain._cull is None and plain._target is None
+    assert fast._target._ids.dtype == np.uint8  # under 256 geoms: one byte an id
+
+
+def test_ids_past_one_byte_take_two(tmp_path):
+    """A room of more than 255 geoms has ids past 255: its pass keeps two bytes an id and
+    still gives the plain path's ids, the high ones included."""
+    scene = load_scene(write_synthetic_scene(tmp_path, n_instances=80, geoms_per_instance=4))
+    rng = np.random.default_rng(2)
+    with SceneRenderer(scene, optimise=False) as plain, SceneRenderer(scene) as fast:
+        assert fast._seg_scene.ngeom > 255 and fast._target._ids.dtype == np.uint16
+        highest = 0
+        for _ in range(40):
+            pose = Pose(float(rng.uniform(0.3, 3.7)), float(rng.uniform(0.3, 2.7)),
+                        45.0 * int(rng.integers(8)), 30.0 * int(rng.integers(2)))
+            expected = ids(plain, pose)
+            assert np.array_equal(expected, ids(fast, pose)), pose
+            highest = max(highest, int(expected.max()))
+        assert highest > 255
 
 
 def test_ids_and_detections_match_the_plain_path(pair):

@@ -175,22 +175,26 @@ def test_extractor_on_random_blobs(flip):
     assert_matches_reference(dets, seg, min_pixels=3)
 
 
-@pytest.mark.parametrize("width", [52, 53])  # rows of whole uint64 words, and not
+@pytest.mark.parametrize("width", [52, 53, 64])  # rows of whole uint64 words, and not
 def test_segment_ids_match_the_reference_word_by_word_or_not(width):
-    """`from_segment_ids` on uint16 ids (read a word of four at a time where rows allow)
-    and on uint32 RGBA pixels with alpha above the ids, against the label image's
-    reference. Long runs, one-pixel runs and ids past the lookup's end all occur."""
+    """`from_segment_ids` on uint8 and uint16 ids (read a word of eight or four at a time,
+    rows starting and ending inside words or not) and on uint32 RGBA pixels with alpha
+    above the ids, against the label image's reference. Long runs, one-pixel runs and ids
+    past the lookup's end all occur."""
     rng = np.random.default_rng(5)
-    h, n = 29, 5
+    h, n = 30, 5  # 52 x 30 one-byte ids: whole words, rows starting inside them
     lookup = np.array([0, 0, 1, 2, 3, 4, 5, 0])  # ids 2..6: instances 0..4; 1, 7, past: none
     ids = np.ones((h, width), dtype=np.uint16)
     for _ in range(12):
         y, x = rng.integers(0, h - 2), rng.integers(0, width - 2)
         ids[y:y + rng.integers(1, 12), x:x + rng.integers(1, 30)] = rng.integers(0, 10)
     ids[rng.random((h, width)) < 0.03] = 9  # single pixels past the lookup: nothing
+    speckle = rng.random((h, width)) < 0.1  # and any id, so that runs end at every column
+    ids[speckle] = rng.integers(0, 10, int(speckle.sum()))
     seg = np.take(lookup, ids, mode="clip") - 1
     extractor = DetectionExtractor(np.arange(n), np.zeros((n, 6)), h, width, min_pixels=2)
-    for pixels in (ids.reshape(-1), (ids.astype(np.uint32) | 0xFF000000).reshape(-1)):
+    for pixels in (ids.astype(np.uint8).reshape(-1), ids.reshape(-1),
+                   (ids.astype(np.uint32) | 0xFF000000).reshape(-1)):
         dets = extractor.from_segment_ids(pixels, lookup, np.zeros(3))
         assert_matches_reference(dets, seg, min_pixels=2)
     with pytest.raises(ValueError, match="0..5"):  # would write past the tallies

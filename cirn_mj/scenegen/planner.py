@@ -59,6 +59,7 @@ class RoomPlanner:
         self.wall_spans: dict[int, list[tuple[float, float, float, float]]] = {}
         self.surfaces: list[WorldSurface] = []
         self.wall_of: dict[str, tuple[int, float]] = {}  # fixture name -> (wall edge, u)
+        self._boxes: dict[str, np.ndarray] = {}  # placement name -> its world AABB, once
         self._counts: Counter[str] = Counter()
         for o in layout.openings:
             self.wall_spans.setdefault(o.edge, []).append((o.u0 - 0.05, o.u1 + 0.05, o.z0, o.z1))
@@ -260,7 +261,9 @@ class RoomPlanner:
         for p in self.placements:
             if p.name == support or p.kind == "small":
                 continue
-            other = rotated_bounds(p.model, p.pos, p.yaw)
+            other = self._boxes.get(p.name)
+            if other is None:  # placements never move here: each box is made once
+                other = self._boxes[p.name] = rotated_bounds(p.model, p.pos, p.yaw)
             if all(aabb[i] < other[i + 3] and other[i] < aabb[i + 3] for i in range(3)):
                 return True
         return False
