@@ -64,7 +64,8 @@ def tally_segments(ids, words, lanes, lookup, mask, width, tally):
                         continue
                     for i in range(w * per_word, (w + 1) * per_word):
                         if ids[i] != value:
-                            _add_run(value, row, start - base, i - 1 - base, lookup, mask, tally)
+                            _add_run(value, row, start - base, i - 1 - base, lookup, mask,
+                                     tally)
                             value, start = ids[i], i
                             repeated = numba.uint64(value) * lanes
                 i = last * per_word

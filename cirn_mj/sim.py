@@ -256,8 +256,9 @@ class _FrustumCull:
 
 class _SegmentTarget:
     """The segmentation pass's own framebuffer: colour GL_R8 or GL_RG8 (below), depth
-    GL_DEPTH_COMPONENT32F, exactly the image's size. mjr_render draws into whatever framebuffer is bound (and
-    binds MuJoCo's offscreen one again when done, which the RGB path keeps using).
+    GL_DEPTH_COMPONENT32F, exactly the image's size. mjr_render draws into whatever
+    framebuffer is bound (and binds MuJoCo's offscreen one again when done, which the RGB
+    path keeps using).
 
     MuJoCo's offscreen buffer (RGBA8, 32-bit float depth with 8-bit stencil, the model's
     offwidth x offheight, 640 x 640 for 300-pixel views) costs llvmpipe more than the ids
@@ -277,7 +278,8 @@ class _SegmentTarget:
     `ids` is the buffer read into, uint8 (GL_R8) or uint16 (GL_RG8).
     """
 
-    _FORMATS = {1: (0x1903, 0x8229), 2: (0x8227, 0x822B)}  # itemsize: (GL_RED, GL_R8), (GL_RG, GL_RG8)
+    # id itemsize: (read format, colour format): (GL_RED, GL_R8), (GL_RG, GL_RG8)
+    _FORMATS = {1: (0x1903, 0x8229), 2: (0x8227, 0x822B)}
     _DEPTH32F = 0x8CAC
     _FRAMEBUFFER, _READ_FRAMEBUFFER, _RENDERBUFFER = 0x8D40, 0x8CA8, 0x8D41
     _COLOR0, _DEPTH, _COMPLETE, _PACK_ALIGNMENT = 0x8CE0, 0x8D00, 0x8CD5, 0x0D05
@@ -420,7 +422,8 @@ class SceneRenderer:
         self._read_rgba = _raw_read_pixels() if self.model.vis.quality.offsamples == 0 else None
         self._rgba_pointer = ctypes.c_void_p(self._rgba.ctypes.data)
         # One byte an id where every id fits (see `_SegmentTarget`); ids are segid + 1.
-        target_ids = np.empty(n_pixels, dtype=np.uint8 if self._seg_scene.ngeom < 256 else np.uint16)
+        one_byte = self._seg_scene.ngeom < 256
+        target_ids = np.empty(n_pixels, dtype=np.uint8 if one_byte else np.uint16)
         self._target = (_SegmentTarget.make(self.size, self._con.offFBO, target_ids)
                         if self.optimise and self._read_rgba is not None else None)
         self._extract = DetectionExtractor(self.scene.class_ids, self.scene.aabbs, self.size,
