@@ -29,6 +29,17 @@ def _add_run(value, row, col, end_col, lookup, mask, tally):
     tally[0, label] += end_col - col + 1
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def _cut_runs(ids, lo, hi, value, start, row, base, lookup, mask, tally):
+    """Pixels lo..hi-1 of the row starting at `base`, in the run of `value` that began at
+    `start`: each run they end goes into the tally; returns the run still open."""
+    for i in range(lo, hi):
+        if ids[i] != value:
+            _add_run(value, row, start - base, i - 1 - base, lookup, mask, tally)
+            value, start = ids[i], i
+    return value, start
+
+
 @numba.njit(cache=True, nogil=True)
 def tally_segments(ids, words, lanes, lookup, mask, width, tally):
     """Each label's pixel count, lowest and highest stored row, first and last column into
@@ -48,31 +59,21 @@ def tally_segments(ids, words, lanes, lookup, mask, width, tally):
     for row in range(height):
         base = row * width
         end = base + width
-        value = ids[base]
-        start = base
+        value, start = ids[base], base
         i = base + 1  # the next pixel to compare
         if per_word:
             first, last = (i + per_word - 1) // per_word, end // per_word  # whole words
             if first < last:
-                for i in range(base + 1, first * per_word):
-                    if ids[i] != value:
-                        _add_run(value, row, start - base, i - 1 - base, lookup, mask, tally)
-                        value, start = ids[i], i
+                value, start = _cut_runs(ids, i, first * per_word, value, start, row, base,
+                                         lookup, mask, tally)
                 repeated = numba.uint64(value) * lanes
                 for w in range(first, last):
-                    if words[w] == repeated:
-                        continue
-                    for i in range(w * per_word, (w + 1) * per_word):
-                        if ids[i] != value:
-                            _add_run(value, row, start - base, i - 1 - base, lookup, mask,
-                                     tally)
-                            value, start = ids[i], i
-                            repeated = numba.uint64(value) * lanes
+                    if words[w] != repeated:
+                        value, start = _cut_runs(ids, w * per_word, (w + 1) * per_word, value,
+                                                 start, row, base, lookup, mask, tally)
+                        repeated = numba.uint64(value) * lanes
                 i = last * per_word
-        for i in range(i, end):
-            if ids[i] != value:
-                _add_run(value, row, start - base, i - 1 - base, lookup, mask, tally)
-                value, start = ids[i], i
+        value, start = _cut_runs(ids, i, end, value, start, row, base, lookup, mask, tally)
         _add_run(value, row, start - base, width - 1, lookup, mask, tally)
 
 

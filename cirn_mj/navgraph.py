@@ -91,17 +91,9 @@ class CollisionChecker:
         """Whether the cylinder touches nothing at points at most `SWEEP_STEP` apart from
         `a` to `b` (both included, from `a` on; the first touch ends the sweep)."""
         n = max(1, math.ceil(math.dist(a, b) / SWEEP_STEP))
-        # `collides` inlined (a scene's graph sweeps some 5,000 points): the same points,
-        # keys and order
         ax, ay, dx, dy = a[0], a[1], b[0] - a[0], b[1] - a[1]
-        cache, touches = self._cache, self.touches
         for t in range(n + 1):
-            x, y = ax + dx * t / n, ay + dy * t / n
-            key = (round(x * 1000), round(y * 1000))
-            hit = cache.get(key)
-            if hit is None:
-                hit = cache[key] = touches(x, y)
-            if hit:
+            if self.collides(ax + dx * t / n, ay + dy * t / n):
                 return False
         return True
 
