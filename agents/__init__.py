@@ -3,7 +3,7 @@
 An agent is any object with
 
     reset(task: Task) -> None              # a new episode begins
-    act(observation: dict) -> int          # one of the 6 actions (cirn_mj.rules.ACTIONS)
+    act(observation: dict) -> int          # one of the 6 actions (cirn_mj.spec.rules.ACTIONS)
 
 where `observation` is exactly `ObjectNavEnv`'s observation (fixed-size detection arrays
 `class_id`, `instance`, `boxes`, `pixels`, `distance`, `count`, and `target`,
@@ -22,7 +22,7 @@ filled in: `checkpoint` (a path, when the user gives one or a shipped one exists
 (the `cirn_mj.tasks.Suite` being run) and `seed` (an int). An agent class with
 `privileged = True` gets `task.shortest_path` (actions of a shortest path, ending in Done);
 its results are marked privileged. Everyone else gets None there. Under a continuous
-motion model (`cirn_mj.motion`) a privileged agent also gets `task.plan`, a function that
+motion model (`cirn_mj.robustness.motion`) a privileged agent also gets `task.plan`, a function that
 returns the first action of a shortest path from the graph state nearest its true pose now
 (Done there when the true view would succeed): the replanning oracle's ceiling.
 
@@ -44,7 +44,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol, runtime_checkable
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 
 ENTRY_POINT_GROUP = "cirn_mj.agents"
 

@@ -20,9 +20,9 @@ import numpy as np
 import torch
 from torch import nn
 
-from cirn_mj.errors import CirnError
-from cirn_mj.paths import checkpoints_dir
-from cirn_mj.rules import N_ACTIONS
+from cirn_mj.core.errors import CirnError
+from cirn_mj.core.paths import checkpoints_dir
+from cirn_mj.spec.rules import N_ACTIONS
 
 CHECKPOINT_FORMAT = "cirn-mj-checkpoint-1"
 HIDDEN = 512
@@ -84,7 +84,7 @@ def detach_recurrent(recurrent):
 
 def save_checkpoint(path: str | Path, record: dict) -> Path:
     """Write atomically (temporary file, then rename): a killed run never leaves half a file."""
-    from cirn_mj.files import atomic_write
+    from cirn_mj.core.files import atomic_write
     import io
 
     buffer = io.BytesIO()

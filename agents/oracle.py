@@ -6,8 +6,8 @@ perfect planner achieves under that noise."""
 
 from __future__ import annotations
 
-from cirn_mj.errors import CirnError
-from cirn_mj.rules import DONE
+from cirn_mj.core.errors import CirnError
+from cirn_mj.spec.rules import DONE
 
 
 class OracleAgent:

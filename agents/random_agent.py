@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cirn_mj.rules import N_ACTIONS
+from cirn_mj.spec.rules import N_ACTIONS
 
 
 class RandomAgent:

@@ -16,7 +16,7 @@ from torch import nn
 
 from cirn_mj.agents.learned import LearnedAgent, RecurrentActorCritic
 from cirn_mj.agents.states import FEATURES, similarity_table, ssnet_state
-from cirn_mj.taxonomy import CLASS_ID, VOCABULARY
+from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY
 
 
 def ssnet_vocabulary(suite) -> list[int]:

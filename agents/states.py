@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cirn_mj.sim import IMAGE_SIZE
+from cirn_mj.render.sim import IMAGE_SIZE
 
 CIRN_ROWS = 20
 FEATURES = 5
@@ -118,8 +118,8 @@ def ssnet_state(observations: dict, similarity: np.ndarray, vocabulary: np.ndarr
 
 def similarity_table(embeddings=None) -> np.ndarray:
     """Vocabulary x vocabulary cosine similarities (float32), from the shipped embeddings."""
-    from cirn_mj.embeddings import load_embeddings
-    from cirn_mj.taxonomy import VOCABULARY
+    from cirn_mj.spec.embeddings import load_embeddings
+    from cirn_mj.spec.taxonomy import VOCABULARY
 
     embeddings = embeddings or load_embeddings()
     return np.stack([embeddings.similarities(c, VOCABULARY) for c in VOCABULARY]).astype(np.float32)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from cirn_mj.navcache import build_caches
+from cirn_mj.nav.navcache import build_caches
 
 
 def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"), suites=None,

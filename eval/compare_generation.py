@@ -37,9 +37,9 @@ import sys
 import tempfile
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 from cirn_mj.eval.script_output import print_result
-from cirn_mj.provenance import machine
+from cirn_mj.core.provenance import machine
 
 
 
@@ -70,8 +70,12 @@ def room_digest(room) -> str:
 # and each room's digest (`room_digest`'s source goes along, so both trees use this one).
 _WORKER = "import hashlib, io\n" + inspect.getsource(room_digest) + r"""
 import json, sys, time
-from cirn_mj.scene_sets import load_scene_set
-from cirn_mj.set_generation import make_room
+try:
+    from cirn_mj.world.scene_sets import load_scene_set
+    from cirn_mj.scenegen.set_generation import make_room
+except ImportError:  # a tree from before the library's subpackages (before 2026-12-24)
+    from cirn_mj.scene_sets import load_scene_set
+    from cirn_mj.set_generation import make_room
 rooms = load_scene_set(sys.argv[1]).rooms()
 make_room((rooms[int(sys.argv[2])], None, True, 300))  # warm up: imports, compiled kernels
 print("ready", flush=True)
@@ -100,7 +104,7 @@ def _repository() -> Path:
 def compare(against: str, scene_set: str = "procedural-10k", rooms: int = 30, every: int = 300,
             start: int = 0, mode: str = "side-by-side") -> dict:
     """Time this checkout against commit `against` on the same rooms (see module doc)."""
-    from cirn_mj.scene_sets import load_scene_set
+    from cirn_mj.world.scene_sets import load_scene_set
 
     if mode not in MODES:
         raise CirnError(f"--mode {mode!r} is not one of {', '.join(MODES)}")
@@ -166,7 +170,7 @@ def _run(older: Path, newer: Path, scene_set: str, indices: list[int], mode: str
         out[name] = {"s_per_room": wall / len(indices), "generate_s_per_room": generate / len(indices),
                      "cache_s_per_room": cache / len(indices)}
     out["ratio"] = totals["this"][0] / totals["older"][0]
-    from cirn_mj.scene_sets import load_scene_set
+    from cirn_mj.world.scene_sets import load_scene_set
 
     rooms = load_scene_set(scene_set).rooms()
     out["differing"] = [rooms[k].name for k, a, b in

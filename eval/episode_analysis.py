@@ -22,9 +22,9 @@ from pathlib import Path
 
 import numpy as np
 
-from cirn_mj.errors import CirnError
-from cirn_mj.rules import DONE, MOVE_AHEAD, within_reach
-from cirn_mj.taxonomy import CLASS_ID
+from cirn_mj.core.errors import CirnError
+from cirn_mj.spec.rules import DONE, MOVE_AHEAD, within_reach
+from cirn_mj.spec.taxonomy import CLASS_ID
 
 L_BUCKETS = (("L=1", 1, 1), ("L 2-4", 2, 4), ("L 5-9", 5, 9), ("L>=10", 10, 10**9))
 
@@ -36,7 +36,7 @@ class _Views:
         self._caches: dict = {}
 
     def __call__(self, scene: str, state: int, target: str) -> tuple[bool, bool]:
-        from cirn_mj.navcache import load_scene_cache
+        from cirn_mj.nav.navcache import load_scene_cache
 
         if scene not in self._caches:
             self._caches[scene] = load_scene_cache(scene)

@@ -20,12 +20,12 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 from cirn_mj.eval.records import append_rows, read_rows
-from cirn_mj.files import atomic_write
-from cirn_mj.parallel import BACKENDS, RaySession
-from cirn_mj.provenance import machine
-from cirn_mj.scene_sets import CANONICAL
+from cirn_mj.core.files import atomic_write
+from cirn_mj.core.parallel import BACKENDS, RaySession
+from cirn_mj.core.provenance import machine
+from cirn_mj.world.scene_sets import CANONICAL
 
 MODES = ("cached", "online")
 GROUP_CHOICES = {"test": ("test_class",), "train": ("train_class",), "both": ("test_class", "train_class")}
@@ -56,8 +56,8 @@ class EvalRequest:
     batch: int = 256
     fresh: bool = False
     test_set: str | None = None  # a scene set's test rooms instead of the suite's own
-    perception: str = "gt"  # what the agent observes (`cirn_mj.perception`)
-    motion: str = "grid"  # how actions move it (`cirn_mj.motion`; noisy and physics: online)
+    perception: str = "gt"  # what the agent observes (`cirn_mj.robustness.perception`)
+    motion: str = "grid"  # how actions move it (`cirn_mj.robustness.motion`; noisy and physics: online)
 
 
 def agent_label(name: str) -> str:
@@ -74,7 +74,7 @@ def _sha256(path: str | None) -> str | None:
 def select_specs(suite, groups, per_room: int | None):
     """The episodes to run: per group, the first `per_room` of each room type (all by default)."""
     from cirn_mj.eval.runner import specs_for
-    from cirn_mj.scene import load_scene
+    from cirn_mj.world.scene import load_scene
 
     specs = {}
     for group in groups:
@@ -120,23 +120,23 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
     from cirn_mj.agents import is_privileged, load_agent_class, make_agent
     from cirn_mj.eval.metrics import compute_metrics
     from cirn_mj.eval.report import suite_table
-    from cirn_mj.navcache import build_caches
+    from cirn_mj.nav.navcache import build_caches
     from cirn_mj.tasks import load_suite
 
     if request.mode not in MODES:
-        from cirn_mj.errors import unknown
+        from cirn_mj.core.errors import unknown
         raise unknown("mode", request.mode, MODES)
     if request.backend not in BACKENDS:
-        from cirn_mj.errors import unknown
+        from cirn_mj.core.errors import unknown
         raise unknown("backend", request.backend, BACKENDS)
     if request.episodes is not None and request.episodes < 1:
         raise CirnError(f"--episodes must be a positive number of episodes per room type, "
                         f"got {request.episodes}")
     if request.workers < 1:
         raise CirnError(f"--workers must be at least 1, got {request.workers}")
-    from cirn_mj.perception import load_perception
+    from cirn_mj.robustness.perception import load_perception
 
-    from cirn_mj.motion import check_motion_mode, load_motion
+    from cirn_mj.robustness.motion import check_motion_mode, load_motion
 
     perception = load_perception(request.perception).name  # a bad spec fails here, in one sentence
     motion = load_motion(request.motion).label
@@ -221,7 +221,7 @@ def _training(agent, key: str):
 def training_budget(agent) -> int | None:
     """The episodes the training run of a learned agent's checkpoint was trained to
     (`shipping.run_budget`); None for agents that were not trained."""
-    from cirn_mj.shipping import run_budget
+    from cirn_mj.train.shipping import run_budget
 
     return run_budget(getattr(agent, "training_info", None) or {})
 

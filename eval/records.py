@@ -22,7 +22,7 @@ from collections import Counter
 from dataclasses import dataclass, fields
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 from cirn_mj.eval.metrics import episode_spl
 
 RECORDS_FILE = "episodes.jsonl"
@@ -77,8 +77,8 @@ class EpisodeRecord:
     # Physics motion: body -> ([step, x, y, z, qw, qx, qy, qz], ...), an entry at the start and
     # one whenever the body moved (pushed objects); a step's pose is its latest entry's.
     objects: dict | None = None
-    perception: str = "gt"  # the run's perception model (`cirn_mj.perception`)
-    motion: str = "grid"  # the run's motion model (`cirn_mj.motion`)
+    perception: str = "gt"  # the run's perception model (`cirn_mj.robustness.perception`)
+    motion: str = "grid"  # the run's motion model (`cirn_mj.robustness.motion`)
 
     @property
     def key(self) -> str:

@@ -23,9 +23,9 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
-from cirn_mj.files import atomic_write
-from cirn_mj.train_config import PAPER_EPISODES
+from cirn_mj.core.errors import CirnError
+from cirn_mj.core.files import atomic_write
+from cirn_mj.train.config import PAPER_EPISODES
 
 AGENT_ORDER = ("random", "spin", "approach", "ssnet", "cirn", "oracle")
 DISPLAY = {"random": "random", "spin": "spin (heuristic)", "approach": "approach (heuristic)",
@@ -428,7 +428,7 @@ def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) 
     """SR (L>=1, test classes) with 95% intervals per suite and agent, the paper's beside."""
     import numpy as np
 
-    from cirn_mj.plots import figure, save_png
+    from cirn_mj.core.plots import figure, save_png
 
     names = [s for s in suites if s in results]
     agents = _order({a for s in names for a in results[s]})
@@ -524,8 +524,8 @@ REFERENCE_AGENTS = ("spin", "approach")  # drawn as flat lines: they are trained
 
 def train_rooms_per_type(scene_set: str | None) -> int:
     """Training rooms per room type of a scene set's train split (None: the canonical 20)."""
-    from cirn_mj.scene_sets import load_scene_set
-    from cirn_mj.taxonomy import ROOM_TYPES
+    from cirn_mj.world.scene_sets import load_scene_set
+    from cirn_mj.spec.taxonomy import ROOM_TYPES
 
     return load_scene_set(scene_set or CANONICAL).count("train", ROOM_TYPES[0])
 
@@ -590,7 +590,7 @@ def scaling_plot(runs: list[Run], path: Path) -> Path:
     stars (mean and min-max); the heuristic agents as flat references."""
     import numpy as np
 
-    from cirn_mj.plots import figure, save_png, success_axes
+    from cirn_mj.core.plots import figure, save_png, success_axes
 
     points = scaling_points(runs)
     fig, axes = figure(11, 4, ncols=2)

@@ -3,7 +3,7 @@
 Stages: generate the canonical scenes (byte-identical to the committed ones) → build every
 navigation cache → train CIRN and SSNet on each suite (8 runs for the 12 models, each
 resumable; a finished run is not redone: suites that train alike share one run, which keeps
-each one's checkpoint, `cirn_mj.train`) → evaluate random, SSNet, CIRN and the oracle on each suite with the new
+each one's checkpoint, `cirn_mj.train.loop`) → evaluate random, SSNet, CIRN and the oracle on each suite with the new
 checkpoints → write the report. With `backend="ray"` the trainings and the evaluations are
 Ray tasks spread over the cluster (one per run, each with `threads` CPUs).
 """
@@ -13,8 +13,8 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
-from cirn_mj.train_config import LEARNED_AGENTS as LEARNED, defaults
+from cirn_mj.core.errors import CirnError
+from cirn_mj.train.config import LEARNED_AGENTS as LEARNED, defaults
 
 TRAINING = defaults()
 EVALUATED = ("random", "ssnet", "cirn", "oracle")
@@ -23,7 +23,7 @@ STAGES = ("scenes", "caches", "train", "eval", "report")
 
 def _train_one(args) -> dict:
     import cirn_mj  # noqa: F401  (GL backend choice before mujoco is imported)
-    from cirn_mj.train import TrainConfig, train
+    from cirn_mj.train.loop import TrainConfig, train
 
     agent, suite, episodes, out, threads, ship, twins = args
     cfg = TrainConfig(agent=agent, suite=suite, episodes=episodes, threads=threads)
@@ -36,7 +36,7 @@ def _train_one(args) -> dict:
     else:
         result = train(cfg, out=out, progress=True, twins=twins)
     if ship:
-        from cirn_mj.shipping import ship as ship_run, shipped_message
+        from cirn_mj.train.shipping import ship as ship_run, shipped_message
 
         for folder in [out, *twins.values()]:
             shipped = ship_run(folder)
@@ -49,7 +49,7 @@ def training_jobs(runs: dict, suites: list[str], episodes: int, threads: int, sh
     """One job per training run: suites that train alike share one (`shared_trainings`),
     except where a run was started alone (before runs were shared): a twin whose folder holds
     a run of its own, or any twin of a run started without it, trains alone."""
-    from cirn_mj.train import TrainConfig, shared_trainings
+    from cirn_mj.train.loop import TrainConfig, shared_trainings
 
     jobs = []
     for agent in LEARNED:
@@ -68,10 +68,10 @@ def reproduce(out: str | Path = "reproduce", backend: str = "local", address: st
               episodes: int = TRAINING["episodes"], eval_episodes: int | None = None, suites=None,
               threads: int = TRAINING["threads"], ship: bool = False, stages=STAGES) -> dict:
     from cirn_mj.eval.evaluate import EvalRequest, evaluate
-    from cirn_mj.parallel import RaySession
+    from cirn_mj.core.parallel import RaySession
     from cirn_mj.eval.report import write_report
-    from cirn_mj.navcache import build_caches
-    from cirn_mj.scene import scenes_dir
+    from cirn_mj.nav.navcache import build_caches
+    from cirn_mj.world.scene import scenes_dir
     from cirn_mj.scenegen import canonical_scenes, generate_canonical
     from cirn_mj.tasks import all_suites, load_suite
 

@@ -26,8 +26,8 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
-from cirn_mj.files import atomic_write
+from cirn_mj.core.errors import CirnError
+from cirn_mj.core.files import atomic_write
 
 PERCEPTION_SWEEP = ("gt", "noisy:1", "noisy:2", "noisy:3", "noisy:4", "noisy:5")
 MOTION_SWEEP = ("grid", "noisy", "physics")
@@ -78,11 +78,11 @@ SEVERITY_TICKS = ["gt"] + [str(s) for s in range(1, len(PERCEPTION_SWEEP))]
 
 def training_config(path: Path) -> dict:
     """A checkpoint's training config with every setting: a field the run predates at its
-    default (`cirn_mj.train_config.defaults`), `episodes` the run's whole budget (a run carried
+    default (`cirn_mj.train.config.defaults`), `episodes` the run's whole budget (a run carried
     on to a larger budget is no seed of the shipped model, whichever part its checkpoint is from)."""
     from cirn_mj.agents.learned import read_checkpoint
-    from cirn_mj.shipping import run_budget
-    from cirn_mj.train_config import defaults
+    from cirn_mj.train.shipping import run_budget
+    from cirn_mj.train.config import defaults
 
     training = read_checkpoint(path).get("training", {})
     config = {**defaults(training.get("config", {}).get("agent")), **training.get("config", {})}
@@ -99,7 +99,7 @@ def seed_checkpoints(variant: Variant, suite: str, folder: Path | None = None) -
     shipped checkpoint's config except the seed (and thread count). Two of one seed are one
     clear sentence."""
     from cirn_mj.agents.learned import shipped_checkpoint
-    from cirn_mj.shipping import ship_folders
+    from cirn_mj.train.shipping import ship_folders
 
     shipped = Path(variant.checkpoint) if variant.checkpoint else shipped_checkpoint(variant.agent, suite)
     if variant.label not in SEEDED or not shipped.is_file():
@@ -177,7 +177,7 @@ def run_robustness(suite: str, agents=None, out: str | Path = "results", backend
                 metrics = evaluate(request, out=root / f"{v.label}-seed{seed}" / "perception", progress=progress)
                 rows += _rows(metrics, "perception", condition, v.label, seed)
     timings["seeds_minutes"] = round((time.perf_counter() - t0) / 60, 2)
-    from cirn_mj.provenance import machine
+    from cirn_mj.core.provenance import machine
 
     summary = {"suite": suite_name, "agents": [v.label for v in chosen],
                "extra_seeds": {label: [seed for seed, _ in found] for label, found in seeds.items() if found},
@@ -274,7 +274,7 @@ def robustness_plot(summaries: list[dict], path: str | Path, group: str = "test_
     import matplotlib.pyplot as plt
     import numpy as np
 
-    from cirn_mj.plots import save_png, success_axes
+    from cirn_mj.core.plots import save_png, success_axes
 
     seeded = any(summary.get("extra_seeds") for summary in summaries)
     cols = 5 if seeded else 4

@@ -23,11 +23,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cirn_mj.agents import Task, is_batched, is_privileged
-from cirn_mj.episodes import Episode
+from cirn_mj.nav.episodes import Episode
 from cirn_mj.eval.records import ENDS, RUNNING, EpisodeRecord
-from cirn_mj.rules import ALLOWED_ACTIONS, as_action, invalid_actions
-from cirn_mj.scene import load_scene
-from cirn_mj.taxonomy import CLASS_ID
+from cirn_mj.spec.rules import ALLOWED_ACTIONS, as_action, invalid_actions
+from cirn_mj.world.scene import load_scene
+from cirn_mj.spec.taxonomy import CLASS_ID
 
 __all__ = ["ENDS", "EpisodeSpec", "episode_seed", "run_episodes", "specs_for"]
 
@@ -97,11 +97,11 @@ def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batc
     `on_step(record)`: called with a snapshot of the running episode (end "running", its
     `actions` and `states` so far) when it starts and after each step, as the live viewer
     shows them; episodes then run one by one (the single engine).
-    `perception`: what the agent observes ("gt", "noisy:3", `cirn_mj.perception`); its noise
+    `perception`: what the agent observes ("gt", "noisy:3", `cirn_mj.robustness.perception`); its noise
     is keyed by each episode's seed, so both engines and both modes give the same records.
-    `motion`: how actions move the agent ("grid", "noisy[:M]", "physics"; `cirn_mj.motion`);
+    `motion`: how actions move the agent ("grid", "noisy[:M]", "physics"; `cirn_mj.robustness.motion`);
     the last two run online and one by one, their noise keyed by the episode's seed too."""
-    from cirn_mj.motion import check_motion_mode, load_motion
+    from cirn_mj.robustness.motion import check_motion_mode, load_motion
 
     motion = load_motion(motion)
     check_motion_mode(motion.name, mode)
@@ -145,7 +145,7 @@ def _task(spec: EpisodeSpec, room_type: str, max_steps: int, privileged: bool, p
 
 def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None,
                 perception="gt", motion="grid"):
-    from cirn_mj.env import ObjectNavEnv, episode_length
+    from cirn_mj.envs.env import ObjectNavEnv, episode_length
 
     rooms = _room_types(specs)
     if mode == "online":  # renderers are built per scene: take each scene's episodes together
@@ -203,7 +203,7 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_
 
 def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None,
                  perception="gt", motion="grid"):
-    from cirn_mj.vector_env import VectorObjectNavEnv
+    from cirn_mj.envs.vector_env import VectorObjectNavEnv
 
     rooms = _room_types(specs)
     scenes = sorted(rooms)

@@ -34,7 +34,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 
 DEFAULT_TEST_SETS = ("canonical", "test-400")
 
@@ -51,7 +51,7 @@ def finished_run(run_dir: Path) -> dict:
     if done is None or not (run_dir / "best.pt").is_file():
         raise CirnError(f"training run {str(run_dir)!r} has not finished (no done.json or best.pt); "
                         "resume it with its queue or `cirn-mj train --resume`")
-    from cirn_mj.train import read_config
+    from cirn_mj.train.loop import read_config
 
     return read_config(run_dir)
 
@@ -80,7 +80,7 @@ def noise_trained_message(name: str, config: dict, checkpoint: Path) -> str:
 
 def seeds_folder() -> Path:
     """Where runs' checkpoints go: `seeds/` beside the shipped checkpoints."""
-    from cirn_mj.shipping import ship_folders
+    from cirn_mj.train.shipping import ship_folders
 
     return ship_folders()[0] / "seeds"
 
@@ -95,8 +95,8 @@ def half_checkpoint(run_dir: Path, folder: Path | None = None) -> Path:
     """A run's `best.pt` as float16 weights in `folder` (default: `seeds_folder()`), named
     after the run."""
     from cirn_mj.agents.learned import half_weights, read_checkpoint, save_checkpoint
-    from cirn_mj.shipping import run_totals
-    from cirn_mj.train import read_config, read_log
+    from cirn_mj.train.shipping import run_totals
+    from cirn_mj.train.loop import read_config, read_log
 
     best = read_checkpoint(run_dir / "best.pt")
     record = {**best, "weights": half_weights(best["weights"])}
@@ -114,7 +114,7 @@ def keep_curve(run_dir: Path, folder: Path | None = None) -> list[Path]:
     that they can be committed beside its checkpoint. Returns the files written."""
     import shutil
 
-    from cirn_mj.shipping import ship_folders
+    from cirn_mj.train.shipping import ship_folders
 
     folder = Path(folder) if folder is not None else ship_folders()[1] / "seeds"
     folder.mkdir(parents=True, exist_ok=True)

@@ -7,7 +7,7 @@ import json
 import sys
 from collections.abc import Callable
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 
 
 def print_result(measure: Callable[[], dict], as_json: bool, text: Callable[[dict], str],

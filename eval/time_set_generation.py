@@ -19,10 +19,10 @@ import sys
 import time
 
 from cirn_mj.bench.scenes import temporary_data_folder
-from cirn_mj.errors import CirnError
-from cirn_mj.provenance import machine
-from cirn_mj.scene_sets import SceneSet, load_scene_set
-from cirn_mj.set_generation import generate_set
+from cirn_mj.core.errors import CirnError
+from cirn_mj.core.provenance import machine
+from cirn_mj.world.scene_sets import SceneSet, load_scene_set
+from cirn_mj.scenegen.set_generation import generate_set
 from cirn_mj.eval.script_output import print_result
 
 

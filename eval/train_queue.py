@@ -24,7 +24,7 @@ or `stopped_early` without a folder is a record committed elsewhere: the queue p
 A run that is no model for the report (a tuning run, or one shipped as the main checkpoint)
 says so with `not_in_report = "why"`: `cirn-mj eval-runs --queue` then passes it over.
 
-A run may also select checkpoints for suites that train alike (`cirn_mj.train`, "twins"):
+A run may also select checkpoints for suites that train alike (`cirn_mj.train.loop`, "twins"):
 `twins = { "cross-kitchen-living_room" = "cirn-cross-kitchen-living_room-seed1" }` maps each
 such suite to its own run folder's name, which then gets its `best.pt`, log, curve and
 `done.json` as if it had been trained alone.
@@ -55,13 +55,13 @@ import tomllib
 from contextlib import contextmanager
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
-from cirn_mj.files import atomic_write
+from cirn_mj.core.errors import CirnError
+from cirn_mj.core.files import atomic_write
 
 
 def read_queue(path: Path) -> list[dict]:
     """The runs of a queue file, each a dict of TrainConfig fields and `name`."""
-    from cirn_mj.train_config import TrainConfig
+    from cirn_mj.train.config import TrainConfig
 
     if not path.is_file():
         raise CirnError(f"queue file {str(path)!r} does not exist")
@@ -146,7 +146,7 @@ def source_landed(runs_dir: Path, source: str, checkpoints: Path | None = None) 
 
 def run_queue(path: Path, runs_dir: Path, threads: int = 0, retrain: bool = False,
               checkpoints: Path | None = None) -> None:
-    from cirn_mj.train import TrainConfig, train
+    from cirn_mj.train.loop import TrainConfig, train
 
     runs = read_queue(path)
     for i, run in enumerate(runs, 1):
@@ -254,7 +254,7 @@ def queue_status(path: Path, runs_dir: Path, checkpoints: Path | None = None) ->
     training (by whom), resumable, waiting (a continuation whose source has not finished), needing
     its source here (a continuation whose source landed without its folder) or not started, with the
     episodes reached, the budget and the best val SR so far where the run has a log."""
-    from cirn_mj.train_config import TrainConfig
+    from cirn_mj.train.config import TrainConfig
 
     runs = read_queue(path)
     rows = []
@@ -317,7 +317,7 @@ def carry_on(source: Path, out: Path, cfg) -> None:
     settings and fewer episodes. The copy appears whole or not at all."""
     import shutil
 
-    from cirn_mj.train import read_config, read_log
+    from cirn_mj.train.loop import read_config, read_log
 
     if not (source / "done.json").is_file() or not (source / "last.pt").is_file():
         raise CirnError(f"run {out.name!r} continues {str(source)!r}, which has not finished "
@@ -342,7 +342,7 @@ def carry_on(source: Path, out: Path, cfg) -> None:
 def finish_twins(out: Path, twins: dict) -> None:
     """`done.json` in each twin folder of the finished run in `out`: the twin's best val SR and
     last log row, and which run trained it."""
-    from cirn_mj.train import read_log
+    from cirn_mj.train.loop import read_log
 
     for twin in twins.values():
         if (twin / "done.json").is_file():

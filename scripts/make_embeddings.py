@@ -1,6 +1,6 @@
 """Regenerate the shipped class-embedding table, cirn_mj/data/embeddings_minilm.npz.
 
-Run it after changing the vocabulary (cirn_mj/taxonomy.py); it needs the `embed` extra
+Run it after changing the vocabulary (cirn_mj/spec/taxonomy.py); it needs the `embed` extra
 (`pip install -e '.[embed]'`). The table holds `names` (VOCABULARY order), `phrases` (the
 words that were encoded) and `vectors` (N x 384 float32, unnormalised MiniLM output).
 Encoding is deterministic on the CPU, so a rerun that changes nothing leaves the file as
@@ -20,8 +20,8 @@ import numpy as np
 # The model is packaged; never let the hub client reach for the network.
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 
-from cirn_mj.embeddings import class_phrase, encode_phrases  # noqa: E402
-from cirn_mj.taxonomy import VOCABULARY  # noqa: E402
+from cirn_mj.spec.embeddings import class_phrase, encode_phrases  # noqa: E402
+from cirn_mj.spec.taxonomy import VOCABULARY  # noqa: E402
 
 DEFAULT_OUT = Path(__file__).resolve().parents[1] / "cirn_mj" / "data" / "embeddings_minilm.npz"
 

@@ -1,9 +1,9 @@
 """Benchmark suites: one small TOML file each in this folder, loaded into a typed `Suite`.
 
-A suite file names a class split of `cirn_mj.taxonomy` (the one source of the class lists),
+A suite file names a class split of `cirn_mj.spec.taxonomy` (the one source of the class lists),
 the room types it trains and tests on, which canonical scene split plays which role, a seed, the committed episode datasets with their sha256, and the paper's
 numbers for the same table. Episode lengths are not a suite's to set: they are a rule of the
-task (`cirn_mj.rules`). Everything else follows from those:
+task (`cirn_mj.spec.rules`). Everything else follows from those:
 
 - *seen* classes (training targets): the split's `train`, per training room type;
 - *test-class* group: the split's `test` classes on the test scenes of each test room type
@@ -20,20 +20,20 @@ import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from cirn_mj.errors import CirnError, unknown
-from cirn_mj.navgraph import START_RULES
-from cirn_mj.paths import suites_dir
-from cirn_mj.rules import TRAIN_STEPS, eval_steps
+from cirn_mj.core.errors import CirnError, unknown
+from cirn_mj.nav.navgraph import START_RULES
+from cirn_mj.core.paths import suites_dir
+from cirn_mj.spec.rules import TRAIN_STEPS, eval_steps
 from cirn_mj.scenegen.canonical import canonical_scenes
-from cirn_mj.scene_sets import CANONICAL, SPLITS, load_scene_set
-from cirn_mj.taxonomy import ROOM_TYPES, ClassSplit, get_split
+from cirn_mj.world.scene_sets import CANONICAL, SPLITS, load_scene_set
+from cirn_mj.spec.taxonomy import ROOM_TYPES, ClassSplit, get_split
 
 SUITES_DIR = suites_dir()
 GROUPS = ("test_class", "train_class", "val")  # episode datasets of a suite
 EVAL_GROUPS = ("test_class", "train_class")  # what `cirn-mj eval` reports
 _KEYS = {"name", "title", "table", "split", "train_room_types", "test_room_types", "scenes",
          "seed", "start_rule", "episodes_per_room", "datasets", "test_sets", "paper"}
-# Episode lengths are a rule of the task (`cirn_mj.rules`), the same in every suite.
+# Episode lengths are a rule of the task (`cirn_mj.spec.rules`), the same in every suite.
 _RULE_KEYS = ("train_steps", "eval_steps")
 _REQUIRED = _KEYS - {"paper", "datasets", "test_sets", "title", "table"}
 
@@ -184,7 +184,7 @@ class Suite:
 
     def episodes(self, group: str):
         """The group's committed episodes, after checking their sha256 against the suite file."""
-        from cirn_mj.episodes import load_episodes
+        from cirn_mj.nav.episodes import load_episodes
 
         data = self.dataset(group)
         if not data.path.is_file():
@@ -229,7 +229,7 @@ def _suite_from_record(record: dict, path: Path) -> Suite:
     lengths = [k for k in _RULE_KEYS if k in record]
     if lengths:
         raise CirnError(f"{where}: {lengths[0]!r} is not a suite setting; episode lengths are a "
-                        "rule of the task (cirn_mj/rules.py: 30 in training, 100 at evaluation, "
+                        "rule of the task (cirn_mj/spec/rules.py: 30 in training, 100 at evaluation, "
                         "200 in living rooms), so remove it")
     extra = sorted(set(record) - _KEYS)
     if extra:
@@ -325,7 +325,7 @@ def make_episodes(suite: Suite, cache_directory=None) -> dict[str, Dataset]:
     For a suite on another test set (`suite.for_test_set(name)`), only the evaluation groups
     are drawn, on that set's test rooms (`test_episodes_per_room` per room type and group),
     under `tasks/episodes/<suite>/<set>/`, and recorded in the suite file's `test_sets`."""
-    from cirn_mj.episodes import sample_episodes, save_episodes
+    from cirn_mj.nav.episodes import sample_episodes, save_episodes
 
     if suite.path is None:
         raise CirnError(f"suite {suite.name!r} has no file to record its datasets in")
@@ -359,7 +359,7 @@ def make_episodes(suite: Suite, cache_directory=None) -> dict[str, Dataset]:
 
 def _write_datasets(path: Path, datasets: dict, test_datasets: dict) -> None:
     """Rewrite the generated block at the end of a suite file."""
-    from cirn_mj.files import atomic_write
+    from cirn_mj.core.files import atomic_write
 
     def lines(entries: dict) -> list[str]:
         return [f'{group} = {{ file = "{data.path.relative_to(path.parent).as_posix()}", '

@@ -29,7 +29,7 @@ def navcache_dir(tmp_path_factory):
 @pytest.fixture(scope="session")
 def scene_cache(navcache_dir):
     """`scene_cache(name)`: the scene's `SceneCache`, built into `navcache_dir` on first use."""
-    from cirn_mj.navcache import build_caches, load_scene_cache
+    from cirn_mj.nav.navcache import build_caches, load_scene_cache
 
     caches = {}
 
@@ -70,7 +70,7 @@ def run_cli(capsys, *args: str) -> CliResult:
 def write_small_suite(directory, name: str, per_group: int, seed: int = 0):
     """A copy of zs-18-4 named `name` whose committed episodes (`per_group` per group) lie
     on the four scenes of SCENES, so that runs need only the caches the tests build."""
-    from cirn_mj.episodes import sample_episodes, save_episodes
+    from cirn_mj.nav.episodes import sample_episodes, save_episodes
     from cirn_mj.tasks import GROUPS, load_suite
     from cirn_mj.tasks.suite import SUITES_DIR, sha256_of
 

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
-from cirn_mj.sim import IMAGE_SIZE
-from cirn_mj.taxonomy import CLASS_ID, room_classes
+from cirn_mj.render.sim import IMAGE_SIZE
+from cirn_mj.spec.taxonomy import CLASS_ID, room_classes
 
 _CUBE_OBJ = """# unit cube, centred at the origin
 v -0.5 -0.5 -0.5

@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 
 from cirn_mj.agents import Agent, Task, is_batched, load_agent_class, make_agent, registered_agents
-from cirn_mj.episodes import sample_episodes
-from cirn_mj.errors import CirnError
+from cirn_mj.nav.episodes import sample_episodes
+from cirn_mj.core.errors import CirnError
 from cirn_mj.eval.metrics import compute_metrics
 from cirn_mj.eval.runner import run_episodes, specs_for
-from cirn_mj.taxonomy import TARGETS
+from cirn_mj.spec.taxonomy import TARGETS
 
 from conftest import SCENES
 

@@ -22,7 +22,7 @@ TRAIN_KEYS = {"train_set", "train_rooms", "train_baseline_rooms", "train_rss_gib
 
 def throwaway_set(name: str, tag: str, rooms: str):
     """A scene set declared inline for this generator (`rooms`: its [rooms.*] tables)."""
-    from cirn_mj.scene_sets import parse_scene_set
+    from cirn_mj.world.scene_sets import parse_scene_set
     from cirn_mj.scenegen.pipeline import GENERATOR_VERSION
 
     head = (f'name = "{name}"\ntitle = "a test set"\ntag = "{tag}"\n'
@@ -78,7 +78,7 @@ def test_train_fields_are_null_with_a_note_when_the_set_is_not_generated():
 @pytest.mark.scenegen
 @pytest.mark.train
 def test_train_memory_and_speed_on_a_generated_set(scene_cache):
-    from cirn_mj.set_generation import generate_set
+    from cirn_mj.scenegen.set_generation import generate_set
 
     tiny = throwaway_set("bench-tiny", "benchtiny", TINY_TRAIN)
     baseline = ["bathroom_test_00"]
@@ -131,7 +131,7 @@ val = { count = 2, first_seed = 994000 }
 def test_a_sets_generation_time_is_measured_on_every_kth_room_of_each_range(navcache_dir):
     """`cirn_mj.eval.time_set_generation`: every k-th room of each (room type, split), made in a
     temporary folder, and the whole set's hours at the sample's rate."""
-    from cirn_mj.errors import CirnError
+    from cirn_mj.core.errors import CirnError
     from cirn_mj.eval.time_set_generation import main, time_sample
 
     s = throwaway_set("sampled", "sampled", SAMPLED)

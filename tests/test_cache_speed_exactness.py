@@ -11,11 +11,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from cirn_mj.detections import SEGMENT_ID_MASK
-from cirn_mj.navcache import build_scene_cache, cache_bytes
-from cirn_mj.navgraph import NavGraph, build_transitions
-from cirn_mj.scene import load_scene
-from cirn_mj.sim import Pose, SceneRenderer
+from cirn_mj.render.detections import SEGMENT_ID_MASK
+from cirn_mj.nav.navcache import build_scene_cache, cache_bytes
+from cirn_mj.nav.navgraph import NavGraph, build_transitions
+from cirn_mj.world.scene import load_scene
+from cirn_mj.render.sim import Pose, SceneRenderer
 from synthetic_scene import write_synthetic_scene
 
 SCENES = ("bathroom_test_00", "kitchen_test_00")  # the smallest bathroom; a busy kitchen

@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cirn_mj.pictures import open_grid_points
-from cirn_mj.sim import CAMERA_FOVY, Pose, SceneRenderer
-from cirn_mj.taxonomy import CLASS_ID, TARGETS
+from cirn_mj.render.pictures import open_grid_points
+from cirn_mj.render.sim import CAMERA_FOVY, Pose, SceneRenderer
+from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS
 
 SIZE = 160
 

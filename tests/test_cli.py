@@ -98,7 +98,7 @@ def test_episodes_sample_and_show(tmp_path, monkeypatch, capsys):
     result = run_cli(capsys, "episodes", "sample", "--scenes", "bathroom_test_02", "--count", "7",
                      "--seed", "3", "--out", str(out))
     assert result.returncode == 0, result.stderr
-    from cirn_mj.episodes import load_episodes
+    from cirn_mj.nav.episodes import load_episodes
     episodes = load_episodes(out)
     assert len(episodes) == 7 and {e.scene for e in episodes} == {"bathroom_test_02"}
     shown = run_cli(capsys, "episodes", "show", "--file", str(out), "--count", "3")
@@ -117,7 +117,7 @@ def test_suites_lists_the_six_with_their_counts(capsys):
 def test_train_flags_default_to_the_train_config():
     from cirn_mj.cli import build_parser
     from cirn_mj.cli.training import CONFIG_FLAGS
-    from cirn_mj.train_config import TrainConfig, defaults
+    from cirn_mj.train.config import TrainConfig, defaults
 
     parser = build_parser()
     args = parser.parse_args(["train", "--agent", "cirn", "--suite", "zs-18-4"])

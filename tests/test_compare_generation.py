@@ -9,10 +9,10 @@ import json
 import numpy as np
 import pytest
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 from cirn_mj.eval.compare_generation import compare, main, room_digest
-from cirn_mj.scene_sets import load_scene_set
-from cirn_mj.set_generation import RoomFiles
+from cirn_mj.world.scene_sets import load_scene_set
+from cirn_mj.scenegen.set_generation import RoomFiles
 
 
 def first_bathroom() -> int:

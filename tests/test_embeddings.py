@@ -6,10 +6,10 @@ from importlib import resources
 import numpy as np
 import pytest
 
-from cirn_mj import embeddings as emb
-from cirn_mj.embeddings import class_phrase, load_embeddings
-from cirn_mj.errors import CirnError
-from cirn_mj.taxonomy import VOCABULARY
+from cirn_mj.spec import embeddings as emb
+from cirn_mj.spec.embeddings import class_phrase, load_embeddings
+from cirn_mj.core.errors import CirnError
+from cirn_mj.spec.taxonomy import VOCABULARY
 
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 

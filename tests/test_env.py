@@ -1,5 +1,5 @@
 """`ObjectNavEnv`: the gymnasium contract, online and cached modes agreeing, the episode
-rules of cirn_mj.rules (Done, rewards, shaping, truncation, blocked moves) and bad input."""
+rules of cirn_mj.spec.rules (Done, rewards, shaping, truncation, blocked moves) and bad input."""
 
 from __future__ import annotations
 
@@ -11,13 +11,13 @@ import pytest
 from gymnasium.error import InvalidAction, ResetNeeded
 from gymnasium.utils.env_checker import check_env
 
-from cirn_mj.embeddings import load_embeddings
-from cirn_mj.env import BadAction, EpisodeOver, ObjectNavEnv
-from cirn_mj.errors import CirnError
-from cirn_mj.navgraph import GRID
-from cirn_mj.rules import (DONE, LOOK_DOWN, LOOK_UP, MIN_PIXELS, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT,
+from cirn_mj.spec.embeddings import load_embeddings
+from cirn_mj.envs.env import BadAction, EpisodeOver, ObjectNavEnv
+from cirn_mj.core.errors import CirnError
+from cirn_mj.nav.navgraph import GRID
+from cirn_mj.spec.rules import (DONE, LOOK_DOWN, LOOK_UP, MIN_PIXELS, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT,
                            TRAIN_STEPS, eval_steps)
-from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
+from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 
 from conftest import SCENES
 

@@ -13,12 +13,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 from cirn_mj.eval.evaluate import EvalRequest, evaluate
 from cirn_mj.eval.metrics import bootstrap_ci, compute_metrics
 from cirn_mj.tasks import GROUPS, all_suites, load_suite
 from cirn_mj.tasks.suite import SUITES_DIR
-from cirn_mj.taxonomy import SPLITS, TARGETS
+from cirn_mj.spec.taxonomy import SPLITS, TARGETS
 
 from conftest import SCENES, run_cli, write_small_suite
 
@@ -260,7 +260,7 @@ def test_a_folder_of_another_run_is_not_resumed(mini, tmp_path):
 
 
 def test_a_corrupt_cache_is_rebuilt_with_a_warning(tmp_path, monkeypatch):
-    from cirn_mj.navcache import build_scene_cache, load_scene_cache, save_scene_cache
+    from cirn_mj.nav.navcache import build_scene_cache, load_scene_cache, save_scene_cache
 
     monkeypatch.setenv("CIRN_MJ_CACHE", str(tmp_path))
     name = SCENES["bathroom"]

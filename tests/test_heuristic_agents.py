@@ -10,9 +10,9 @@ import pytest
 
 from cirn_mj.agents import Agent, is_batched, load_agent_class, make_agent, registered_agents
 from cirn_mj.agents.heuristics import ApproachAgent, SpinAgent
-from cirn_mj.rules import (DONE, LOOK_DOWN, MAX_DETECTIONS, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT,
+from cirn_mj.spec.rules import (DONE, LOOK_DOWN, MAX_DETECTIONS, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT,
                            SUCCESS_DISTANCE)
-from cirn_mj.sim import IMAGE_SIZE
+from cirn_mj.render.sim import IMAGE_SIZE
 
 from conftest import SCENES, run_cli, write_small_suite
 

@@ -51,9 +51,9 @@ def test_editable_install_maps_the_top_level_folders():
 
 
 def test_editable_install_finds_the_shipped_data_in_the_checkout(monkeypatch):
-    from cirn_mj import paths
+    from cirn_mj.core import paths
     from cirn_mj.agents.learned import CHECKPOINTS_DIR
-    from cirn_mj.scene import load_scene, scenes_dir
+    from cirn_mj.world.scene import load_scene, scenes_dir
     from cirn_mj.tasks.suite import SUITES_DIR
 
     monkeypatch.delenv("CIRN_MJ_SCENES", raising=False)
@@ -122,9 +122,9 @@ from pathlib import Path
 
 def run(out: Path) -> dict:
     import cirn_mj
-    from cirn_mj import paths
+    from cirn_mj.core import paths
     from cirn_mj.cli import main
-    from cirn_mj.scene import load_scene, scenes_dir
+    from cirn_mj.world.scene import load_scene, scenes_dir
 
     scene = load_scene("kitchen_test_00")
     model = scene.compile()  # its meshes, through meshdir="meshes", beside the wheel's MJCF

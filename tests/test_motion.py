@@ -1,4 +1,4 @@
-"""Motion models (`cirn_mj.motion`): grid is today's task, noisy follows LoCoBot's noise and
+"""Motion models (`cirn_mj.robustness.motion`): grid is today's task, noisy follows LoCoBot's noise and
 stops at contact, physics moves a MuJoCo base that stops at its bumper and pushes light
 objects; both are reproducible, and the replanning oracle still succeeds under them."""
 
@@ -9,13 +9,13 @@ import math
 import numpy as np
 import pytest
 
-from cirn_mj.env import ObjectNavEnv
-from cirn_mj.errors import CirnError
-from cirn_mj.motion import (LOCOBOT_LINEAR, LOCOBOT_ROTATIONAL, STOP_TOLERANCE, NoisyMover, PhysicsMover,
+from cirn_mj.envs.env import ObjectNavEnv
+from cirn_mj.core.errors import CirnError
+from cirn_mj.robustness.motion import (LOCOBOT_LINEAR, LOCOBOT_ROTATIONAL, STOP_TOLERANCE, NoisyMover, PhysicsMover,
                             load_motion)
-from cirn_mj.navgraph import CollisionChecker
-from cirn_mj.rules import LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
-from cirn_mj.sim import Pose
+from cirn_mj.nav.navgraph import CollisionChecker
+from cirn_mj.spec.rules import LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
+from cirn_mj.render.sim import Pose
 
 from conftest import SCENES, run_cli
 
@@ -195,7 +195,7 @@ def test_physics_pushes_a_garbage_can_and_the_views_show_it_moved(kitchen):
     finally:
         mover.close()
     # Through the runner, the record keeps the can's track, which the viewer draws from.
-    from cirn_mj.episodes import Episode
+    from cirn_mj.nav.episodes import Episode
     from cirn_mj.eval.runner import run_episodes, specs_for
 
     class Pusher:
@@ -219,7 +219,7 @@ def test_physics_pushes_a_garbage_can_and_the_views_show_it_moved(kitchen):
 @pytest.mark.parametrize("motion", ["noisy", "physics"])
 def test_the_replanning_oracle_succeeds_in_most_episodes(motion, kitchen):
     from cirn_mj.agents import make_agent
-    from cirn_mj.episodes import sample_episodes
+    from cirn_mj.nav.episodes import sample_episodes
     from cirn_mj.eval.runner import run_episodes, specs_for
 
     episodes = sample_episodes([KITCHEN], 12, seed=4)
@@ -233,7 +233,7 @@ def test_the_replanning_oracle_succeeds_in_most_episodes(motion, kitchen):
 
 def test_grid_motion_gives_todays_records_from_either_engine(kitchen):
     from cirn_mj.agents import make_agent
-    from cirn_mj.episodes import sample_episodes
+    from cirn_mj.nav.episodes import sample_episodes
     from cirn_mj.eval.runner import run_episodes, specs_for
 
     specs = specs_for(sample_episodes([KITCHEN], 16, seed=2), "t")

@@ -20,16 +20,16 @@ import mujoco
 import numpy as np
 import pytest
 
-from cirn_mj.detections import aabb_distance
-from cirn_mj.env import ObjectNavEnv
-from cirn_mj.errors import CirnError
-from cirn_mj.navcache import load_scene_cache, scene_key
-from cirn_mj.navgraph import GRID, HEADINGS, SWEEP_STEP, UNREACHABLE, NavGraph
-from cirn_mj.rules import (DONE, LOOK_DOWN, LOOK_UP, MIN_PIXELS, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT,
+from cirn_mj.render.detections import aabb_distance
+from cirn_mj.envs.env import ObjectNavEnv
+from cirn_mj.core.errors import CirnError
+from cirn_mj.nav.navcache import load_scene_cache, scene_key
+from cirn_mj.nav.navgraph import GRID, HEADINGS, SWEEP_STEP, UNREACHABLE, NavGraph
+from cirn_mj.spec.rules import (DONE, LOOK_DOWN, LOOK_UP, MIN_PIXELS, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT,
                            SUCCESS_DISTANCE)
-from cirn_mj.scene import SCENES_DIR, load_scene
-from cirn_mj.sim import AGENT_BODY, AGENT_GEOM, Pose, SceneRenderer, compile_with_agent, set_pose
-from cirn_mj.taxonomy import CLASS_ID, TARGETS
+from cirn_mj.world.scene import SCENES_DIR, load_scene
+from cirn_mj.render.sim import AGENT_BODY, AGENT_GEOM, Pose, SceneRenderer, compile_with_agent, set_pose
+from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS
 
 from conftest import SCENES
 
@@ -412,7 +412,7 @@ def test_build_caches_starts_workers_only_for_missing_caches(scene_cache, navcac
     """Up-to-date caches are found in the calling process: an evaluation whose caches exist
     starts no worker pool (spawning one costs most of a second), and one missing cache is
     the only job handed to the workers."""
-    from cirn_mj import navcache
+    from cirn_mj.nav import navcache
 
     names = sorted(SCENES.values())
     scene_cache(names[0])  # all four built into navcache_dir
@@ -442,8 +442,8 @@ def test_parallel_build_after_rendering(tmp_path, scene_cache):
     names = [SCENES["bathroom"], "bathroom_val_00"]
     script = f"""
 from pathlib import Path
-from cirn_mj.navcache import build_caches
-from cirn_mj.sim import Pose, SceneRenderer
+from cirn_mj.nav.navcache import build_caches
+from cirn_mj.render.sim import Pose, SceneRenderer
 if __name__ == "__main__":
     with SceneRenderer({names[0]!r}) as renderer:
         renderer.detect(Pose(1.0, 1.0))

@@ -1,4 +1,4 @@
-"""Perception models (`cirn_mj.perception`) on synthetic observation arrays: no scenes needed.
+"""Perception models (`cirn_mj.robustness.perception`) on synthetic observation arrays: no scenes needed.
 
 The arrays are laid out as `VectorObjectNavEnv._observe` gives them (N views x K slots, in
 instance order, padding class and instance -1 and zeros) and, one view, as
@@ -13,9 +13,9 @@ from itertools import pairwise
 import numpy as np
 import pytest
 
-from cirn_mj.embeddings import load_embeddings
-from cirn_mj.errors import CirnError
-from cirn_mj.perception import (
+from cirn_mj.spec.embeddings import load_embeddings
+from cirn_mj.core.errors import CirnError
+from cirn_mj.robustness.perception import (
     FALSE_POSITIVE,
     default_parameters_file,
     flicker_uniform,
@@ -23,8 +23,8 @@ from cirn_mj.perception import (
     is_false_positive,
     load_perception,
 )
-from cirn_mj.rules import MIN_PIXELS
-from cirn_mj.taxonomy import CLASS_ID, VOCABULARY
+from cirn_mj.spec.rules import MIN_PIXELS
+from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY
 
 SIZE = 300
 KEYS = ("class_id", "instance", "boxes", "pixels", "distance")

@@ -7,7 +7,7 @@ import json
 
 import pytest
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 from cirn_mj.eval import robustness
 from cirn_mj.eval.robustness import MOTION_SWEEP, PERCEPTION_SWEEP, load_summaries, run_robustness
 

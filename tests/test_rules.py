@@ -1,4 +1,4 @@
-"""The task's rules have one home (`cirn_mj.rules`), and every part that plays the task agrees
+"""The task's rules have one home (`cirn_mj.spec.rules`), and every part that plays the task agrees
 with it on the edge cases: a target at exactly the success distance (and just past it, and
 a float64 distance that float32 rounds onto it), a target box at the image border, and
 views of 49 detections where the cut to 48 keeps or drops the target.
@@ -14,15 +14,15 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from cirn_mj import rules
-from cirn_mj.detections import Detections
-from cirn_mj.env import ObjectNavEnv
+from cirn_mj.spec import rules
+from cirn_mj.render.detections import Detections
+from cirn_mj.envs.env import ObjectNavEnv
 from cirn_mj.eval.records import EpisodeRecord
-from cirn_mj.navcache import save_scene_cache, visible_instances
-from cirn_mj.navgraph import NavGraph
-from cirn_mj.sim import IMAGE_SIZE
-from cirn_mj.taxonomy import CLASS_ID
-from cirn_mj.vector_env import VectorObjectNavEnv
+from cirn_mj.nav.navcache import save_scene_cache, visible_instances
+from cirn_mj.nav.navgraph import NavGraph
+from cirn_mj.render.sim import IMAGE_SIZE
+from cirn_mj.spec.taxonomy import CLASS_ID
+from cirn_mj.envs.vector_env import VectorObjectNavEnv
 from cirn_mj.viewer.frames import FrameRenderer
 
 from conftest import SCENES

@@ -9,11 +9,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from cirn_mj.errors import CirnError
-from cirn_mj.scene import load_scene, resolve_scene
-from cirn_mj.sim import (AGENT_CAMERA, AGENT_GEOM, AGENT_GEOM_GROUP, CAMERA_FOVY,
+from cirn_mj.core.errors import CirnError
+from cirn_mj.world.scene import load_scene, resolve_scene
+from cirn_mj.render.sim import (AGENT_CAMERA, AGENT_GEOM, AGENT_GEOM_GROUP, CAMERA_FOVY,
                          compile_with_agent)
-from cirn_mj.taxonomy import CLASS_ID
+from cirn_mj.spec.taxonomy import CLASS_ID
 
 from synthetic_scene import write_synthetic_scene
 
@@ -54,7 +54,7 @@ def test_l_shaped_footprint_contains(scene_xml):
 def test_points_in_polygon_is_the_crossing_test_point_by_point():
     """The vectorised test gives what the one-point crossing test gives (in plain Python
     floats here), on grid points that lie on edges and corners as well as between them."""
-    from cirn_mj.geometry import points_in_polygon
+    from cirn_mj.core.geometry import points_in_polygon
 
     def crossing(x, y, polygon):
         inside = False

@@ -13,10 +13,10 @@ from pathlib import Path
 
 import pytest
 
-from cirn_mj.errors import CirnError
-from cirn_mj.scene_sets import (CANONICAL, check_disjoint, find_room, load_scene_set,
+from cirn_mj.core.errors import CirnError
+from cirn_mj.world.scene_sets import (CANONICAL, check_disjoint, find_room, load_scene_set,
                                 parse_scene_set, room_location, scene_sets)
-from cirn_mj.taxonomy import ROOM_TYPES
+from cirn_mj.spec.taxonomy import ROOM_TYPES
 from conftest import run_cli
 
 TINY = """
@@ -141,7 +141,7 @@ def _files(folder: Path) -> dict[str, bytes]:
 
 @pytest.mark.scenegen
 def test_generated_rooms_are_their_seeds_and_a_tampered_room_is_regenerated(tmp_path, monkeypatch):
-    from cirn_mj.set_generation import generate_set, read_record, sha256
+    from cirn_mj.scenegen.set_generation import generate_set, read_record, sha256
 
     monkeypatch.setenv("CIRN_MJ_CACHE", str(tmp_path))
     s = tiny()
@@ -170,10 +170,10 @@ def test_a_room_cached_as_it_is_generated_has_the_cache_of_its_files(tmp_path, m
 
     import numpy as np
 
-    from cirn_mj.navcache import build_scene_cache, cache_bytes
-    from cirn_mj.scene import load_scene
+    from cirn_mj.nav.navcache import build_scene_cache, cache_bytes
+    from cirn_mj.world.scene import load_scene
     from cirn_mj.scenegen.meshes import write_meshes
-    from cirn_mj.set_generation import make_room
+    from cirn_mj.scenegen.set_generation import make_room
 
     monkeypatch.setenv("CIRN_MJ_CACHE", str(tmp_path))
     room = tiny().rooms()[0]
@@ -194,8 +194,8 @@ def test_a_room_cached_as_it_is_generated_has_the_cache_of_its_files(tmp_path, m
 def test_ray_backend_writes_the_same_bytes_as_local(tmp_path, monkeypatch):
     import numpy as np
 
-    from cirn_mj.parallel import RaySession
-    from cirn_mj.set_generation import generate_set
+    from cirn_mj.core.parallel import RaySession
+    from cirn_mj.scenegen.set_generation import generate_set
 
     s = tiny()
     out = {}
@@ -228,8 +228,8 @@ def test_ray_backend_writes_the_same_bytes_as_local(tmp_path, monkeypatch):
 def test_killed_generation_resumes_with_no_room_lost_or_half_written(tmp_path):
     s = tiny()
     env = {**os.environ, "CIRN_MJ_CACHE": str(tmp_path)}
-    script = ("import sys; from cirn_mj.scene_sets import parse_scene_set; "
-              "from cirn_mj.set_generation import generate_set; "
+    script = ("import sys; from cirn_mj.world.scene_sets import parse_scene_set; "
+              "from cirn_mj.scenegen.set_generation import generate_set; "
               "s = parse_scene_set(sys.stdin.read(), 'tiny'); "
               "print(generate_set(s, workers=1, build_cache=False, progress=False)['generated'])")
     folder = tmp_path / "scene_sets" / "tiny"
@@ -265,7 +265,7 @@ def test_killed_generation_resumes_with_no_room_lost_or_half_written(tmp_path):
 def test_a_room_that_differs_from_the_committed_digest_is_refused(tmp_path, monkeypatch):
     from dataclasses import replace
 
-    from cirn_mj.set_generation import generate_set, write_digest
+    from cirn_mj.scenegen.set_generation import generate_set, write_digest
 
     monkeypatch.setenv("CIRN_MJ_CACHE", str(tmp_path))
     s = replace(tiny(), path=tmp_path / "tiny.toml")

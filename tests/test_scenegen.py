@@ -9,13 +9,13 @@ import mujoco
 import numpy as np
 import pytest
 
-from cirn_mj.errors import CirnError
-from cirn_mj.provenance import PINNED, installed_version, simulator_mismatch
+from cirn_mj.core.errors import CirnError
+from cirn_mj.core.provenance import PINNED, installed_version, simulator_mismatch
 from cirn_mj.scenegen import canonical_scenes, generate_canonical, generate_scene, write_scene
 from cirn_mj.scenegen.pipeline import MIN_CLASSES, MIN_REACHABLE, manifest_bytes, plan_layout
 from cirn_mj.scenegen.settle import MAX_DROP, rest_report
 from cirn_mj.scenegen.shell import ROOM_SIZES
-from cirn_mj.taxonomy import ROOM_TYPES, TARGETS, VOCABULARY
+from cirn_mj.spec.taxonomy import ROOM_TYPES, TARGETS, VOCABULARY
 
 SCENES = Path(__file__).resolve().parents[1] / "scenes_xml"
 CANONICAL = canonical_scenes()
@@ -57,7 +57,7 @@ def test_the_simulator_is_pinned_to_what_made_the_scenes():
 
 
 def test_a_simulator_mismatch_is_one_sentence(monkeypatch):
-    import cirn_mj.provenance as provenance
+    import cirn_mj.core.provenance as provenance
 
     monkeypatch.setattr(provenance, "mujoco_version", lambda: "9.9.9")
     message = provenance.simulator_mismatch("4.0.1", "the committed scenes")
@@ -253,8 +253,8 @@ def test_every_canonical_target_is_findable(room):
     """Every target class of every canonical scene is visible by the success rule from some
     state of the scene's navigation graph, so episodes can use every (scene, target) pair
     (before generator 0.2.0, 10 pairs in 8 scenes, e.g. bedroom_test_04/CD, were not)."""
-    from cirn_mj.navcache import unfindable_targets
-    from cirn_mj.scene import load_scene
+    from cirn_mj.nav.navcache import unfindable_targets
+    from cirn_mj.world.scene import load_scene
 
     for spec in canonical_scenes(room_type=room):
         assert unfindable_targets(load_scene(spec.name), TARGETS[room]) == [], spec.name
@@ -265,8 +265,8 @@ def test_a_target_no_state_sees_is_reported(tmp_path):
     """The check is not vacuous: hoist a target out of the agent's reach and it is reported."""
     import shutil
 
-    from cirn_mj.navcache import unfindable_targets
-    from cirn_mj.scene import load_scene
+    from cirn_mj.nav.navcache import unfindable_targets
+    from cirn_mj.world.scene import load_scene
 
     name = "bathroom_test_00"
     for suffix in (".xml", ".json"):

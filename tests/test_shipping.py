@@ -10,10 +10,10 @@ from pathlib import Path
 import pytest
 import torch
 
-import cirn_mj.shipping as shipping
+import cirn_mj.train.shipping as shipping
 from cirn_mj.agents import make_agent
 from cirn_mj.agents.learned import CHECKPOINTS_DIR, read_checkpoint, save_checkpoint
-from cirn_mj.provenance import machine
+from cirn_mj.core.provenance import machine
 
 from conftest import SCENES, write_small_suite
 

@@ -16,12 +16,12 @@ import numpy as np
 import pytest
 
 from cirn_mj.bench.render import bench_poses, bench_render
-from cirn_mj.rules import MIN_PIXELS
-from cirn_mj.detections import (DetectionExtractor, Detections, aabb_distance,
+from cirn_mj.spec.rules import MIN_PIXELS
+from cirn_mj.render.detections import (DetectionExtractor, Detections, aabb_distance,
                                 extract_detections)
-from cirn_mj.errors import CirnError
-from cirn_mj.scene import load_scene
-from cirn_mj.sim import AGENT_CAMERA, CAMERA_HEIGHT, Pose, SceneRenderer, set_pose
+from cirn_mj.core.errors import CirnError
+from cirn_mj.world.scene import load_scene
+from cirn_mj.render.sim import AGENT_CAMERA, CAMERA_HEIGHT, Pose, SceneRenderer, set_pose
 
 from synthetic_scene import write_synthetic_scene
 

@@ -8,7 +8,7 @@ import pytest
 from cirn_mj.agents.ssnet import ssnet_vocabulary
 from cirn_mj.agents.states import CIRN_ROWS, class_boxes, cirn_state, similarity_table, ssnet_state
 from cirn_mj.tasks import load_suite
-from cirn_mj.taxonomy import CLASS_ID, VOCABULARY
+from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY
 
 V = len(VOCABULARY)
 
@@ -78,7 +78,7 @@ def test_cirn_batch_rows_are_independent_and_empty_views_are_zero():
 
 
 def test_similarities_are_the_embeddings_cosines():
-    from cirn_mj.embeddings import load_embeddings
+    from cirn_mj.spec.embeddings import load_embeddings
 
     sim = similarity_table()
     e = load_embeddings()

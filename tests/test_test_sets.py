@@ -9,7 +9,7 @@ import shutil
 
 import pytest
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 from cirn_mj.tasks import load_suite
 from cirn_mj.tasks.suite import Dataset, _write_datasets
 
@@ -197,7 +197,7 @@ def test_a_finished_run_is_evaluated_from_a_float16_copy_named_after_it(tmp_path
     import torch
 
     from cirn_mj.eval.runs import finished_run, half_checkpoint
-    from cirn_mj.paths import checkpoints_dir
+    from cirn_mj.core.paths import checkpoints_dir
 
     run = tmp_path / "cirn-zs-18-4-seed7"
     run.mkdir()
@@ -247,7 +247,7 @@ def test_a_queued_run_carries_a_finished_one_on_to_a_larger_budget(scene_cache, 
 
     from cirn_mj.agents.learned import read_checkpoint
     from cirn_mj.eval.train_queue import run_queue
-    from cirn_mj.train import read_config, read_log
+    from cirn_mj.train.loop import read_config, read_log
     from conftest import SCENES
 
     kitchen = SCENES["kitchen"]

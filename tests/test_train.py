@@ -17,10 +17,10 @@ import torch
 
 from cirn_mj.agents import make_agent
 from cirn_mj.agents.learned import read_checkpoint, save_checkpoint
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 from cirn_mj.eval.metrics import compute_metrics
 from cirn_mj.eval.runner import run_episodes, specs_for
-from cirn_mj.train import TrainConfig, read_log, train
+from cirn_mj.train.loop import TrainConfig, read_log, train
 
 from conftest import SCENES, run_cli
 
@@ -57,7 +57,7 @@ def test_a_short_run_beats_random_on_its_val_episodes(caches, tmp_path):
     assert log[-1]["episodes"] >= cfg.episodes and (tmp_path / "run" / "curve.png").is_file()
     # The kept checkpoint, evaluated again through the protocol, against random on the same
     # val episodes.
-    from cirn_mj.episodes import sample_episodes
+    from cirn_mj.nav.episodes import sample_episodes
     from cirn_mj.tasks import load_suite
 
     suite = load_suite("zs-18-4")
@@ -99,7 +99,7 @@ def test_sigkill_and_resume_give_the_same_weights(caches, tmp_path, capsys):
 
 @pytest.mark.train
 def test_the_curve_is_redrawn_at_most_every_interval_and_at_the_end(caches, tmp_path, monkeypatch):
-    import cirn_mj.train as training
+    import cirn_mj.train.loop as training
 
     drawn = []
     monkeypatch.setattr(training, "plot_curve", lambda log, path, title: drawn.append(len(log)))
@@ -165,7 +165,7 @@ def test_a_finished_run_is_not_overwritten(caches, tmp_path):
 
 
 def test_noise_aware_training_trains_and_selects_under_its_perception(caches, tmp_path):
-    from cirn_mj.train import Trainer
+    from cirn_mj.train.loop import Trainer
 
     trainer = Trainer(small(perception="noisy:5"), tmp_path / "run", progress=False)
     assert not trainer.env.perception.identity
@@ -185,7 +185,7 @@ def test_shipped_checkpoints_load_weights_only_and_fit_their_suite():
     assert shipped, "checkpoints are committed"
     for path in shipped:
         record = torch.load(path, weights_only=True)
-        from cirn_mj.shipping import shipped_name, trained_perception
+        from cirn_mj.train.shipping import shipped_name, trained_perception
 
         assert path.name == shipped_name(record)
         assert all(v.dtype == torch.float16 for v in record["weights"].values())
@@ -197,7 +197,7 @@ def test_shipped_checkpoints_load_weights_only_and_fit_their_suite():
 
 
 def test_the_seed_checkpoints_table_has_a_row_per_committed_run_with_its_wall_time(capsys):
-    from cirn_mj.paths import checkpoints_dir
+    from cirn_mj.core.paths import checkpoints_dir
 
     runs = sorted(p.stem for p in (checkpoints_dir() / "seeds").glob("*.pt"))
     assert runs, "extra seeds are committed"
@@ -229,7 +229,7 @@ def test_the_checkpoints_table_replaces_its_own_in_a_file(tmp_path, capsys):
 def test_each_agent_trains_at_its_own_chosen_settings_unless_told():
     """The learning rate and entropy weight default per agent, to the values chosen on val."""
     from cirn_mj.agents.learned import CHECKPOINTS_DIR
-    from cirn_mj.train_config import AGENT_DEFAULTS, defaults
+    from cirn_mj.train.config import AGENT_DEFAULTS, defaults
 
     assert (TrainConfig(agent="cirn", suite="zs-18-4").lr, TrainConfig(agent="cirn", suite="zs-18-4").entropy_coef) \
         == (3e-4, 0.01)
@@ -283,7 +283,7 @@ def test_one_run_serves_suites_that_train_alike(scene_cache, tmp_path):
 
 
 def test_twins_must_train_alike_and_start_in_empty_folders(caches, tmp_path):
-    from cirn_mj.train import TrainConfig, shared_trainings
+    from cirn_mj.train.loop import TrainConfig, shared_trainings
 
     with pytest.raises(CirnError, match="suite 'cross-kitchen-bedroom' does not train like 'zs-18-4' "
                                         r"\(their seen classes differ\)"):
@@ -294,8 +294,8 @@ def test_twins_must_train_alike_and_start_in_empty_folders(caches, tmp_path):
         train(small(), out=tmp_path / "run", twins={"zs-14-8": tmp_path / "used"}, progress=False)
     assert not (tmp_path / "run").exists()
     # a twin has no last.pt of its own: resuming it points at the run that trained it
-    from cirn_mj.paths import checkpoints_dir
-    from cirn_mj.train import check_run_folder
+    from cirn_mj.core.paths import checkpoints_dir
+    from cirn_mj.train.loop import check_run_folder
 
     (tmp_path / "twin").mkdir()
     shutil.copy(checkpoints_dir() / "seeds" / "cirn-cross-living_room-kitchen-seed1.pt", tmp_path / "twin" / "best.pt")

@@ -8,13 +8,13 @@ import json
 import numpy as np
 import pytest
 
-from cirn_mj.env import ObjectNavEnv
-from cirn_mj.episodes import (SCHEMA_VERSION, load_episodes, random_policy_success, sample_episodes,
+from cirn_mj.envs.env import ObjectNavEnv
+from cirn_mj.nav.episodes import (SCHEMA_VERSION, load_episodes, random_policy_success, sample_episodes,
                               save_episodes)
-from cirn_mj.errors import CirnError
-from cirn_mj.navcache import build_caches
-from cirn_mj.vector_env import VectorObjectNavEnv
-from cirn_mj.taxonomy import CLASS_ID, VOCABULARY
+from cirn_mj.core.errors import CirnError
+from cirn_mj.nav.navcache import build_caches
+from cirn_mj.envs.vector_env import VectorObjectNavEnv
+from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY
 
 SCENES = ["bathroom_test_00", "bathroom_test_01", "bedroom_test_02"]
 
@@ -132,7 +132,7 @@ def test_vector_env_accepts_scenes_lacking_requested_targets(cache_dir):
 def test_vector_env_tables_are_compact_and_exact(cache_dir):
     """Thousands of rooms must fit in memory: the tables are narrow integers and a 20-byte
     detection row, under three quarters of the wide layout, with every value exact."""
-    from cirn_mj.navcache import load_scene_cache
+    from cirn_mj.nav.navcache import load_scene_cache
 
     vec = VectorObjectNavEnv(SCENES, 4, seed=0, cache_directory=cache_dir)
     states, n_t = int(vec.state_offsets[-1]), len(vec.target_classes)

@@ -7,11 +7,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cirn_mj import rules
-from cirn_mj.embeddings import load_embeddings
-from cirn_mj.navgraph import UNREACHABLE
-from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
-from cirn_mj.vector_env import VectorObjectNavEnv, _Rows
+from cirn_mj.spec import rules
+from cirn_mj.spec.embeddings import load_embeddings
+from cirn_mj.nav.navgraph import UNREACHABLE
+from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS, VOCABULARY
+from cirn_mj.envs.vector_env import VectorObjectNavEnv, _Rows
 
 from conftest import SCENES
 

@@ -19,7 +19,7 @@ import pytest
 from cirn_mj.agents import make_agent
 from cirn_mj.agents.states import cirn_state, similarity_table, stack_observations
 from cirn_mj.cli import main
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 from cirn_mj.eval.evaluate import EvalRequest, evaluate
 from cirn_mj.eval.records import find_episode, load_records, read_records
 from cirn_mj.eval.runner import run_episodes, specs_for
@@ -111,7 +111,7 @@ def test_a_torn_last_line_is_dropped_and_a_bad_line_is_named(results, tmp_path):
 
 def test_frames_show_what_the_agent_observed(results, renderer):
     """Boxes and CIRN state of every step are the env's own (cached observations)."""
-    from cirn_mj.env import ObjectNavEnv
+    from cirn_mj.envs.env import ObjectNavEnv
 
     record = longest(load_records(results / "viewer-mini" / "oracle"))
     env = ObjectNavEnv(scenes=[record.scene], mode="cached")

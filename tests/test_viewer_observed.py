@@ -13,12 +13,12 @@ import pytest
 
 from cirn_mj.agents import make_agent
 from cirn_mj.agents.states import cirn_state, similarity_table, stack_observations
-from cirn_mj.env import ObjectNavEnv, pack_detections
-from cirn_mj.episodes import Episode
-from cirn_mj.errors import CirnError
+from cirn_mj.envs.env import ObjectNavEnv, pack_detections
+from cirn_mj.nav.episodes import Episode
+from cirn_mj.core.errors import CirnError
 from cirn_mj.eval.runner import run_episodes, specs_for
-from cirn_mj.rules import MOVE_AHEAD
-from cirn_mj.sim import Pose, SceneRenderer
+from cirn_mj.spec.rules import MOVE_AHEAD
+from cirn_mj.render.sim import Pose, SceneRenderer
 from cirn_mj.tasks import load_suite
 from cirn_mj.viewer import panel
 from cirn_mj.viewer.bench import random_walk

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import test_viewer_observed as observed_tests
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 from cirn_mj.viewer import panel
 from cirn_mj.viewer.frames import ANNOTATION_SCALE, FrameRenderer
 from cirn_mj.viewer.observed import object_poses_at, record_objects, record_poses

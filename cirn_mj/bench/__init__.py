@@ -16,7 +16,7 @@ import statistics
 
 def gl_machine(**extra) -> dict:
     """`provenance.machine()` with the off-screen GL settings a rendering benchmark ran with."""
-    from cirn_mj.provenance import machine
+    from cirn_mj.core.provenance import machine
 
     return {**machine(), "gl_backend": os.environ.get("MUJOCO_GL"),
             "lp_num_threads": os.environ.get("LP_NUM_THREADS"), **extra}

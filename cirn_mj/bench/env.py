@@ -21,11 +21,11 @@ import numpy as np
 
 from cirn_mj.bench import gl_machine, median
 from cirn_mj.bench.render import time_limit
-from cirn_mj.env import ObjectNavEnv
-from cirn_mj.navcache import build_caches, load_scene_cache
-from cirn_mj.rules import DONE
-from cirn_mj.sim import Pose
-from cirn_mj.vector_env import VectorObjectNavEnv
+from cirn_mj.envs.env import ObjectNavEnv
+from cirn_mj.nav.navcache import build_caches, load_scene_cache
+from cirn_mj.spec.rules import DONE
+from cirn_mj.render.sim import Pose
+from cirn_mj.envs.vector_env import VectorObjectNavEnv
 
 VECTOR_ENVS = 4096
 BLOCK = 25
@@ -77,7 +77,7 @@ MOTIONS = ("grid", "noisy", "physics")
 def _motion_rates(scenes: list[str], actions: np.ndarray) -> dict:
     """Online actions per second under each motion model, in alternating blocks, and the
     physics simulation's own milliseconds per action."""
-    from cirn_mj.motion import PhysicsMover
+    from cirn_mj.robustness.motion import PhysicsMover
 
     envs = {m: ObjectNavEnv(scenes=scenes, mode="online", max_steps=10 ** 9, motion=m) for m in MOTIONS}
     seconds = dict.fromkeys(MOTIONS, 0.0)

@@ -41,8 +41,8 @@ from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
 from pathlib import Path
 
-from cirn_mj.provenance import machine
-from cirn_mj.scene_sets import SceneSet, load_scene_set, parse_scene_set
+from cirn_mj.core.provenance import machine
+from cirn_mj.world.scene_sets import SceneSet, load_scene_set, parse_scene_set
 
 FIRST_SEED = 900_000  # no declared set uses seeds from here on (tests use 990000+)
 BENCH_TAG = "bench"
@@ -105,7 +105,7 @@ def temporary_data_folder():
 
 
 def _timed(scene_set: SceneSet, rooms: list, backend: str) -> tuple[float, dict]:
-    from cirn_mj.set_generation import generate_set
+    from cirn_mj.scenegen.set_generation import generate_set
 
     workers = 1 if backend == "single" else WORKERS
     start = time.perf_counter()
@@ -140,7 +140,7 @@ def bench_generation(rooms: int = 12, ray: bool = True, local: bool = True) -> d
     if rooms < 1:
         raise ValueError(f"rooms must be at least 1, got {rooms}")
     # Imported before the clock starts, as the pool's and Ray's workers import them inside it.
-    for module in ("cirn_mj.navcache", "cirn_mj.scene", "cirn_mj.scenegen.meshes",
+    for module in ("cirn_mj.nav.navcache", "cirn_mj.world.scene", "cirn_mj.scenegen.meshes",
                    "cirn_mj.scenegen.pipeline"):
         importlib.import_module(module)
 
@@ -193,7 +193,7 @@ def _train_case(scenes: list[str], suite: str, agent: str, num_envs: int, rollou
                 updates: int, warmup: int) -> dict:
     """In a spawned child: a `Trainer` on `scenes`, `warmup` then `updates` timed updates;
     env steps per second and the child's peak resident memory."""
-    from cirn_mj.train import TrainConfig, Trainer
+    from cirn_mj.train.loop import TrainConfig, Trainer
 
     cfg = TrainConfig(agent=agent, suite=suite, episodes=10 ** 12, num_envs=num_envs,
                       rollout=rollout, eval_every=10 ** 9, train_scenes=list(scenes))
@@ -223,7 +223,7 @@ def _in_child(*args) -> dict:
 def _cached_names() -> set[str]:
     """Room names with a navigation cache file in the data folder (by name, as `set_status`
     counts them; the key is not checked)."""
-    from cirn_mj.navcache import cache_dir
+    from cirn_mj.nav.navcache import cache_dir
 
     directory = cache_dir()
     return {p.name.rsplit("-", 1)[0] for p in directory.glob("*.npz")} if directory.is_dir() else set()
@@ -234,7 +234,7 @@ def rooms_note(scene_set: SceneSet, names: list[str], what: str | None = None) -
     else one sentence saying what is missing and the command that makes it. Only the rooms
     are checked (`set_status`'s test: recorded and present, a cache file by name), not the
     whole set, so that a set whose train split is made counts as ready for training."""
-    from cirn_mj.set_generation import read_record
+    from cirn_mj.scenegen.set_generation import read_record
 
     what = what or f"{scene_set.name}'s {len(names):,} train rooms"
     folder = scene_set.folder

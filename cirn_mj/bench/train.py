@@ -18,8 +18,8 @@ import time
 
 import torch
 
-from cirn_mj.provenance import machine
-from cirn_mj.train import TrainConfig, Trainer, a2c_loss
+from cirn_mj.core.provenance import machine
+from cirn_mj.train.loop import TrainConfig, Trainer, a2c_loss
 
 
 def _fwd_bwd(trainer: Trainer, states: list[torch.Tensor], updates: int) -> float:

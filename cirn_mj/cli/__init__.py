@@ -14,7 +14,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 
 
 def build_parser() -> argparse.ArgumentParser:

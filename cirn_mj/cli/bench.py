@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 
 
 def add_commands(sub) -> None:
@@ -26,7 +26,7 @@ def add_commands(sub) -> None:
 
 
 def _test_scenes() -> list[str]:
-    from cirn_mj.scene import available_scenes
+    from cirn_mj.world.scene import available_scenes
 
     scenes = sorted(n for n in available_scenes() if "_test_" in n)
     if not scenes:
@@ -65,7 +65,7 @@ def _eval(args) -> dict:
 
 def _scenes(args) -> dict:
     from cirn_mj.bench.scenes import bench_scenes
-    from cirn_mj.scene_sets import load_scene_set
+    from cirn_mj.world.scene_sets import load_scene_set
     from cirn_mj.tasks import load_suite
 
     if args.rooms < 0:

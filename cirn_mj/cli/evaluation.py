@@ -5,14 +5,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 
 DEFAULT_NOTES = "eval/REPORT_NOTES.md"  # the hand-written analysis the committed report carries
 
 
 def add_commands(sub) -> None:
     """Register eval, report, benchmark and reproduce on the `cirn-mj` subparsers `sub`."""
-    from cirn_mj.train_config import defaults
+    from cirn_mj.train.config import defaults
 
     v = sub.add_parser("eval", help="evaluate an agent on a suite's committed episodes")
     v.add_argument("--suite", required=True, help="a suite name (see `cirn-mj suites`)")
@@ -112,7 +112,7 @@ def _cmd_eval(args) -> None:
 
     if args.group not in GROUP_CHOICES:
         raise CirnError(f"unknown group {args.group!r}; allowed: {', '.join(GROUP_CHOICES)}")
-    from cirn_mj.motion import load_motion
+    from cirn_mj.robustness.motion import load_motion
 
     mode = args.mode or ("cached" if load_motion(args.motion).name == "grid" else "online")
     request = EvalRequest(suite=args.suite, agent=args.agent, checkpoint=args.checkpoint,

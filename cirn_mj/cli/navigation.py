@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 
 
 def add_commands(sub) -> None:
@@ -40,7 +40,7 @@ def add_commands(sub) -> None:
 
 
 def _cmd_build_cache(args) -> None:
-    from cirn_mj.navcache import build_caches, cache_dir
+    from cirn_mj.nav.navcache import build_caches, cache_dir
     from cirn_mj.scenegen import canonical_scenes
 
     scenes = args.scenes or [c.name for c in canonical_scenes(args.split)]
@@ -52,7 +52,7 @@ def _cmd_build_cache(args) -> None:
 # --- episodes ------------------------------------------------------------------------------------
 
 def _episodes_sample(args, rooms: list[str]) -> None:
-    from cirn_mj.episodes import sample_episodes, save_episodes
+    from cirn_mj.nav.episodes import sample_episodes, save_episodes
     from cirn_mj.scenegen import canonical_scenes
 
     scenes = args.scenes or [c.name for r in rooms for c in canonical_scenes(args.split, r)]
@@ -63,7 +63,7 @@ def _episodes_sample(args, rooms: list[str]) -> None:
 
 
 def _episodes_show(args, rooms: list[str]) -> None:
-    from cirn_mj.episodes import load_episodes
+    from cirn_mj.nav.episodes import load_episodes
 
     if not args.file:
         raise CirnError("episodes show needs --file PATH")
@@ -75,7 +75,7 @@ def _room_stats(args, room: str) -> dict:
     """Calibration of one room type's episodes: lengths, and how often random succeeds."""
     import numpy as np
 
-    from cirn_mj.episodes import length_histogram, random_policy_success, sample_episodes
+    from cirn_mj.nav.episodes import length_histogram, random_policy_success, sample_episodes
     from cirn_mj.scenegen import canonical_scenes
 
     scenes = [c.name for c in canonical_scenes(args.split, room)]
@@ -105,7 +105,7 @@ EPISODE_ACTIONS = {"sample": _episodes_sample, "stats": _episodes_stats, "show":
 
 
 def _cmd_episodes(args) -> None:
-    from cirn_mj.taxonomy import ROOM_TYPES, check_room_type
+    from cirn_mj.spec.taxonomy import ROOM_TYPES, check_room_type
 
     rooms = [check_room_type(r) for r in args.room_type] if args.room_type else list(ROOM_TYPES)
     if args.action not in EPISODE_ACTIONS:
@@ -118,7 +118,7 @@ def _cmd_episodes(args) -> None:
 def _suites_make_episodes(suites) -> None:
     from cirn_mj.tasks.suite import make_episodes
 
-    from cirn_mj.navcache import build_caches
+    from cirn_mj.nav.navcache import build_caches
 
     for suite in suites:
         # A test set's rooms are generated and cached on first use, in parallel, with a bar.

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 
 DEFAULT_SHEET = "contact_sheet.png"
 
@@ -51,7 +51,7 @@ def add_commands(sub) -> None:
 
 def _cmd_generate(args) -> None:
     from cirn_mj.scenegen import generate_canonical, generate_scene, write_scene
-    from cirn_mj.taxonomy import check_room_type
+    from cirn_mj.spec.taxonomy import check_room_type
 
     if args.scene_set:
         _generate_set(args)
@@ -74,8 +74,8 @@ def _cmd_generate(args) -> None:
 
 
 def _generate_set(args) -> None:
-    from cirn_mj.scene_sets import load_scene_set
-    from cirn_mj.set_generation import generate_set
+    from cirn_mj.world.scene_sets import load_scene_set
+    from cirn_mj.scenegen.set_generation import generate_set
 
     if args.room_type or args.seed is not None or args.canonical or args.out:
         raise CirnError("--set generates a whole scene set into the data folder; it takes "
@@ -89,7 +89,7 @@ def _generate_set(args) -> None:
     print(f"scene set {scene_set.name}: {result['rooms']} rooms in {scene_set.folder}, {made}, "
           f"{result['seconds'] / 60:.1f} min")
     if args.write_digest:
-        from cirn_mj.set_generation import write_digest
+        from cirn_mj.scenegen.set_generation import write_digest
 
         print(f"wrote {write_digest(scene_set)}")
 
@@ -97,8 +97,8 @@ def _generate_set(args) -> None:
 def _cmd_scene_sets(args) -> None:
     import json
 
-    from cirn_mj.scene_sets import SPLITS, scene_sets
-    from cirn_mj.set_generation import set_status
+    from cirn_mj.world.scene_sets import SPLITS, scene_sets
+    from cirn_mj.scenegen.set_generation import set_status
 
     rows = []
     for scene_set in scene_sets().values():
@@ -118,9 +118,9 @@ def _cmd_scene_sets(args) -> None:
 
 
 def _cmd_render(args) -> None:
-    from cirn_mj.pictures import render_views
-    from cirn_mj.scene import load_scene
-    from cirn_mj.sim import Pose
+    from cirn_mj.render.pictures import render_views
+    from cirn_mj.world.scene import load_scene
+    from cirn_mj.render.sim import Pose
 
     x, z, heading, horizon = args.pose
     if horizon not in (0.0, 30.0):
@@ -137,9 +137,9 @@ def _cmd_render(args) -> None:
 
 
 def _cmd_contact_sheet(args) -> None:
-    from cirn_mj.pictures import contact_sheet
-    from cirn_mj.scene import available_scenes, scenes_dir
-    from cirn_mj.taxonomy import ROOM_TYPES
+    from cirn_mj.render.pictures import contact_sheet
+    from cirn_mj.world.scene import available_scenes, scenes_dir
+    from cirn_mj.spec.taxonomy import ROOM_TYPES
 
     names = available_scenes()
     if not names:

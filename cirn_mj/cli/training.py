@@ -8,7 +8,7 @@ from pathlib import Path
 
 def add_commands(sub) -> None:
     """Register train, curves and checkpoints on the `cirn-mj` subparsers `sub`."""
-    from cirn_mj.train_config import defaults
+    from cirn_mj.train.config import defaults
 
     d = defaults()
     t = sub.add_parser("train", help="train CIRN or SSNet on a suite (batched actor-critic)")
@@ -60,7 +60,7 @@ def add_commands(sub) -> None:
 
 
 def _per_agent(key: str) -> str:
-    from cirn_mj.train_config import AGENT_DEFAULTS
+    from cirn_mj.train.config import AGENT_DEFAULTS
 
     return ", ".join(f"{values[key]:g} for {agent}" for agent, values in AGENT_DEFAULTS.items())
 
@@ -73,7 +73,7 @@ CONFIG_FLAGS = ("episodes", "seed", "num_envs", "rollout", "lr", "entropy_coef",
 
 def _cmd_train(args) -> None:
     from cirn_mj.tasks import load_suite
-    from cirn_mj.train import TrainConfig, default_run_dir, train
+    from cirn_mj.train.loop import TrainConfig, default_run_dir, train
 
     suite = load_suite(args.suite)  # an unknown suite fails before anything is built
     cfg = TrainConfig(agent=args.agent, suite=suite.name, **{k: getattr(args, k) for k in CONFIG_FLAGS})
@@ -87,20 +87,20 @@ def _cmd_train(args) -> None:
     for suite, twin in result.get("twins", {}).items():
         print(f"{suite}: best val SR {twin['best_val_SR']:.1f}%; kept checkpoint: {Path(twin['out']) / 'best.pt'}")
     if args.ship:
-        from cirn_mj.shipping import ship, shipped_message
+        from cirn_mj.train.shipping import ship, shipped_message
 
         for folder in [out, *twins.values()]:
             print(shipped_message(ship(folder)))
 
 
 def _cmd_curves(args) -> None:
-    from cirn_mj.train import compare_runs
+    from cirn_mj.train.loop import compare_runs
 
     print(f"wrote {compare_runs(args.runs, Path(args.out))}")
 
 
 def _cmd_checkpoints(args) -> None:
-    from cirn_mj.shipping import checkpoint_table, replace_table
+    from cirn_mj.train.shipping import checkpoint_table, replace_table
 
     table = checkpoint_table(seeds=args.seeds)
     if args.into:

@@ -11,8 +11,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from cirn_mj.parallel import map_with_progress
-from cirn_mj.scene_sets import CANONICAL, Room, load_scene_set
+from cirn_mj.core.parallel import map_with_progress
+from cirn_mj.world.scene_sets import CANONICAL, Room, load_scene_set
 
 
 def canonical_scenes(split: str | None = None, room_type: str | None = None) -> list[Room]:
@@ -44,8 +44,8 @@ def write_index(out_dir: str | Path) -> None:
     """`index.json`: the canonical scene names by split and room type, and the generator and
     simulator versions that made them (settling runs MuJoCo's physics, so another MuJoCo
     gives other bytes)."""
-    from cirn_mj.files import atomic_write
-    from cirn_mj.provenance import mujoco_version
+    from cirn_mj.core.files import atomic_write
+    from cirn_mj.core.provenance import mujoco_version
     from cirn_mj.scenegen.pipeline import GENERATOR_VERSION
 
     index = {"generator_version": GENERATOR_VERSION, "mujoco": mujoco_version(), "scenes": {}}

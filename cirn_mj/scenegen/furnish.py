@@ -16,7 +16,7 @@ import numpy as np
 from cirn_mj.scenegen.models import build_model
 from cirn_mj.scenegen.planner import PlacementError, RoomPlanner
 from cirn_mj.scenegen.spec import Placement
-from cirn_mj.taxonomy import SMALL_OBJECTS, TARGETS
+from cirn_mj.spec.taxonomy import SMALL_OBJECTS, TARGETS
 
 Recipe = Callable[[RoomPlanner, np.random.Generator], None]
 RECIPES: dict[str, Recipe] = {}

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from cirn_mj.files import atomic_write
+from cirn_mj.core.files import atomic_write
 
 SECTIONS = 14  # around the axis of revolved meshes
 

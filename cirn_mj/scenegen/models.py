@@ -15,7 +15,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from cirn_mj.errors import unknown
+from cirn_mj.core.errors import unknown
 from cirn_mj.scenegen.meshes import MESHES
 from cirn_mj.scenegen.spec import Geom, ObjectModel, Surface
 

@@ -25,9 +25,9 @@ import cv2
 import mujoco
 import numpy as np
 
-from cirn_mj.errors import CirnError
-from cirn_mj.files import atomic_write
-from cirn_mj.geometry import GRID, points_in_polygon
+from cirn_mj.core.errors import CirnError
+from cirn_mj.core.files import atomic_write
+from cirn_mj.core.geometry import GRID, points_in_polygon
 from cirn_mj.scenegen.compose import compose, mesh_files, to_xml, with_meshdir
 from cirn_mj.scenegen.furnish import furnish_stage
 from cirn_mj.scenegen.meshes import write_meshes
@@ -35,11 +35,11 @@ from cirn_mj.scenegen.planner import PlacementError, RoomPlanner
 from cirn_mj.scenegen.settle import free_world, settle_stage
 from cirn_mj.scenegen.shell import footprint_stage, style_stage, walls_stage
 from cirn_mj.scenegen.spec import SceneLayout
-from cirn_mj.sim import AGENT_RADIUS
-from cirn_mj.taxonomy import CLASS_ID, TARGETS, check_room_type
+from cirn_mj.render.sim import AGENT_RADIUS
+from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS, check_room_type
 
 if TYPE_CHECKING:  # navcache renders, so it is imported only once a layout has passed
-    from cirn_mj.navcache import SceneViews
+    from cirn_mj.nav.navcache import SceneViews
 
 # 0.2.0: scenes whose targets cannot all be found from the navigation graph are rejected.
 GENERATOR_VERSION = "0.2.0"
@@ -230,8 +230,8 @@ def generate_checked(room_type: str, seed: int, split: str = "custom", name: str
 def _views(scene: GeneratedScene) -> SceneViews:
     """The scene's `navcache.SceneViews`, for the findability check (see module doc): built
     from the scene written to a temporary folder, which it no longer needs once made."""
-    from cirn_mj.navcache import SceneViews
-    from cirn_mj.scene import load_scene
+    from cirn_mj.nav.navcache import SceneViews
+    from cirn_mj.world.scene import load_scene
 
     with tempfile.TemporaryDirectory(prefix="cirn-mj-validate-") as tmp:
         return SceneViews(load_scene(write_scene(scene, tmp)))

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cirn_mj.geometry import GRID
+from cirn_mj.core.geometry import GRID
 from cirn_mj.scenegen.spec import Footprint, Opening, Style, WallEdge
 
 WALL_THICKNESS = 0.1

@@ -31,8 +31,8 @@ SEED = 0
 
 def random_walk(scene: str, steps: int, seed: int = SEED) -> EpisodeRecord:
     """A record of `steps` random moves and turns (never Done) on `scene`."""
-    from cirn_mj.navcache import load_scene_cache
-    from cirn_mj.rules import DONE
+    from cirn_mj.nav.navcache import load_scene_cache
+    from cirn_mj.spec.rules import DONE
 
     cache = load_scene_cache(scene)
     graph, rng = cache.graph, np.random.default_rng(seed)
@@ -51,7 +51,7 @@ def random_walk(scene: str, steps: int, seed: int = SEED) -> EpisodeRecord:
 
 
 def _online_env_rate(record: EpisodeRecord) -> float:
-    from cirn_mj.env import ObjectNavEnv
+    from cirn_mj.envs.env import ObjectNavEnv
 
     env = ObjectNavEnv(scenes=[record.scene], mode="online")
     try:

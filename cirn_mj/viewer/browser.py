@@ -17,7 +17,7 @@ import time
 import cv2
 import numpy as np
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 
 CHROMIUM = os.environ.get("CIRN_MJ_CHROMIUM", "/usr/bin/chromium")
 CHROMIUM_ARGS = ("--no-sandbox", "--disable-gpu", "--disable-background-networking",

@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 
 VIEW_HELP = """PATH is a results folder (DIR/<suite>/<agent>/ as `cirn-mj eval --out DIR` writes it, or
 DIR itself for every run in it), an episodes.jsonl, a scene name or MJCF file (the room alone),
@@ -68,7 +68,7 @@ def _is_scene(path: str) -> bool:
 
 
 def _load_scene(path: str):
-    from cirn_mj.scene import available_scenes, load_scene
+    from cirn_mj.world.scene import available_scenes, load_scene
 
     try:
         return load_scene(path)

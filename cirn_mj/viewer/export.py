@@ -21,8 +21,8 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from cirn_mj.errors import CirnError
-from cirn_mj.files import atomic_write
+from cirn_mj.core.errors import CirnError
+from cirn_mj.core.files import atomic_write
 from cirn_mj.viewer.frames import FrameRenderer
 from cirn_mj.viewer.observed import object_poses_at, record_objects
 from cirn_mj.viewer.overlay import EpisodeOverlay

@@ -30,14 +30,14 @@ import mujoco
 import numpy as np
 
 from cirn_mj.agents.states import cirn_state, class_boxes, similarity_table, stack_observations
-from cirn_mj.env import pack_detections
-from cirn_mj.motion import body_corners, moved_aabb  # the physics mover's boxing of a moved body
-from cirn_mj.rules import view_sees_target
-from cirn_mj.errors import CirnError
-from cirn_mj.navcache import SceneCache, load_scene_cache
-from cirn_mj.perception import PerceptionModel, load_perception
-from cirn_mj.sim import IMAGE_SIZE, Pose, SceneRenderer
-from cirn_mj.taxonomy import CLASS_ID, VOCABULARY
+from cirn_mj.envs.env import pack_detections
+from cirn_mj.robustness.motion import body_corners, moved_aabb  # the physics mover's boxing of a moved body
+from cirn_mj.spec.rules import view_sees_target
+from cirn_mj.core.errors import CirnError
+from cirn_mj.nav.navcache import SceneCache, load_scene_cache
+from cirn_mj.robustness.perception import PerceptionModel, load_perception
+from cirn_mj.render.sim import IMAGE_SIZE, Pose, SceneRenderer
+from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY
 from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.observed import (GROUND_TRUTH, ObjectPose, ViewDetections, episode_seed,
                                      object_poses_at, record_objects, record_perception, record_poses,

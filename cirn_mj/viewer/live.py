@@ -14,7 +14,7 @@ import threading
 import time
 from dataclasses import replace
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.server import EpisodeViewer, start_server, stop_server, wait_until_interrupted
 
@@ -24,7 +24,7 @@ LIVE_GROUP = "test_class"  # the episodes of unseen classes: what a suite is abo
 def live_specs(suite, count: int):
     """`count` episodes of the suite's test group, taking room types in turn."""
     from cirn_mj.eval.evaluate import select_specs
-    from cirn_mj.scene import load_scene
+    from cirn_mj.world.scene import load_scene
 
     per_room = math.ceil(count / max(len(suite.targets(LIVE_GROUP)), 1))
     specs = select_specs(suite, (LIVE_GROUP,), per_room)[LIVE_GROUP]

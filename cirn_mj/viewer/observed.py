@@ -1,7 +1,7 @@
 """What the agent of a record observed, and where it was: replayed exactly for the viewer.
 
 A run's perception model (`run.json`'s `"perception"`: "gt" or "noisy:S") turns each view's
-ground-truth detections into the agent's observation (`cirn_mj.perception`). Its noise is a
+ground-truth detections into the agent's observation (`cirn_mj.robustness.perception`). Its noise is a
 pure function of the episode's seed, the step and the view's state id, so the viewer
 recomputes the observation from the record alone: the ground truth packed as the env packs it
 (`env.pack_detections`), then `load_perception(spec).apply_one(obs, episode_seed, step, state)`
@@ -30,9 +30,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cirn_mj.errors import CirnError
-from cirn_mj.perception import FALSE_POSITIVE, is_false_positive
-from cirn_mj.sim import Pose
+from cirn_mj.core.errors import CirnError
+from cirn_mj.robustness.perception import FALSE_POSITIVE, is_false_positive
+from cirn_mj.render.sim import Pose
 
 GROUND_TRUTH = "gt"
 

@@ -39,7 +39,7 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
-from cirn_mj.scene import Scene
+from cirn_mj.world.scene import Scene
 
 if TYPE_CHECKING:
     import trimesh
@@ -133,7 +133,7 @@ def _cut_down(model: mujoco.MjModel, g: int) -> None:
 
 def pushable_bodies(scene: Scene) -> tuple[str, ...]:
     """The bodies that physics motion lets the agent push (`motion.physics_spec` frees them)."""
-    from cirn_mj.motion import PUSHABLE
+    from cirn_mj.robustness.motion import PUSHABLE
 
     return tuple(i.body for i in scene.instances if i.cls in PUSHABLE and i.support == "floor")
 

@@ -19,8 +19,8 @@ import time
 
 import numpy as np
 
-from cirn_mj.errors import CirnError
-from cirn_mj.scene import Scene
+from cirn_mj.core.errors import CirnError
+from cirn_mj.world.scene import Scene
 from cirn_mj.viewer import panel
 from cirn_mj.viewer.frames import RenderThread
 from cirn_mj.viewer.observed import object_poses_at, record_objects

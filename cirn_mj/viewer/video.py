@@ -18,7 +18,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from cirn_mj.errors import CirnError
+from cirn_mj.core.errors import CirnError
 from cirn_mj.viewer.frames import ANNOTATION_SCALE, FrameRenderer
 from cirn_mj.viewer.observed import GROUND_TRUTH, record_objects, record_perception
 from cirn_mj.viewer.overlay import action_text

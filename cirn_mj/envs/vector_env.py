@@ -1,0 +1,432 @@
+"""`VectorObjectNavEnv`: N cached episodes stepped at once in numpy, for training.
+
+It plays by the same rules as `ObjectNavEnv`, the same functions of `cirn_mj.spec.rules` (tested
+against it): the same transitions, the same observations (fixed-size detection arrays, at
+most `MAX_DETECTIONS` per view), the same reward, success, termination and truncation. Everything an episode can need is put in
+flat tables over all states of all its scenes when it is built:
+
+- `next_state` (all states x 5), scenes' state ids shifted to one global range;
+- every state's detections, flat with offsets (the ground truth is gathered per step; a
+  noisy perception model reads each view's rows where they lie, in one compiled pass);
+- per (state, target the scene can be asked for): the distance to the nearest goal (Done
+  succeeds exactly where it is 0) and which class in view is the most similar to the target
+  (the best similarity is looked up from it). These columns are the scene's own: a room uses
+  the few targets of its room type, not all of the suite's, and `_column` maps (scene,
+  target) to its column. A target without one (another room type's, or absent from the
+  room) is never a goal there, and its best similarity is taken from the view's detections.
+
+Over thousands of rooms the tables take gigabytes, so they are filled room by room into
+arrays grown in place (no per-room pieces that would be resident beside the whole), and the
+env keeps no `NavGraph`s: `graph(k)` rebuilds one exactly from the tables when asked.
+
+Finished episodes are reset in the same `step` call (gymnasium's "same-step" autoreset):
+`terminated` / `truncated` / `info["success"]` describe the step that ended the old
+episode, while the observation returned is the new episode's first. New episodes are drawn
+as `ObjectNavEnv.reset` draws them: a scene uniformly (among those holding an allowed,
+findable target), a target class uniformly among the allowed ones present in it, a start
+uniformly among the states `NavGraph.start_states` allows under the start rule. With
+`autoreset=False` (evaluation) ended episodes are left as they are until `set_episodes`
+starts new ones in their slots.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cirn_mj.spec import rules
+from cirn_mj.spec.embeddings import load_embeddings
+from cirn_mj.core.errors import CirnError
+from cirn_mj.nav.navcache import load_scene_cache, visible_instances
+from cirn_mj.nav.navgraph import DEFAULT_START_RULE, UNREACHABLE, NavGraph, check_start_rule
+from cirn_mj.robustness.perception import OBSERVED_DTYPES, as_perception
+from cirn_mj.spec.rules import MAX_DETECTIONS, episode_length
+from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS, VOCABULARY
+
+
+class VectorObjectNavEnv:
+    """`num_envs` cached episodes on `scenes`, stepped together (see the module docstring).
+
+    `reset(seed)` starts new episodes in every slot; `step(actions)` takes one action per
+    slot and returns (observations, rewards, terminated, truncated, info) as arrays over
+    slots; `set_episodes` places given episodes in given slots (evaluation, tests).
+    Observations are dicts of arrays with a leading slot axis, as `ObjectNavEnv`'s stacked."""
+
+    def __init__(self, scenes, num_envs: int, max_steps: int | None = None, targets=None,
+                 seed: int | None = None, embeddings=None, cache_directory=None,
+                 start_rule: str = DEFAULT_START_RULE, autoreset: bool = True, perception="gt"):
+        """`targets`: allowed target classes per room type (a dict, e.g. a class split's
+        `train`), or None for every target class (taxonomy.TARGETS); a scene lacking some of them plays
+        the others (one lacking all is never drawn, but `set_episodes` may still use it).
+        `max_steps`: episode length (None: the evaluation lengths, 100 or 200 by room type;
+        or a dict from room type to length). `perception`: what the agents observe
+        (`cirn_mj.robustness.perception`, "gt" or e.g. "noisy:3"); rewards and success stay ground truth."""
+        if num_envs < 1:
+            raise CirnError(f"num_envs must be at least 1, got {num_envs}")
+        self.num_envs = int(num_envs)
+        self.scenes = list(scenes)
+        self.start_rule = check_start_rule(start_rule)
+        self.autoreset = bool(autoreset)
+        self.perception = as_perception(perception)
+        targets = dict(TARGETS if targets is None else targets)
+        embeddings = embeddings or load_embeddings()
+        self.rng = np.random.default_rng(seed)
+        # The target classes in play, and each class's similarity to each of them.
+        self.target_classes = sorted({CLASS_ID[c] for cs in targets.values() for c in cs})
+        if not self.target_classes:
+            raise CirnError("no target classes given")
+        t_index = {c: i for i, c in enumerate(self.target_classes)}
+        sim = np.stack([embeddings.similarities(VOCABULARY[c], VOCABULARY)
+                        for c in self.target_classes]).astype(np.float32)  # (T, V)
+        # (T, V + 1): the last column, -inf, is the best similarity of an empty view (and
+        # what a padding detection's class -1 reads).
+        self._sim = np.concatenate([sim, np.full((len(sim), 1), rules.NOTHING_IN_VIEW, np.float32)], axis=1)
+        lookups = [_exact_lookup(row) for row in sim]
+        # A room's columns are its room type's distinct targets: as wide as the widest type.
+        n_columns = max(len({CLASS_ID[c] for c in cs}) for cs in targets.values())
+        self._column = np.full((len(self.scenes), len(self.target_classes)), -1, dtype=np.int8)
+        best_dtype = _index_dtype(len(VOCABULARY))
+
+        offsets, draw = [0], []
+        self._cells, self._instance_class, self._n_instances = [], [], []
+        next_state = _Rows((5,), np.int32)
+        # Goal distances fit int8 in today's rooms (at most 30 actions); a room needing more
+        # widens the table.
+        per_target = _Rows((n_columns,), np.dtype([("dist", np.int8), ("best", best_dtype)]))
+        records, counts_rows, starts = _Rows((self.ROW,), np.int16), _Rows((), np.uint8), _Rows((), np.int32)
+        self.scene_max_steps = np.empty(len(self.scenes), dtype=np.int32)
+        # One cache at a time, kept only as the compact rows below: thousands of rooms fit.
+        for k, name in enumerate(self.scenes):
+            cache = load_scene_cache(name, cache_directory)
+            g = cache.graph
+            base, n = offsets[-1], g.n_states
+            next_state.add((g.next_state.astype(np.int64) + base).astype(self._state_dtype(base + n)))
+            offsets.append(base + n)
+            # What `graph(k)` needs beyond the tables (a few bytes a state).
+            self._cells.append(np.array(g.cells))
+            self._instance_class.append(np.array(g.instance_class))
+            self._n_instances.append(g.visible.shape[1])
+            inst, boxes, pixels, distance, det_offsets = self._truncated_detections(cache)
+            counts = np.diff(det_offsets)
+            cls = g.instance_class[inst]
+            records.add(self._detection_rows(cls, inst, boxes, pixels, distance))
+            counts_rows.add(counts.astype(np.uint8))  # at most MAX_DETECTIONS (48) a view
+            allowed = [t for t in targets.get(cache.scene.room_type, ()) if CLASS_ID[t] in g.instance_class]
+            dist = np.full((n, n_columns), UNREACHABLE, dtype=np.int32)
+            best = np.full((n, n_columns), len(VOCABULARY), dtype=best_dtype)
+            rows = np.repeat(np.arange(n), counts)  # the state of each detection
+            for c in dict.fromkeys(CLASS_ID[t] for t in allowed):  # distinct, in order
+                ti, j = t_index[c], int((self._column[k] >= 0).sum())
+                self._column[k, ti] = j
+                dist[:, j] = g.distances_to(rules.views_seeing(cls, distance, rows, n, c))
+                # Best similarity in view (-inf: nothing in view), kept as the class giving it.
+                best[:, j] = lookups[ti](rules.best_similarity(sim[ti], cls, det_offsets))
+            rows_of = np.empty((n, n_columns), dtype=[("dist", _signed_dtype(dist.max(initial=0))),
+                                                       ("best", best_dtype)])
+            rows_of["dist"], rows_of["best"] = dist, best
+            per_target.add(rows_of)
+            draw.append([])
+            for t in allowed:  # as drawn before: repeated targets count twice
+                ti = t_index[CLASS_ID[t]]
+                s = g.start_states(dist[:, self._column[k, ti]], self.start_rule) + base
+                if len(s):
+                    draw[-1].append((ti, starts.n, len(s)))
+                    starts.add(s.astype(self._state_dtype(base + n)))
+            self.scene_max_steps[k] = episode_length(max_steps, cache.scene.room_type)
+
+        self.state_offsets = np.array(offsets, dtype=np.int64)
+        self.next_state = next_state.array()
+        self._per_target = per_target.array()
+        self._flatten_detections(records, counts_rows)
+        # Episode draws: per scene its targets; per (scene, target) its starts, flat.
+        self._n_targets = np.array([len(d) for d in draw], dtype=np.int64)
+        self._drawable = np.flatnonzero(self._n_targets > 0)
+        if not len(self._drawable):
+            raise CirnError(f"none of the {len(self.scenes)} scenes holds a findable target among "
+                            f"{targets}")
+        width = int(self._n_targets.max())
+        self._targets_of = np.zeros((len(self.scenes), width), dtype=np.int64)
+        self._start_off = np.zeros((len(self.scenes), width), dtype=np.int64)
+        self._start_cnt = np.zeros((len(self.scenes), width), dtype=np.int64)
+        for k, d in enumerate(draw):
+            for j, (ti, off, cnt) in enumerate(d):
+                self._targets_of[k, j], self._start_off[k, j], self._start_cnt[k, j] = ti, off, cnt
+        self._starts = starts.array()
+        self._target_ids = np.array(self.target_classes, dtype=np.int32)
+        self._target_names = np.array([VOCABULARY[c] for c in self.target_classes])
+
+        n = self.num_envs
+        self.scene = np.zeros(n, dtype=np.int64)
+        self.target = np.zeros(n, dtype=np.int64)  # index into target_classes
+        self.state = np.zeros(n, dtype=np.int64)
+        self.steps = np.zeros(n, dtype=np.int64)
+        self.best_sim = np.zeros(n, dtype=np.float32)
+        self.optimal = np.zeros(n, dtype=np.int64)
+        self.episode_seed = np.zeros(n, dtype=np.int64)  # keys a noisy perception's noise
+
+    # --- tables -------------------------------------------------------------------------------
+    @staticmethod
+    def _truncated_detections(cache):
+        """The cache's flat detections, views cut by `rules.keep_most_visible` as
+        `pack_detections` cuts them."""
+        off = cache.det_offsets
+        arrays = [cache.det_instance, cache.det_boxes, cache.det_pixels, cache.det_distance]
+        keep = rules.keep_most_visible(cache.det_pixels, off)
+        if keep is None:
+            return (*arrays, off)
+        counts = np.diff(off)
+        new_counts = np.add.reduceat(keep.astype(np.int64), off[:-1]) * (counts > 0)
+        return (*(x[keep] for x in arrays), np.concatenate([[0], np.cumsum(new_counts)]))
+
+    # A detection's row: class, instance, x1, y1, x2, y2 as int16, then its pixel count
+    # (int32) and distance (float32) each as two int16 halves. 20 bytes instead of 32 with
+    # every value exact; a step gathers each slot with one row copy and splits the row.
+    ROW = 10
+
+    @staticmethod
+    def _state_dtype(n_states: int):
+        return np.int32 if n_states < np.iinfo(np.int32).max else np.int64
+
+    @classmethod
+    def _detection_rows(cls_, classes, inst, boxes, pixels, distance) -> np.ndarray:
+        rows = np.empty((len(inst), cls_.ROW), dtype=np.int16)
+        rows[:, 0] = classes
+        rows[:, 1] = inst
+        rows[:, 2:6] = boxes
+        rows[:, 6:8] = np.ascontiguousarray(pixels, dtype=np.int32).view(np.int16).reshape(-1, 2)
+        rows[:, 8:10] = np.ascontiguousarray(distance, dtype=np.float32).view(np.int16).reshape(-1, 2)
+        return rows
+
+    @staticmethod
+    def _row_fields(rows: np.ndarray) -> dict:
+        """The detection arrays of rows (..., ROW) C-contiguous, as views (no copy)."""
+        return {"class_id": rows[..., 0], "instance": rows[..., 1], "boxes": rows[..., 2:6],
+                "pixels": rows.view(np.int32)[..., 3], "distance": rows.view(np.float32)[..., 4]}
+
+    def _flatten_detections(self, records: "_Rows", counts: "_Rows") -> None:
+        shift = records.n
+        # A last all-padding row (class and instance -1) is what every empty slot reads.
+        records.add(self._detection_rows(np.array([-1]), np.array([-1]), np.zeros((1, 4)), np.zeros(1), np.zeros(1)))
+        self._records = records.array()
+        self._table_fields = self._row_fields(self._records)
+        self._pad_row = shift
+        self.det_count = counts.array()
+        # Where each state's rows start: int32 while the rows fit (half of int64's bytes).
+        self.det_offset = np.zeros(len(self.det_count), dtype=self._state_dtype(shift + 1))
+        np.cumsum(self.det_count[:-1], dtype=self.det_offset.dtype, out=self.det_offset[1:])
+        # Observations are as wide as the busiest view of these scenes (at most
+        # MAX_DETECTIONS, as in ObjectNavEnv), plus room for the most false positives a noisy
+        # perception model can add to it: then no view is ever cut that ObjectNavEnv's 48
+        # slots would keep. Slots past `count` are padding in both. The ground truth is
+        # gathered only as wide as the busiest view; the perception model widens it.
+        busiest = max(1, int(self.det_count.max(initial=0)))
+        self.max_detections = int(min(MAX_DETECTIONS, busiest + self.perception.max_false_positives))
+        self._gather_width = int(min(MAX_DETECTIONS, busiest))
+        self._arange_k = np.arange(self._gather_width)
+
+    def _lookup(self, state, scene, target):
+        """(distance to the nearest goal, best similarity in view) of each (state, scene,
+        target), as the wide per-target tables held them: one gather of the scene's column
+        (dist int8, best class); a target without a column in its scene is never a goal
+        there (UNREACHABLE) and its best similarity is read off the view's detections."""
+        col = self._column[scene, target]
+        row = self._per_target[state, col]
+        dist, best = row["dist"], self._sim[target, row["best"]]
+        missing = col < 0
+        if missing.any():
+            dist = np.where(missing, UNREACHABLE, dist)
+            classes = self._records[self._detection_slots(state[missing])[0], 0]  # padding: -1
+            best[missing] = self._sim[target[missing, None], classes].max(axis=1)
+        return dist, best
+
+    # --- API ----------------------------------------------------------------------------------
+    def reset(self, seed: int | None = None):
+        if seed is not None:
+            self.rng = np.random.default_rng(seed)
+        self._new_episodes(np.ones(self.num_envs, dtype=bool))
+        return self._observe(), self._info(np.zeros(self.num_envs, dtype=bool))
+
+    def step(self, actions):
+        actions = rules.check_actions(actions, self.num_envs)
+        self.steps += 1
+        self.state[:] = rules.next_states(self.next_state, self.state, actions)
+        dist, view_best = self._lookup(self.state, self.scene, self.target)
+        reward, success, terminated, truncated, self.best_sim = rules.judge_steps(
+            actions, dist == 0, view_best, self.best_sim, self.steps,
+            self.scene_max_steps[self.scene])
+        info = self._info(success, dist)
+        ended = terminated | truncated
+        if self.autoreset and ended.any():
+            self._new_episodes(ended)
+        return self._observe(), reward, terminated, truncated, info
+
+    # --- pieces -------------------------------------------------------------------------------
+    def _new_episodes(self, which: np.ndarray) -> None:
+        idx = np.flatnonzero(which)
+        n = len(idx)
+        scene = self._drawable[self.rng.integers(len(self._drawable), size=n)]
+        j = (self.rng.random(n) * self._n_targets[scene]).astype(np.int64)
+        pick = (self.rng.random(n) * self._start_cnt[scene, j]).astype(np.int64)
+        self.scene[idx] = scene
+        self.target[idx] = self._targets_of[scene, j]
+        self.state[idx] = self._starts[self._start_off[scene, j] + pick]
+        self.steps[idx] = 0
+        self._start_values(idx)
+        if not self.perception.identity:  # drawn only then: gt runs keep their random stream
+            self.episode_seed[idx] = self.rng.integers(2**31, size=n)
+
+    def _start_values(self, slots) -> None:
+        dist, best = self._lookup(self.state[slots], self.scene[slots], self.target[slots])
+        self.best_sim[slots] = best
+        self.optimal[slots] = dist.astype(np.int64) + 1
+
+    def set_episodes(self, scene, target_class, state, slots=None, episode_seed=None) -> None:
+        """Start episodes at given (scene index, target class id, global state) in `slots`
+        (default: all, in order) — for replaying given episodes in tests and evaluation;
+        `episode_seed` keys a noisy perception's noise (as `ObjectNavEnv`'s reset option)."""
+        slots = np.arange(self.num_envs) if slots is None else np.asarray(slots, dtype=np.int64)
+        t_index = {c: i for i, c in enumerate(self.target_classes)}
+        try:
+            target = [t_index[int(c)] for c in np.atleast_1d(target_class)]
+        except KeyError as error:
+            raise CirnError(f"target class id {error.args[0]} is not one this env was built "
+                            f"for ({', '.join(self._target_names)})") from None
+        self.scene[slots] = scene
+        self.target[slots] = target
+        self.state[slots] = state
+        self.steps[slots] = 0
+        self.episode_seed[slots] = 0 if episode_seed is None else episode_seed
+        self._start_values(slots)
+
+    def observe(self) -> dict:
+        """The current observations of every slot (what `reset` and `step` return)."""
+        return self._observe()
+
+    def _detection_slots(self, state) -> tuple[np.ndarray, np.ndarray]:
+        """(rows of `_records`, (len(state), gather width): each view's, then the padding
+        row; each view's count of detections)."""
+        count = np.minimum(self.det_count[state], self._gather_width)
+        slot = self.det_offset[state][:, None] + self._arange_k
+        slot[self._arange_k >= count[:, None]] = self._pad_row
+        return slot, count
+
+    def _observe(self) -> dict:
+        targets = {"target": self._target_ids[self.target],
+                   "target_name": self._target_names[self.target]}
+        if not self.perception.identity:
+            # The model reads each view's detections where they lie in the table: no
+            # gathered copy of the ground truth per step, only the noisy observation.
+            local = self.state - self.state_offsets[self.scene]  # the scene's own state id, as ObjectNavEnv's
+            seen = self.perception.apply_flat(
+                self._table_fields, self.det_offset[self.state], self.det_count[self.state],
+                self._gather_width, self.episode_seed, self.steps, local, width=self.max_detections)
+            return {"count": seen.pop("count"), **seen, **targets}
+        slot, count = self._detection_slots(self.state)
+        rec = np.take(self._records, slot, axis=0)  # (N, K, ROW) int16
+        return {"count": count.astype(np.int64),
+                **{key: np.ascontiguousarray(field, dtype=OBSERVED_DTYPES[key])
+                   for key, field in self._row_fields(rec).items()}, **targets}
+
+    def _info(self, success: np.ndarray, dist: np.ndarray | None = None) -> dict:
+        if dist is None:
+            dist, _ = self._lookup(self.state, self.scene, self.target)
+        return {"success": success, "scene": self.scene.copy(), "state": self.state.copy(),
+                "steps": self.steps.copy(), "optimal_length": self.optimal.copy(),
+                "distance_to_goal": dist.astype(np.int32)}
+
+    def distance_to_goal(self, slots=None) -> np.ndarray:
+        """int32 per slot of `slots` (default: all): the fewest actions (without Done) to a
+        goal of its target, UNREACHABLE where none can be reached (`info["distance_to_goal"]`)."""
+        slots = np.arange(self.num_envs) if slots is None else np.atleast_1d(np.asarray(slots, dtype=np.int64))
+        return self._lookup(self.state[slots], self.scene[slots], self.target[slots])[0].astype(np.int32)
+
+    def goal_states(self, k: int, target_id: int) -> np.ndarray:
+        """(states of scene k,) bool, by the scene's own state ids: where Done succeeds for
+        class `target_id` in this env (never, for a target the scene has no column for)."""
+        a, b = self.state_offsets[k], self.state_offsets[k + 1]
+        col = self._column[k, self.target_classes.index(int(target_id))] \
+            if int(target_id) in self.target_classes else -1
+        if col < 0:
+            return np.zeros(b - a, dtype=bool)
+        return self._per_target[a:b, col]["dist"] == 0
+
+    def graph(self, k: int) -> NavGraph:
+        """Scene k's `NavGraph`, rebuilt from the tables (equal to its cache's): the env keeps
+        none, as their transitions and visibility tables would double the env's memory.
+        A new object at each call; keep it while it is needed."""
+        k = int(k)
+        a, b = int(self.state_offsets[k]), int(self.state_offsets[k + 1])
+        counts = self.det_count[a:b].astype(np.int64)
+        offsets = np.concatenate([[0], np.cumsum(counts)])
+        first = int(self.det_offset[a]) if b > a else 0
+        rows = self._records[first:first + int(offsets[-1])]
+        pixels = np.ascontiguousarray(rows[:, 6:8]).view(np.int32)[:, 0]
+        distance = np.ascontiguousarray(rows[:, 8:10]).view(np.float32)[:, 0]
+        # The success rule's visibility, from the views as cut (the cache's is judged on them).
+        visible = visible_instances(offsets, rows[:, 1], pixels, distance, self._n_instances[k])
+        return NavGraph(self._cells[k], (self.next_state[a:b] - a).astype(np.int32), visible,
+                        self._instance_class[k])
+
+    def local_state(self, global_state: int) -> tuple[int, int]:
+        """(scene index, the scene's own state id) of a global state id."""
+        k = int(np.searchsorted(self.state_offsets, global_state, side="right") - 1)
+        return k, int(global_state - self.state_offsets[k])
+
+
+class _Rows:
+    """A table filled room by room: one array grown in place by `ndarray.resize` (a realloc,
+    which for big arrays remaps pages instead of copying), at most 1/8 over its final size.
+    Per-room pieces concatenated at the end were resident twice over: the allocator kept the
+    freed pieces' memory beside the whole (0.4 GiB of 1.3 at 800 rooms). Rows of a wider
+    dtype than the table's widen the table."""
+
+    GROWTH = 1.125
+
+    def __init__(self, shape: tuple, dtype):
+        self._a = np.zeros((0, *shape), dtype=dtype)
+        self.n = 0
+
+    def add(self, rows: np.ndarray) -> None:
+        if not np.can_cast(rows.dtype, self._a.dtype):
+            self._a = self._a.astype(np.promote_types(rows.dtype, self._a.dtype))
+        need = self.n + len(rows)
+        if need > len(self._a):
+            self._a.resize((max(need, int(len(self._a) * self.GROWTH) + 4096), *self._a.shape[1:]),
+                           refcheck=False)
+        self._a[self.n:need] = rows
+        self.n = need
+
+    def array(self) -> np.ndarray:
+        """The rows, as one array of exactly `n` (the table is handed over)."""
+        a, self._a = self._a, None
+        a.resize((self.n, *a.shape[1:]), refcheck=False)
+        return a
+
+
+def _index_dtype(n: int):
+    """The smallest unsigned integer holding 0..n."""
+    return np.uint8 if n <= np.iinfo(np.uint8).max else np.uint16 if n <= np.iinfo(np.uint16).max else np.uint32
+
+
+def _signed_dtype(largest: int):
+    """The smallest signed integer holding -1..largest."""
+    return next(t for t in (np.int8, np.int16, np.int32, np.int64) if largest <= np.iinfo(t).max)
+
+
+def _exact_lookup(row: np.ndarray):
+    """A function from float32 values taken from `row` (or -inf) to the index of an entry of
+    `row` holding exactly those bits (len(row) for -inf): `row[index]` gives the value back
+    bit for bit, so a class index (one byte) can stand for a similarity (four)."""
+    bits = row.view(np.int32)
+    order = np.argsort(bits, kind="stable")
+    keys = bits[order]
+    empty = np.array([rules.NOTHING_IN_VIEW], dtype=np.float32).view(np.int32)[0]
+
+    def lookup(values: np.ndarray) -> np.ndarray:
+        want = np.ascontiguousarray(values, dtype=np.float32).view(np.int32)
+        pos = np.minimum(np.searchsorted(keys, want), len(keys) - 1)
+        found = keys[pos] == want
+        if not (found | (want == empty)).all():
+            raise CirnError("a best similarity that is not one of the class similarities")
+        return np.where(found, order[pos], len(row))
+
+    return lookup
