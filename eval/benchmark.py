@@ -10,7 +10,7 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from cirn_mj.nav.navcache import build_caches
+from cirn_mj.scenegen.prepare import prepare_scenes
 
 
 def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"), suites=None,
@@ -22,7 +22,8 @@ def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"
     from cirn_mj.agents import load_agent_class
     from cirn_mj.agents.learned import shipped_checkpoint
     from cirn_mj.eval.evaluate import EvalRequest, evaluate
-    from cirn_mj.eval.report import load_results, suite_table, summary_of, write_report
+    from cirn_mj.eval.report import load_results, summary_of, write_report
+    from cirn_mj.eval.tables import suite_table
     from cirn_mj.tasks import all_suites, load_suite
 
     started = time.perf_counter()
@@ -36,7 +37,7 @@ def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"
     where = f" on test set {test_set}" if test_set else ""
     print(f"cirn-mj benchmark: {len(agents)} agents x {len(chosen)} suites{where}; navigation caches "
           f"of {len(scenes)} test scenes first")
-    build_caches(scenes)
+    prepare_scenes(scenes)
     results, skipped = {}, []
     for given, suite in zip(names, chosen):
         for agent in agents:

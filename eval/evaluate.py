@@ -119,8 +119,8 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
 
     from cirn_mj.agents import is_privileged, load_agent_class, make_agent
     from cirn_mj.eval.metrics import compute_metrics
-    from cirn_mj.eval.report import suite_table
-    from cirn_mj.nav.navcache import build_caches
+    from cirn_mj.eval.tables import suite_table
+    from cirn_mj.scenegen.prepare import prepare_scenes
     from cirn_mj.tasks import load_suite
 
     if request.mode not in MODES:
@@ -167,7 +167,7 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
     ray_session = RaySession(request.address, request.workers) if request.backend == "ray" and todo else None
     scenes = sorted({s.episode.scene for s in todo})
     if scenes:
-        build_caches(scenes, progress=progress)
+        prepare_scenes(scenes, progress=progress)
     total = sum(len(v) for v in specs.values())
     started = time.perf_counter()
     steps = 0

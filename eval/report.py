@@ -1,9 +1,9 @@
 """Tables in the layout of the paper's Tables 1-5, our numbers beside the paper's, and a plot.
 
-`suite_table` is one suite's table (markdown): per agent a row of ours (SR and SPL at L>=1
-and L>=5, for the test classes and the train classes, with bootstrap 95% intervals for SR,
-over episodes and, where the metrics hold one, over rooms) and, where the paper reports that
-agent, a row of the paper's. `write_report` gathers every `metrics.json` under a results
+One suite's table (`cirn_mj.eval.tables.suite_table`) has per agent a row of ours (SR and SPL
+at L>=1 and L>=5, for the test classes and the train classes, with bootstrap 95% intervals for
+SR, over episodes and, where the metrics hold one, over rooms) and, where the paper reports
+that agent, a row of the paper's. `write_report` gathers every `metrics.json` under a results
 folder into `REPORT.md` and `results.png`.
 
 A results folder holds runs of the canonical test rooms (`DIR/<suite>/<agent>/`), of other
@@ -25,107 +25,12 @@ from pathlib import Path
 
 from cirn_mj.core.errors import CirnError
 from cirn_mj.core.files import atomic_write
+from cirn_mj.eval.tables import (BUCKETS, COLORS, DISPLAY, GROUP_TITLES, agent_order, interval_text,
+                                 markdown_table, suite_table, summary_table)
 from cirn_mj.train.config import PAPER_EPISODES
 
-AGENT_ORDER = ("random", "spin", "approach", "ssnet", "cirn", "oracle")
-DISPLAY = {"random": "random", "spin": "spin (heuristic)", "approach": "approach (heuristic)",
-           "ssnet": "SSNet", "cirn": "CIRN", "oracle": "oracle (privileged)"}
-GROUP_TITLES = {"test_class": "test class", "train_class": "train class"}
-COLORS = {"random": "#9aa5b1", "spin": "#c9b79c", "approach": "#bf8700", "ssnet": "#e3a008",
-          "cirn": "#1f6feb", "oracle": "#2da44e"}  # one colour per agent in every plot
-BUCKETS = ("L>=1", "L>=5")
 CANONICAL = "canonical"  # the test set of a metrics.json that names none
 PER_CLASS_TEST_SET = "test-400"  # the per-class tables use it where a suite has results on it
-
-
-def _interval(ci) -> str:
-    return f"{ci[0]:.0f}–{ci[1]:.0f}"
-
-
-def _cell(metrics: dict | None, group: str, bucket: str, ci: bool) -> list[str]:
-    if not metrics or group not in metrics:
-        return ["–", "–"]
-    m = metrics[group][bucket]
-    sr = f"{m['SR']:.1f}"
-    if ci:
-        rooms = f"; rooms {_interval(m['SR_ci_rooms'])}" if "SR_ci_rooms" in m else ""
-        sr += f" ({_interval(m['SR_ci'])}{rooms})"
-    return [sr, f"{m['SPL']:.1f}"]
-
-
-def _paper_cell(paper: dict | None, group: str, bucket: str) -> list[str]:
-    if not paper or group not in paper:
-        return ["–", "–"]
-    m = paper[group][bucket]
-    return [_as_printed(m["SR"]), _as_printed(m["SPL"])]
-
-
-def _as_printed(value: float) -> str:
-    """A paper number with the decimals the paper gave (at least one): 1 -> 1.0, 0.68 -> 0.68."""
-    text = f"{value:g}"
-    return text if "." in text else f"{value:.1f}"
-
-
-def _order(labels) -> list[str]:
-    known = [a for a in AGENT_ORDER if a in labels]
-    return known + sorted(a for a in labels if a not in AGENT_ORDER)
-
-
-def _table(head: list[str], rows: list[list[str]]) -> str:
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    return "\n".join(lines + ["| " + " | ".join(row) + " |" for row in rows])
-
-
-def suite_table(suite, results: dict[str, dict], ci: bool = True) -> str:
-    """Markdown table of one suite: `results` maps agent labels to their metrics records."""
-    groups = [g for g in GROUP_TITLES if any(g in m for m in results.values())] or list(GROUP_TITLES)
-    head = ["model", "source"]
-    for g in groups:
-        for b in BUCKETS:
-            head += [f"{GROUP_TITLES[g]} {b.replace('>=', '≥')} SR", "SPL"]
-    rows = []
-    for label in _order(set(results) | set(suite.paper)):
-        name = DISPLAY.get(label, label)
-        if label in results:
-            row = [name, "ours"]
-            for g in groups:
-                for b in BUCKETS:
-                    row += _cell(results[label], g, b, ci)
-            rows.append(row)
-        if label in suite.paper:
-            row = [name if label not in results else "", "paper"]
-            for g in groups:
-                for b in BUCKETS:
-                    row += _paper_cell(suite.paper[label], g, b)
-            rows.append(row)
-    return _table(head, rows)
-
-
-def summary_table(results: dict[str, dict[str, dict]], suites: dict) -> str:
-    """One row per suite: each agent's test-class SR at L>=1 with the paper's in parentheses,
-    and CIRN's train-class SR (the zero-shot gap) -- the README's results table."""
-    names = sorted((s for s in suites if s in results), key=lambda n: suites[n].paper_order)
-    agents = _order({a for s in names for a in results[s]})
-
-    def cell(suite, agent: str, group: str) -> str:
-        m = results[suite.name].get(agent, {}).get(group, {}).get("L>=1")
-        p = suite.paper.get(agent, {}).get(group, {}).get("L>=1")
-        if m is None:
-            return "–"
-        return f"{m['SR']:.1f}" + (f" ({_as_printed(p['SR'])})" if p else "")
-
-    head = ["suite", "paper table"] + [DISPLAY.get(a, a) for a in agents]
-    with_train = "cirn" in agents
-    if with_train:
-        head.append("CIRN, train classes")
-    rows = []
-    for name in names:
-        suite = suites[name]
-        row = [f"`{name}`", str(suite.table or "–")] + [cell(suite, a, "test_class") for a in agents]
-        if with_train:
-            row.append(cell(suite, "cirn", "train_class"))
-        rows.append(row)
-    return _table(head, rows)
 
 
 def summary_of(results_dir: str | Path, test_set: str = CANONICAL) -> str:
@@ -333,7 +238,7 @@ def _value_ci(m: dict | None, key: str) -> str:
     if not m:
         return "–"
     ci = m.get(f"{key}_ci_rooms")
-    return f"{m[key]:.1f}" + (f" ({_interval(ci)})" if ci else "")
+    return f"{m[key]:.1f}" + (f" ({interval_text(ci)})" if ci else "")
 
 
 def other_set_table(canonical: dict[str, dict], other: dict[str, dict], test_set: str) -> str:
@@ -344,7 +249,7 @@ def other_set_table(canonical: dict[str, dict], other: dict[str, dict], test_set
         b = b.replace(">=", "≥")
         head += [f"{b} SR, canonical", f"{b} SR, {test_set}", f"{b} SPL, canonical", f"{b} SPL, {test_set}"]
     rows = []
-    for agent in _order(other):
+    for agent in agent_order(other):
         groups = [g for g in GROUP_TITLES if g in other[agent]]
         for k, group in enumerate(groups):
             row = [DISPLAY.get(agent, agent) if k == 0 else "", GROUP_TITLES[group]]
@@ -354,12 +259,12 @@ def other_set_table(canonical: dict[str, dict], other: dict[str, dict], test_set
                 row += [_value_ci(here, "SR"), _value_ci(there, "SR"),
                         _value_ci(here, "SPL"), _value_ci(there, "SPL")]
             rows.append(row)
-    return _table(head, rows)
+    return markdown_table(head, rows)
 
 
 def _size(agents: dict[str, dict], group: str = "test_class") -> str:
     """'40 rooms and 1000 episodes' of a suite's test-class group (from its first agent)."""
-    for agent in _order(agents):
+    for agent in agent_order(agents):
         m = agents[agent].get(group, {}).get("L>=1")
         if m:
             rooms = f"{m['rooms']} rooms and " if "rooms" in m else ""
@@ -370,7 +275,7 @@ def _size(agents: dict[str, dict], group: str = "test_class") -> str:
 def per_class_table(results: dict[str, dict], group: str = "test_class") -> str:
     """SR / SPL (L>=1) per target class (rows) and agent (columns) of one suite; "" when no
     agent's metrics hold per-class numbers."""
-    agents = _order([a for a in results if results[a].get(group, {}).get("per_class")])
+    agents = agent_order([a for a in results if results[a].get(group, {}).get("per_class")])
     if not agents:
         return ""
     tables = {a: results[a][group]["per_class"] for a in agents}
@@ -380,7 +285,7 @@ def per_class_table(results: dict[str, dict], group: str = "test_class") -> str:
         n = next(t[c]["n"] for t in tables.values() if c in t)
         rows.append([c, str(n)] + [f"{tables[a][c]['SR']:.1f} / {tables[a][c]['SPL']:.1f}"
                                    if c in tables[a] else "–" for a in agents])
-    return _table(["target class", "episodes"] + [DISPLAY.get(a, a) for a in agents], rows)
+    return markdown_table(["target class", "episodes"] + [DISPLAY.get(a, a) for a in agents], rows)
 
 
 def seed_groups(runs: list[Run]) -> list[list[Run]]:
@@ -408,7 +313,7 @@ def seeds_table(runs: list[Run], suites: dict) -> str:
     groups = [g for g in seed_groups(runs) if g[0].suite in suite_rank]
     if not groups:
         return ""
-    agent_rank = {a: k for k, a in enumerate(_order({g[0].agent for g in groups}))}
+    agent_rank = {a: k for k, a in enumerate(agent_order({g[0].agent for g in groups}))}
     groups.sort(key=lambda g: (order[g[0].test_set], suite_rank[g[0].suite], agent_rank[g[0].agent]))
     head = ["test set", "suite", "model", "seeds"]
     head += [f"{GROUP_TITLES[g]} {k}" for g in GROUP_TITLES for k in ("SR", "SPL")]
@@ -419,7 +324,7 @@ def seeds_table(runs: list[Run], suites: dict) -> str:
                           + (" (shipped)" if r is first else "") for r in group)
         rows.append([first.test_set, f"`{first.suite}`", DISPLAY.get(first.agent, first.agent), seeds]
                     + [_spread(group, g, k) for g in GROUP_TITLES for k in ("SR", "SPL")])
-    return _table(head, rows)
+    return markdown_table(head, rows)
 
 
 # --- the plot and the report ------------------------------------------------------------------------------
@@ -431,7 +336,7 @@ def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) 
     from cirn_mj.core.plots import figure, save_png
 
     names = [s for s in suites if s in results]
-    agents = _order({a for s in names for a in results[s]})
+    agents = agent_order({a for s in names for a in results[s]})
     fig, ax = figure(max(7.0, 1.7 * len(names)), 4.2)
     width = 0.8 / max(1, len(agents))
     x = np.arange(len(names))
@@ -464,13 +369,13 @@ def results_plot(results: dict[str, dict[str, dict]], suites: dict, path: Path) 
 def provenance_table(results: dict[str, dict]) -> str:
     """Per agent of one suite: its episodes per group, the command and the machine."""
     rows = []
-    for label in _order(results):
+    for label in agent_order(results):
         m = results[label]
         n = " + ".join(str(m[g]["L>=1"]["n"]) for g in GROUP_TITLES if g in m)
         mach = m.get("machine", {})
         where = f"{mach.get('processor', '?')}, {mach.get('cpu_count', '?')} cores"
         rows.append([DISPLAY.get(label, label), n, f"`{m.get('command', '?')}`", where])
-    return _table(["row", "episodes", "command", "machine"], rows)
+    return markdown_table(["row", "episodes", "command", "machine"], rows)
 
 
 def other_set_sections(runs: list[Run], suites: dict) -> list[str]:
@@ -560,14 +465,14 @@ def scaling_table(runs: list[Run]) -> str:
     head = ["model", "train rooms per room type", "budget (episodes)", "seeds"]
     head += [f"{GROUP_TITLES[g]} {k}" for g in GROUP_TITLES for k in ("SR", "SPL")]
     rows = []
-    for agent in _order(points):
+    for agent in agent_order(points):
         for rooms, budget in sorted(points[agent], key=lambda p: (p[1], p[0])):
             ms = sorted(points[agent][(rooms, budget)], key=lambda m: m["training_seed"])
             cells = [_mean_std([m.get(g, {}).get("L>=1", {}).get(k) for m in ms])
                      for g in GROUP_TITLES for k in ("SR", "SPL")]
             seeds = ", ".join(str(m["training_seed"]) for m in ms)
             rows.append([DISPLAY.get(agent, agent), f"{rooms:,}", _episodes(budget), seeds] + cells)
-    return _table(head, rows)
+    return markdown_table(head, rows)
 
 
 def _mean_std(each: list) -> str:
@@ -596,7 +501,7 @@ def scaling_plot(runs: list[Run], path: Path) -> Path:
     fig, axes = figure(11, 4, ncols=2)
     xs_all = sorted({rooms for by in points.values() for rooms, _ in by})
     for ax, key in zip(axes, ("SR", "SPL")):
-        for agent in _order(points):
+        for agent in agent_order(points):
             for group, style in (("test_class", "-"), ("train_class", "--")):
                 by_point = {p: [m[group]["L>=1"][key] for m in ms if group in m] for p, ms in points[agent].items()}
                 paper = sorted(p for p in by_point if p[1] == PAPER_EPISODES)

@@ -70,7 +70,7 @@ def reproduce(out: str | Path = "reproduce", backend: str = "local", address: st
     from cirn_mj.eval.evaluate import EvalRequest, evaluate
     from cirn_mj.core.parallel import RaySession
     from cirn_mj.eval.report import write_report
-    from cirn_mj.nav.navcache import build_caches
+    from cirn_mj.scenegen.prepare import prepare_scenes
     from cirn_mj.world.scene import scenes_dir
     from cirn_mj.scenegen import canonical_scenes, generate_canonical
     from cirn_mj.tasks import all_suites, load_suite
@@ -88,7 +88,7 @@ def reproduce(out: str | Path = "reproduce", backend: str = "local", address: st
             timings["scenes_s"] = time.perf_counter() - start
         if "caches" in stages:
             start = time.perf_counter()
-            build_caches([c.name for c in canonical_scenes()])
+            prepare_scenes([c.name for c in canonical_scenes()])
             timings["caches_s"] = time.perf_counter() - start
         runs = {(a, s.name): out / "runs" / f"{a}-{s.name}" for s in chosen for a in LEARNED}
         if "train" in stages:

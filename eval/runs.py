@@ -35,6 +35,7 @@ import json
 from pathlib import Path
 
 from cirn_mj.core.errors import CirnError
+from cirn_mj.train.shipping import seed_checkpoint, seeds_folder
 
 DEFAULT_TEST_SETS = ("canonical", "test-400")
 
@@ -76,19 +77,6 @@ def noise_trained_message(name: str, config: dict, checkpoint: Path) -> str:
             "is no extra seed of a shipped noise-aware model, so `cirn-mj robustness` will not sweep it: "
             f"evaluate it with `cirn-mj eval --suite {suite} --agent {config['agent']} --checkpoint "
             f"{checkpoint} --perception {config['perception']}`")
-
-
-def seeds_folder() -> Path:
-    """Where runs' checkpoints go: `seeds/` beside the shipped checkpoints."""
-    from cirn_mj.train.shipping import ship_folders
-
-    return ship_folders()[0] / "seeds"
-
-
-def seed_checkpoint(name: str, folder: Path | None = None) -> Path:
-    """Where run `name`'s seed checkpoint is (or goes): `<name>.pt` in `folder` (default:
-    `seeds_folder()`)."""
-    return (folder or seeds_folder()) / f"{name}.pt"
 
 
 def half_checkpoint(run_dir: Path, folder: Path | None = None) -> Path:

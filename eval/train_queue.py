@@ -123,7 +123,7 @@ def landed(run: dict, runs_dir: Path, checkpoints: Path | None = None) -> str | 
     so it finished in another checkout and landed; or it is a record whose files are committed
     where its `not_in_report` or `stopped_early` says (a tuning run's curve, a run shipped as the
     main checkpoint). A fresh clone then trains only what has not landed."""
-    from cirn_mj.eval.runs import seed_checkpoint
+    from cirn_mj.train.shipping import seed_checkpoint
 
     if (runs_dir / run["name"]).exists():
         return None  # trained (or being trained) here: its folder decides
@@ -139,7 +139,7 @@ def landed(run: dict, runs_dir: Path, checkpoints: Path | None = None) -> str | 
 def source_landed(runs_dir: Path, source: str, checkpoints: Path | None = None) -> bool:
     """Whether a continued run's source landed from another checkout: its seed checkpoint is
     here, its folder (whose last.pt a continuation resumes) is not."""
-    from cirn_mj.eval.runs import seed_checkpoint
+    from cirn_mj.train.shipping import seed_checkpoint
 
     return not (runs_dir / source).exists() and seed_checkpoint(source, checkpoints).is_file()
 
@@ -289,7 +289,7 @@ def landed_evaluation(name: str, checkpoints: Path | None = None) -> list[dict]:
     (older checkpoints: the kept one's) and the kept checkpoint's val SR; none for a record
     without a seed checkpoint."""
     from cirn_mj.agents.learned import read_checkpoint
-    from cirn_mj.eval.runs import seed_checkpoint
+    from cirn_mj.train.shipping import seed_checkpoint
 
     path = seed_checkpoint(name, checkpoints)
     if not path.is_file():

@@ -20,7 +20,8 @@ from cirn_mj.eval.metrics import (
     room_bootstrap_ci,
     room_bootstrap_cis,
 )
-from cirn_mj.eval.report import DISPLAY, _order, load_results, load_runs, write_report
+from cirn_mj.eval.report import load_results, load_runs, write_report
+from cirn_mj.eval.tables import DISPLAY, agent_order
 
 OLD_BUCKET_KEYS = {"SR", "SPL", "SR_ci", "SPL_ci", "n"}
 NEW_BUCKET_KEYS = {"SR_ci_rooms", "SPL_ci_rooms", "rooms"}
@@ -260,7 +261,7 @@ def test_report_gives_the_spread_over_training_seeds(tmp_path):
 
 
 def test_heuristic_agents_are_labelled_and_ordered_after_random(tmp_path):
-    assert _order({"oracle", "cirn", "approach", "ssnet", "spin", "random", "mine"}) == [
+    assert agent_order({"oracle", "cirn", "approach", "ssnet", "spin", "random", "mine"}) == [
         "random", "spin", "approach", "ssnet", "cirn", "oracle", "mine"]
     assert DISPLAY["spin"] == "spin (heuristic)" and DISPLAY["approach"] == "approach (heuristic)"
     res = tmp_path / "res"

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from cirn_mj.envs.env import ObjectNavEnv
-from cirn_mj.nav.episodes import (SCHEMA_VERSION, load_episodes, random_policy_success, sample_episodes,
+from cirn_mj.eval.calibration import random_policy_success
+from cirn_mj.nav.episodes import (SCHEMA_VERSION, load_episodes, sample_episodes,
                               save_episodes)
 from cirn_mj.core.errors import CirnError
 from cirn_mj.nav.navcache import build_caches

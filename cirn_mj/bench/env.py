@@ -22,7 +22,8 @@ import numpy as np
 from cirn_mj.bench import gl_machine, median
 from cirn_mj.bench.render import time_limit
 from cirn_mj.envs.env import ObjectNavEnv
-from cirn_mj.nav.navcache import build_caches, load_scene_cache
+from cirn_mj.nav.navcache import load_scene_cache
+from cirn_mj.scenegen.prepare import prepare_scenes
 from cirn_mj.spec.rules import DONE
 from cirn_mj.render.sim import Pose
 from cirn_mj.envs.vector_env import VectorObjectNavEnv
@@ -116,7 +117,7 @@ def _motion_rates(scenes: list[str], actions: np.ndarray) -> dict:
 
 def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int = 100,
               seed: int = 0) -> dict:
-    build_caches(scenes, progress=False)
+    prepare_scenes(scenes, progress=False)
     rng = np.random.default_rng(seed)
     online = ObjectNavEnv(scenes=scenes, mode="online", max_steps=10 ** 9)
     cached = ObjectNavEnv(scenes=scenes, mode="cached", max_steps=10 ** 9)

@@ -20,7 +20,7 @@ def bench_eval(suite: str = "zs-18-4", episodes: int = 1000) -> dict:
     from cirn_mj.agents import make_agent
     from cirn_mj.agents.learned import shipped_checkpoint
     from cirn_mj.envs.env import ObjectNavEnv
-    from cirn_mj.nav.navcache import build_caches
+    from cirn_mj.scenegen.prepare import prepare_scenes
     from cirn_mj.core.provenance import machine
     from cirn_mj.tasks import load_suite
 
@@ -28,7 +28,7 @@ def bench_eval(suite: str = "zs-18-4", episodes: int = 1000) -> dict:
     specs = []
     for group in ("test_class", "train_class"):
         specs += specs_for(s.episodes(group), group, s.seed)
-    build_caches(sorted({x.episode.scene for x in specs}), progress=False)
+    prepare_scenes(sorted({x.episode.scene for x in specs}), progress=False)
     subset = specs[:: max(1, len(specs) // episodes)][:episodes]
     out = {"suite": suite, "episodes": len(subset), "machine": machine()}
     has_cirn = shipped_checkpoint("cirn", suite).is_file()

@@ -223,7 +223,7 @@ def _in_child(*args) -> dict:
 def _cached_names() -> set[str]:
     """Room names with a navigation cache file in the data folder (by name, as `set_status`
     counts them; the key is not checked)."""
-    from cirn_mj.nav.navcache import cache_dir
+    from cirn_mj.core.paths import cache_dir
 
     directory = cache_dir()
     return {p.name.rsplit("-", 1)[0] for p in directory.glob("*.npz")} if directory.is_dir() else set()

@@ -40,11 +40,12 @@ def add_commands(sub) -> None:
 
 
 def _cmd_build_cache(args) -> None:
-    from cirn_mj.nav.navcache import build_caches, cache_dir
+    from cirn_mj.core.paths import cache_dir
     from cirn_mj.scenegen import canonical_scenes
+    from cirn_mj.scenegen.prepare import prepare_scenes
 
     scenes = args.scenes or [c.name for c in canonical_scenes(args.split)]
-    results = build_caches(scenes, workers=args.workers)
+    results = prepare_scenes(scenes, workers=args.workers)
     built = [r for r in results if r[2] >= 0]
     print(f"{len(built)} caches built, {len(results) - len(built)} already up to date, in {cache_dir()}")
 
@@ -75,7 +76,8 @@ def _room_stats(args, room: str) -> dict:
     """Calibration of one room type's episodes: lengths, and how often random succeeds."""
     import numpy as np
 
-    from cirn_mj.nav.episodes import length_histogram, random_policy_success, sample_episodes
+    from cirn_mj.eval.calibration import random_policy_success
+    from cirn_mj.nav.episodes import length_histogram, sample_episodes
     from cirn_mj.scenegen import canonical_scenes
 
     scenes = [c.name for c in canonical_scenes(args.split, room)]
@@ -116,13 +118,12 @@ def _cmd_episodes(args) -> None:
 # --- suites --------------------------------------------------------------------------------------
 
 def _suites_make_episodes(suites) -> None:
+    from cirn_mj.scenegen.prepare import prepare_scenes
     from cirn_mj.tasks.suite import make_episodes
-
-    from cirn_mj.nav.navcache import build_caches
 
     for suite in suites:
         # A test set's rooms are generated and cached on first use, in parallel, with a bar.
-        build_caches(sorted({n for g in suite.datasets_groups() for n in suite.group_scenes(g)}))
+        prepare_scenes(sorted({n for g in suite.datasets_groups() for n in suite.group_scenes(g)}))
         datasets = make_episodes(suite)
         print(f"{suite.name}: " + ", ".join(f"{g} {d.path.name} ({d.sha256[:12]})"
                                              for g, d in datasets.items()))

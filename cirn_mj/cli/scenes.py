@@ -119,12 +119,14 @@ def _cmd_scene_sets(args) -> None:
 
 def _cmd_render(args) -> None:
     from cirn_mj.render.pictures import render_views
-    from cirn_mj.world.scene import load_scene
     from cirn_mj.render.sim import Pose
+    from cirn_mj.scenegen.prepare import prepare_scenes
+    from cirn_mj.world.scene import load_scene
 
     x, z, heading, horizon = args.pose
     if horizon not in (0.0, 30.0):
         raise CirnError(f"horizon {horizon:g} is not allowed; allowed: 0, 30 (degrees down)")
+    prepare_scenes([args.scene], caches=False)
     scene = load_scene(args.scene)
     if not scene.contains(x, z):
         x0, y0, x1, y1 = scene.bounds

@@ -16,7 +16,7 @@ checkout on `sys.path` all work. One exception needs a fallback: setuptools' edi
 does not import a data-only package (no `__init__.py`) mapped outside its parent's folder,
 which is `cirn_mj.scenes_xml`; there the scenes are the checkout's `scenes_xml/`, beside
 `cirn_mj/` (`checkout_root`). `$CIRN_MJ_SCENES` overrides where bare scene names are looked
-up. Navigation caches are built, not shipped (`cirn_mj.nav.navcache`, in `$CIRN_MJ_CACHE`).
+up. What is built, not shipped (navigation caches, generated scene sets) lies in `cache_dir()`.
 """
 
 from __future__ import annotations
@@ -81,6 +81,12 @@ def suites_dir() -> Path:
 def checkpoints_dir() -> Path:
     """The shipped checkpoints, `<agent>-<suite>.pt`."""
     return _folder("cirn_mj.agents.checkpoints", "agents", "checkpoints")
+
+
+def cache_dir() -> Path:
+    """Where what cirn-mj builds lies: navigation caches, generated scene sets, training runs
+    outside a checkout (`$CIRN_MJ_CACHE`, else `~/.cache/cirn-mj`)."""
+    return Path(os.environ.get("CIRN_MJ_CACHE") or Path.home() / ".cache" / "cirn-mj")
 
 
 def data_dir() -> Path:

@@ -131,6 +131,9 @@ class ObjectNavEnv(gym.Env):
     # --- scenes and their tables ----------------------------------------------------------
     def scene_cache(self, name: str) -> SceneCache:
         if name not in self._caches:
+            from cirn_mj.scenegen.prepare import prepare_scenes
+
+            prepare_scenes([name], self.cache_directory, caches=False, progress=False)
             self._caches[name] = load_scene_cache(name, self.cache_directory, size=self.size)
         return self._caches[name]
 

@@ -94,6 +94,9 @@ class VectorObjectNavEnv:
         per_target = _Rows((n_columns,), np.dtype([("dist", np.int8), ("best", best_dtype)]))
         records, counts_rows, starts = _Rows((self.ROW,), np.int16), _Rows((), np.uint8), _Rows((), np.int32)
         self.scene_max_steps = np.empty(len(self.scenes), dtype=np.int32)
+        from cirn_mj.scenegen.prepare import prepare_scenes
+
+        prepare_scenes(self.scenes, cache_directory, caches=False, progress=False)
         # One cache at a time, kept only as the compact rows below: thousands of rooms fit.
         for k, name in enumerate(self.scenes):
             cache = load_scene_cache(name, cache_directory)

@@ -110,25 +110,11 @@ def load_episodes(path: str | Path) -> list[Episode]:
     return episodes
 
 
-def random_policy_success(episodes: list[Episode], seed: int = 0, cache_directory=None,
-                          max_steps: int | None = None) -> np.ndarray:
-    """Success (bool per episode) of the `random` agent on `episodes`, run by the evaluation
-    runner as `cirn-mj eval --agent random` runs it (evaluation lengths by default)."""
-    from cirn_mj.agents import make_agent
-    from cirn_mj.eval.runner import run_episodes, specs_for
-
-    specs = specs_for(episodes, "calibration", seed)
-    records = run_episodes(make_agent("random", seed=seed), specs, max_steps=max_steps,
-                           cache_directory=cache_directory)
-    success = {r.id: r.success for r in records}
-    return np.array([success[s.id] for s in specs], dtype=bool)
-
-
 def length_histogram(episodes: list[Episode], edges=(1, 5, 10, 15, 20, 30, 1000)) -> dict[str, int]:
     lengths = np.array([e.optimal_length for e in episodes])
     return {f"{a}-{b - 1}" if b < 1000 else f">={a}": int(((lengths >= a) & (lengths < b)).sum())
             for a, b in zip(edges[:-1], edges[1:])}
 
 
-__all__ = ["Episode", "SCHEMA_VERSION", "length_histogram", "load_episodes",
-           "random_policy_success", "sample_episodes", "save_episodes"]
+__all__ = ["Episode", "SCHEMA_VERSION", "length_histogram", "load_episodes", "sample_episodes",
+           "save_episodes"]

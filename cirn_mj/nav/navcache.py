@@ -12,7 +12,6 @@ import glob
 import hashlib
 import io
 import json
-import os
 import re
 import time
 import warnings
@@ -28,6 +27,7 @@ from cirn_mj.core.files import atomic_write
 from cirn_mj.core.geometry import GRID
 from cirn_mj.nav.navgraph import HEADINGS, HORIZONS, NavGraph, build_transitions
 from cirn_mj.core.parallel import map_with_progress
+from cirn_mj.core.paths import cache_dir
 from cirn_mj.core.provenance import mujoco_version
 from cirn_mj.spec.rules import MIN_PIXELS, SUCCESS_DISTANCE, keep_most_visible, within_reach
 from cirn_mj.world.scene import Scene, load_scene
@@ -35,10 +35,6 @@ from cirn_mj.render.sim import IMAGE_SIZE, Pose, SceneRenderer, compile_with_age
 from cirn_mj.spec.taxonomy import CLASS_ID
 
 CACHE_VERSION = 1
-
-
-def cache_dir() -> Path:
-    return Path(os.environ.get("CIRN_MJ_CACHE") or Path.home() / ".cache" / "cirn-mj")
 
 
 def scene_key(scene: Scene, size: int = IMAGE_SIZE) -> str:
@@ -293,13 +289,8 @@ def build_caches(scenes: list[str], directory: Path | None = None, workers: int 
                  size: int = IMAGE_SIZE, progress: bool = True) -> list[tuple[str, float, int]]:
     """Build the missing or stale caches of `scenes` in parallel; (name, seconds, states)
     per scene (seconds 0 and states -1 where the cache was already up to date)."""
-    from cirn_mj.scenegen.set_generation import ensure_rooms
-
     directory = directory or cache_dir()
     directory.mkdir(parents=True, exist_ok=True)
-    # Rooms of a generated scene set: made (with their caches) on first use, in parallel.
-    if directory == cache_dir():
-        ensure_rooms(scenes, build_cache=True, workers=workers, progress=progress)
     # Up-to-date caches are found here, so that a run whose caches all exist starts no
     # worker processes (spawning them costs most of a second); bad names fail here too.
     results: dict[int, tuple[str, float, int]] = {}

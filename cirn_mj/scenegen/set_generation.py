@@ -11,6 +11,11 @@ A room on disk counts as present when its two files hash to what the record says
 that does not (edited, truncated, or written by a killed run after its record line was
 lost) is generated again, with a warning when the record had vouched for it. Rooms are a pure
 function of their seed, so both backends, and any number of workers, write the same bytes.
+
+One process at a time generates a set: `generate_set` holds the set's lock file
+(`<set>.lock` beside its folder, `cirn_mj.core.locks`) while it writes, so a second command
+on the same set waits, then generates only what is still missing, and the clean-up of a
+killed run's temporary files never removes a live writer's.
 """
 
 from __future__ import annotations
@@ -26,7 +31,9 @@ from pathlib import Path
 
 from cirn_mj.core.errors import CirnError
 from cirn_mj.core.files import atomic_write
-from cirn_mj.world.scene_sets import CANONICAL, Room, SceneSet, find_room, load_scene_set
+from cirn_mj.core.locks import file_lock
+from cirn_mj.core.paths import cache_dir
+from cirn_mj.world.scene_sets import Room, SceneSet, load_scene_set
 
 RECORD = "rooms.jsonl"
 
@@ -105,10 +112,11 @@ def read_record(folder: Path) -> dict[str, dict]:
     return rows
 
 
-def room_status(room: Room, folder: Path, record: dict, size: int) -> tuple[str, tuple | None]:
+def room_status(room: Room, folder: Path, record: dict, size: int,
+                directory: Path | None = None) -> tuple[str, tuple | None]:
     """("ok" | "cache" | "generate", verified files or None) for one room: present with its
-    cache, present without it, or to be generated."""
-    from cirn_mj.nav.navcache import cache_dir, cache_file_name, key_of
+    cache (in `directory`, default `cache_dir()`), present without it, or to be generated."""
+    from cirn_mj.nav.navcache import cache_file_name, key_of
 
     xml_path, json_path = folder / f"{room.name}.xml", folder / f"{room.name}.json"
     row = record.get(room.name)
@@ -120,7 +128,7 @@ def room_status(room: Room, folder: Path, record: dict, size: int) -> tuple[str,
             warnings.warn(f"room {room.name!r} in {folder} does not match the sha256 its record "
                           "holds (edited or corrupt); generating it again", stacklevel=3)
         return "generate", None
-    if not (cache_dir() / cache_file_name(room.name, key_of(xml, manifest, size))).is_file():
+    if not ((directory or cache_dir()) / cache_file_name(room.name, key_of(xml, manifest, size))).is_file():
         return "cache", (xml, manifest)
     return "ok", (xml, manifest)
 
@@ -165,66 +173,81 @@ def check_generator(scene_set: SceneSet) -> None:
                         f"{GENERATOR_VERSION}; its rooms would differ from the set's")
 
 
+def lock_path(scene_set: SceneSet) -> Path:
+    """The set's lock file, beside (not in) its folder, so that no clean-up inside the folder
+    can ever touch it."""
+    return scene_set.folder.parent / f"{scene_set.name}.lock"
+
+
 def generate_set(scene_set: SceneSet | str, rooms: list[Room] | None = None, backend: str = "local",
                  workers: int | None = None, address: str | None = None, build_cache: bool = True,
-                 progress: bool = True) -> dict:
-    """Generate (and cache) the missing rooms of a set, or of `rooms` from it; returns counts
-    and timings. Canonical rooms are committed and are only cached here."""
-    from cirn_mj.nav.navcache import build_caches, cache_dir, store_cache
-    from cirn_mj.core.parallel import run_jobs
-    from cirn_mj.scenegen.meshes import write_meshes
-    from cirn_mj.render.sim import IMAGE_SIZE
+                 progress: bool = True, cache_directory: Path | None = None) -> dict:
+    """Generate (and cache, into `cache_directory`, default `cache_dir()`) the missing rooms of
+    a set, or of `rooms` from it; returns counts and timings. Canonical rooms are committed and
+    are only cached here. One process at a time generates a set: a second one waits for the
+    set's lock (saying so), then finds the rooms the first made and generates only the rest."""
+    from cirn_mj.nav.navcache import build_caches
 
     scene_set = load_scene_set(scene_set) if isinstance(scene_set, str) else scene_set
     rooms = scene_set.rooms() if rooms is None else rooms
+    directory = Path(cache_directory) if cache_directory else cache_dir()
     if scene_set.is_canonical:  # committed files: nothing to generate, only caches to build
         start = time.perf_counter()
         if build_cache:
-            build_caches([r.name for r in rooms], workers=workers, progress=progress)
+            build_caches([r.name for r in rooms], directory, workers=workers, progress=progress)
         return {"set": scene_set.name, "rooms": len(rooms), "generated": 0,
                 "seconds": round(time.perf_counter() - start, 2)}
     check_generator(scene_set)
-    folder = scene_set.folder
-    folder.mkdir(parents=True, exist_ok=True)
-    for leftover in folder.glob(".*.*"):  # temporary files of a run killed mid-write
-        leftover.unlink(missing_ok=True)
-    write_meshes(folder / "meshes")
-    record = read_record(folder)
+    lock = lock_path(scene_set)
+    with file_lock(lock, waiting=f"another process is generating scene set {scene_set.name!r} "
+                                 f"(it holds {lock}); waiting for it to finish"):
+        return _generate_locked(scene_set, rooms, directory, build_cache,
+                                dict(backend=backend, workers=workers, address=address,
+                                     progress=progress))
+
+
+def _pending_jobs(rooms: list[Room], folder: Path, record: dict, directory: Path,
+                  build_cache: bool) -> tuple[list[tuple], int]:
+    """(the jobs of the rooms to make or cache, how many rooms need nothing). Rooms to be
+    generated lose their record line here: a new one is written when they are."""
+    from cirn_mj.render.sim import IMAGE_SIZE
+
     jobs, done = [], 0
     for room in rooms:
-        status, files = room_status(room, folder, record, IMAGE_SIZE)
+        status, files = room_status(room, folder, record, IMAGE_SIZE, directory)
         if status == "generate":
-            record.pop(room.name, None)  # its new line will be written
+            record.pop(room.name, None)
         if status == "ok" or (status == "cache" and not build_cache):
             done += 1
         else:
             jobs.append((room, files, build_cache, IMAGE_SIZE))
+    return jobs, done
+
+
+def _generate_locked(scene_set: SceneSet, rooms: list[Room], directory: Path, build_cache: bool,
+                     run: dict) -> dict:
+    """`generate_set`'s work, with the set's lock held."""
+    from cirn_mj.core.parallel import run_jobs
+    from cirn_mj.scenegen.meshes import write_meshes
+
+    folder = scene_set.folder
+    folder.mkdir(parents=True, exist_ok=True)
+    # Temporary files of a run killed mid-write. Only the lock's holder writes here, so none
+    # of these belongs to a live process.
+    for leftover in folder.glob(".*.*"):
+        leftover.unlink(missing_ok=True)
+    write_meshes(folder / "meshes")
+    record = read_record(folder)
+    jobs, done = _pending_jobs(rooms, folder, record, directory, build_cache)
     start = time.perf_counter()
     generate_s = cache_s = 0.0
     generated = 0
     expected = read_digest(scene_set)
     with open(folder / RECORD, "a") as sink:
         for result in run_jobs(make_room, jobs, f"generating {scene_set.name}", unit="room",
-                               backend=backend, workers=workers, address=address,
-                               progress=progress and bool(jobs), total=len(rooms), initial=done):
-            name = result.room.name
-            if name in expected and expected[name] != (sha256(result.xml), sha256(result.manifest)):
-                from cirn_mj.core.provenance import PINNED, mujoco_version
-
-                raise CirnError(f"room {name!r} generated here differs from the one recorded in "
-                                f"{digest_path(scene_set).name}, on which scene set "
-                                f"{scene_set.name!r}'s numbers were measured; install the pinned "
-                                f"MuJoCo {PINNED['mujoco']} (installed: {mujoco_version()})")
-            atomic_write(folder / f"{name}.json", result.manifest)
-            atomic_write(folder / f"{name}.xml", result.xml)
-            if result.cache is not None:
-                store_cache(name, result.cache_key, result.cache, cache_dir())
-            if name not in record:  # (a room that only lacked its cache is recorded already)
-                row = {"name": name, "seed": result.room.seed, "xml_sha256": sha256(result.xml),
-                       "json_sha256": sha256(result.manifest)}
-                sink.write(json.dumps(row) + "\n")
-                sink.flush()
-                os.fsync(sink.fileno())  # the record never vouches for a room not on disk
+                               total=len(rooms), initial=done,
+                               **{**run, "progress": run["progress"] and bool(jobs)}):
+            _store_room(scene_set, result, expected, record, sink, directory)
             generate_s += result.generate_s
             cache_s += result.cache_s
             generated += 1
@@ -234,24 +257,35 @@ def generate_set(scene_set: SceneSet | str, rooms: list[Room] | None = None, bac
             "cache_s_per_room": round(cache_s / generated, 3) if generated and build_cache else None}
 
 
-def ensure_rooms(names, build_cache: bool = False, workers: int | None = None,
-                 progress: bool = True) -> None:
-    """Generate whatever rooms of non-canonical sets among `names` are missing or do not match
-    their record (first use), in this machine's processes. Other names are left alone."""
-    by_set: dict[str, list[Room]] = {}
-    for name in names:
-        room = find_room(name)
-        if room is not None and room.scene_set != CANONICAL:
-            by_set.setdefault(room.scene_set, []).append(room)
-    for set_name, rooms in by_set.items():
-        generate_set(set_name, rooms, build_cache=build_cache, workers=workers, progress=progress)
+def _store_room(scene_set: SceneSet, result: RoomFiles, expected: dict, record: dict, sink,
+                directory: Path) -> None:
+    """Write one made room (its files, its cache, then its record line), after checking it
+    against the set's committed digest."""
+    from cirn_mj.nav.navcache import store_cache
+
+    name = result.room.name
+    if name in expected and expected[name] != (sha256(result.xml), sha256(result.manifest)):
+        from cirn_mj.core.provenance import PINNED, mujoco_version
+
+        raise CirnError(f"room {name!r} generated here differs from the one recorded in "
+                        f"{digest_path(scene_set).name}, on which scene set "
+                        f"{scene_set.name!r}'s numbers were measured; install the pinned "
+                        f"MuJoCo {PINNED['mujoco']} (installed: {mujoco_version()})")
+    atomic_write(scene_set.folder / f"{name}.json", result.manifest)
+    atomic_write(scene_set.folder / f"{name}.xml", result.xml)
+    if result.cache is not None:
+        store_cache(name, result.cache_key, result.cache, directory)
+    if name not in record:  # (a room that only lacked its cache is recorded already)
+        row = {"name": name, "seed": result.room.seed, "xml_sha256": sha256(result.xml),
+               "json_sha256": sha256(result.manifest)}
+        sink.write(json.dumps(row) + "\n")
+        sink.flush()
+        os.fsync(sink.fileno())  # the record never vouches for a room not on disk
 
 
 def set_status(scene_set: SceneSet) -> dict:
     """What of a set is on disk: rooms recorded and present (by file existence and record,
     without hashing every file), and caches built."""
-    from cirn_mj.nav.navcache import cache_dir
-
     if scene_set.is_canonical:
         names = [r.name for r in scene_set.rooms()]
         present = sum((scene_set.folder / f"{n}.xml").is_file() for n in names)

@@ -50,7 +50,7 @@ CURVE_EVERY_S = 30.0  # the least wall time between two drawings of curve.png du
 
 
 def default_run_dir(agent: str, suite: str, seed: int) -> Path:
-    from cirn_mj.nav.navcache import cache_dir
+    from cirn_mj.core.paths import cache_dir
 
     return cache_dir() / "runs" / f"{agent}-{suite}-seed{seed}"
 
@@ -177,10 +177,10 @@ class Trainer:
         suites = [self.suite, *(self._twin_suite(name) for name in twins)]
         scenes = _scenes(cfg, self.suite)[0]
         if cfg.scene_set:  # a set's rooms: generated and cached first, on every core
-            from cirn_mj.nav.navcache import build_caches
+            from cirn_mj.scenegen.prepare import prepare_scenes
 
             needed = set(scenes).union(*(_scenes(cfg, suite)[1] or () for suite in suites))
-            build_caches(sorted(needed), cache_directory, progress=progress)
+            prepare_scenes(sorted(needed), cache_directory, progress=progress)
         self.env = VectorObjectNavEnv(scenes, cfg.num_envs, max_steps=self.suite.train_steps,
                                       targets=self.suite.seen, seed=cfg.seed,
                                       start_rule=self.suite.start_rule,

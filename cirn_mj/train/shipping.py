@@ -30,9 +30,20 @@ def ship_folders() -> tuple[Path, Path, bool]:
     root = checkout_root()
     if root is not None:
         return CHECKPOINTS_DIR, root / "eval" / "curves", False
-    from cirn_mj.nav.navcache import cache_dir
+    from cirn_mj.core.paths import cache_dir
 
     return cache_dir() / "checkpoints", cache_dir() / "curves", True
+
+
+def seeds_folder() -> Path:
+    """Where runs' checkpoints go: `seeds/` beside the shipped checkpoints."""
+    return ship_folders()[0] / "seeds"
+
+
+def seed_checkpoint(name: str, folder: Path | None = None) -> Path:
+    """Where run `name`'s seed checkpoint is (or goes): `<name>.pt` in `folder` (default:
+    `seeds_folder()`)."""
+    return (folder or seeds_folder()) / f"{name}.pt"
 
 
 def trained_perception(record: dict) -> str:

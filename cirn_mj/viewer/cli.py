@@ -68,9 +68,11 @@ def _is_scene(path: str) -> bool:
 
 
 def _load_scene(path: str):
+    from cirn_mj.scenegen.prepare import prepare_scenes
     from cirn_mj.world.scene import available_scenes, load_scene
 
     try:
+        prepare_scenes([path], caches=False)
         return load_scene(path)
     except CirnError:
         if Path(path).suffix == ".xml":

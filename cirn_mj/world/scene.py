@@ -24,7 +24,7 @@ import numpy as np
 from cirn_mj.core.errors import CirnError, unknown
 from cirn_mj.core.geometry import point_in_polygon
 from cirn_mj.core.paths import scenes_dir
-from cirn_mj.world.scene_sets import room_location
+from cirn_mj.world.scene_sets import CANONICAL, find_room, room_location
 from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY, check_room_type
 
 MANIFEST_FORMAT = 1
@@ -59,12 +59,13 @@ def resolve_scene(name_or_path: str | os.PathLike) -> Path:
         candidate = scenes_dir() / f"{path.name}.xml"
         if candidate.is_file():
             return candidate
-        in_set = room_location(path.name)  # a room of a generated scene set
-        if in_set is not None:
-            if not in_set.is_file():  # first use: generate it (a pure function of its seed)
-                from cirn_mj.scenegen.set_generation import ensure_rooms
-
-                ensure_rooms([path.name], progress=False)
+        room = find_room(path.name)  # a room of a generated scene set?
+        if room is not None and room.scene_set != CANONICAL:
+            in_set = room_location(path.name)
+            if not in_set.is_file():  # a lookup never generates: the entry points prepare
+                raise CirnError(f"scene {path.name!r} is a room of scene set {room.scene_set!r} "
+                                f"that is not generated yet; run `cirn-mj generate --set "
+                                f"{room.scene_set}` (or `cirn_mj.scenegen.prepare.prepare_scenes`)")
             return in_set
     names = available_scenes()
     shown = ", ".join(names[:8]) + (" …" if len(names) > 8 else "") if names else "none"

@@ -8,9 +8,11 @@ function of its seed, so a set's file decides every byte of its rooms. No seed i
 between two sets, so no room appears under two names.
 
 `canonical` is the set of the 140 committed scenes in `scenes_xml/` (its names carry no tag:
-`kitchen_test_03`). Every other set is generated into the data folder on first use
-(`$CIRN_MJ_CACHE/scene_sets/<name>/`, see `cirn_mj.scenegen.set_generation`), and a bare room name
-resolves there (`room_location`), so every command that takes scene names takes set rooms.
+`kitchen_test_03`). Every other set is generated into the data folder
+(`$CIRN_MJ_CACHE/scene_sets/<name>/`, see `cirn_mj.scenegen.set_generation`) by `cirn-mj
+generate --set NAME` or by the first command that names its rooms (`cirn_mj.scenegen.prepare`);
+a bare room name resolves there (`room_location`) once it is, so every command that takes scene
+names takes set rooms.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from cirn_mj.core.errors import CirnError, unknown
-from cirn_mj.core.paths import scenes_dir, suites_dir
+from cirn_mj.core.paths import cache_dir, scenes_dir, suites_dir
 from cirn_mj.spec.taxonomy import ROOM_TYPES
 
 SPLITS = ("train", "val", "test")
@@ -88,8 +90,6 @@ class SceneSet:
         """Where the rooms' files lie: `scenes_xml/` for canonical, else the data folder."""
         if self.is_canonical:
             return scenes_dir()
-        from cirn_mj.nav.navcache import cache_dir
-
         return cache_dir() / "scene_sets" / self.name
 
     def room_name(self, room_type: str, split: str, index: int) -> str:
