@@ -95,8 +95,9 @@ def select_specs(suite, groups, per_room: int | None):
 
 
 def _run_shard(args) -> list[dict]:
-    """Run one shard of episodes in a fresh process (local workers and Ray tasks alike)."""
-    import cirn_mj  # noqa: F401  (GL backend choice before mujoco is imported)
+    """Run one shard of episodes in a fresh process (local workers and Ray tasks alike). (The
+    GL backend is chosen before mujoco is imported: unpickling this function imports its
+    module's parent package, `cirn_mj`, first.)"""
     from cirn_mj.agents import make_agent
     from cirn_mj.eval.runner import run_episodes
     from cirn_mj.tasks import load_suite

@@ -102,3 +102,44 @@ def test_the_circle_finder_finds_circles():
     graph = {"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}, "e": {"e"}}
     assert circles(graph) == [["a", "b", "c"]]
     assert circles({"x": {"y"}, "y": set()}) == []
+
+
+# The library's layers, lowest first: a module imports from its own layer or lower ones only.
+# Above them are the jobs (agents, tasks, eval, train, bench, cli, viewer), which may use any
+# layer; `docs/design.md` draws this picture.
+LAYERS = ("core", "spec", "world", "render", "nav", "scenegen", "robustness", "envs")
+
+
+def layer_of(module: str) -> int:
+    parts = module.split(".")
+    if len(parts) > 1 and parts[1] in LAYERS:
+        return LAYERS.index(parts[1])
+    return len(LAYERS)  # a job, or the top package
+
+
+def upward_imports(graph: dict[str, set[str]]) -> list[str]:
+    return [f"{m} -> {e}" for m, edges in sorted(graph.items()) for e in sorted(edges)
+            if layer_of(m) < len(LAYERS) and layer_of(e) > layer_of(m)]
+
+
+def test_each_layer_imports_only_from_its_own_or_lower_layers():
+    graph = import_graph()
+    assert {m.split(".")[1] for m in graph if layer_of(m) < len(LAYERS)} == set(LAYERS)
+    assert upward_imports(graph) == []
+    assert upward_imports({"cirn_mj.core.files": {"cirn_mj.nav.navcache"}}) == [
+        "cirn_mj.core.files -> cirn_mj.nav.navcache"]
+
+
+def test_the_public_api_is_importable_from_the_top_and_costs_nothing_until_used():
+    code = ("import sys, cirn_mj; heavy = [m for m in ('torch', 'cirn_mj.envs.env', 'trimesh') "
+            "if m in sys.modules]; assert not heavy, heavy; "
+            "from cirn_mj import ObjectNavEnv, VectorObjectNavEnv, load_suite, evaluate, load_scene; "
+            "from cirn_mj.envs.env import ObjectNavEnv as env; assert ObjectNavEnv is env; "
+            "assert load_suite('zs-18-4').name == 'zs-18-4' and callable(evaluate); "
+            "assert load_scene('kitchen_test_03').room_type == 'kitchen'; "
+            "import gymnasium; assert gymnasium.spec('cirn_mj/ObjectNav-v0').entry_point == "
+            "'cirn_mj.envs.env:ObjectNavEnv'")
+    import subprocess
+    import sys
+
+    subprocess.run([sys.executable, "-c", code], check=True)
