@@ -14,6 +14,13 @@ function is evaluated per detection (the quantiles are computed once, in float64
 1 - 2^-17), so the noise does not hang on numpy's CPU-specific SIMD log/sin/cos. A false
 positive's size still goes through one `exp` (libm), so a 1-ulp libm difference on another
 platform could move one such box by a pixel.
+
+The detection cut (`rules.MAX_DETECTIONS`: a busier view keeps the detections with most
+pixels, ties to the earlier) is compiled here too, as `most_visible`: `rules.keep_most_visible`
+calls it through `cut_views`, and the noisy width cut calls it on a view's candidates, so the
+cut and its tie rule have one implementation. It lives in this file rather than a module of
+its own because numba's on-disk cache does not notice a change to a function in another file
+that a cached one calls (numba issue #1833): `apply_noise` would keep running the old cut.
 """
 
 from __future__ import annotations
@@ -152,6 +159,44 @@ def _count_at_most(cdf, u):
 
 
 @_jit
+def most_visible(pixels, first, end, k, keep):
+    """The detection cut on one view, rows first..end-1 of `pixels`: sets `keep` there to
+    whether each row is among the `k` with most pixels, ties to the earlier row (all kept when
+    the view has at most `k`). The one implementation of `rules.keep_most_visible`'s rule."""
+    m = end - first
+    if m <= k:
+        keep[first:end] = True
+        return
+    if k <= 0:
+        keep[first:end] = False
+        return
+    # the k-th largest pixel count: rows above it are kept, and of the rows equal to it the
+    # earliest, as many as the k slots leave
+    threshold = np.sort(pixels[first:end])[m - k]
+    room = k
+    for i in range(first, end):
+        if pixels[i] > threshold:
+            room -= 1
+    for i in range(first, end):
+        if pixels[i] > threshold:
+            keep[i] = True
+        elif pixels[i] == threshold and room > 0:
+            keep[i] = True
+            room -= 1
+        else:
+            keep[i] = False
+
+
+@_jit
+def cut_views(pixels, offsets, k, keep):
+    """`most_visible` on every view of flat detections (view v's rows offsets[v]:offsets[v+1])
+    with more than `k`; `keep` (bool, one per row) is left as it is for the other views."""
+    for v in range(len(offsets) - 1):
+        if offsets[v + 1] - offsets[v] > k:
+            most_visible(pixels, offsets[v], offsets[v + 1], k, keep)
+
+
+@_jit
 def apply_noise(class_id, instance, boxes, pixels, distance, offset, count, k_in, seed, step,
                 state, detect_table, gauss, flicker_steps, center_std, size_std, poisson_cdf,
                 confusion_cdf, fp_size_std, size, min_pixels, false_positive,
@@ -178,6 +223,7 @@ def apply_noise(class_id, instance, boxes, pixels, distance, offset, count, k_in
     c_box = np.empty((cap, 4), dtype=out_boxes.dtype)
     c_pix = np.empty(cap, dtype=out_pixels.dtype)
     c_dist = np.empty(cap, dtype=out_distance.dtype)
+    c_keep = np.empty(cap, dtype=np.bool_)
     half = np.float32(0.5)
     c_std, s_std = np.float32(center_std), np.float32(size_std)
     top = np.float32(size - 1)
@@ -239,17 +285,13 @@ def apply_noise(class_id, instance, boxes, pixels, distance, offset, count, k_in
         if direct:
             out = m
         else:
-            # too many for the width: the ones with fewest pixels go (ties: the later), the
-            # rest keep their order (as `rules.keep_most_visible` cuts)
+            # too many for the width: the rule's cut (`most_visible`) picks the ones that
+            # go out, in their order
+            most_visible(c_pix, 0, m, k, c_keep)
             out = 0
             for a in range(m):
-                if m > k:
-                    better = 0
-                    for b in range(m):
-                        if c_pix[b] > c_pix[a] or (c_pix[b] == c_pix[a] and b < a):
-                            better += 1
-                    if better >= k:
-                        continue
+                if not c_keep[a]:
+                    continue
                 out_class[v, out], out_instance[v, out] = c_class[a], c_inst[a]
                 for d in range(4):
                     out_boxes[v, out, d] = c_box[a, d]
@@ -266,4 +308,4 @@ def apply_noise(class_id, instance, boxes, pixels, distance, offset, count, k_in
             out_distance[v, j] = 0
 
 
-__all__ = ["apply_noise", "flicker_array", "gaussian_table", "hash_array"]
+__all__ = ["apply_noise", "cut_views", "flicker_array", "gaussian_table", "hash_array", "most_visible"]

@@ -209,19 +209,21 @@ MAX_DETECTIONS = 48
 
 def keep_most_visible(pixels, offsets, k: int = MAX_DETECTIONS) -> np.ndarray | None:
     """Which detections to keep (a bool mask over the flat detections) when views with more
-    than `k` keep the `k` with most pixels, ties to the earlier; None when no view has more."""
+    than `k` keep the `k` with most pixels, ties to the earlier; None when no view has more.
+
+    The cut itself is compiled (`noise_kernel.most_visible`), because the noisy perception
+    model applies the same cut inside its kernel: one implementation for both. Imported
+    here, not at the top, so that a run whose views are never busy does not load numba."""
     if len(offsets) == 2 and offsets[1] - offsets[0] <= k:  # one view, not too busy
         return None
-    offsets = np.asarray(offsets)
-    counts = np.diff(offsets)
-    if counts.max(initial=0) <= k:
+    offsets = np.asarray(offsets, dtype=np.int64)
+    if np.diff(offsets).max(initial=0) <= k:
         return None
-    pixels = np.asarray(pixels)
+    from cirn_mj.noise_kernel import cut_views
+
+    pixels = np.ascontiguousarray(pixels)
     keep = np.ones(len(pixels), dtype=bool)
-    for view in np.flatnonzero(counts > k):
-        a, b = offsets[view], offsets[view + 1]
-        order = np.argsort(-pixels[a:b], kind="stable")
-        keep[a + order[k:]] = False
+    cut_views(pixels, offsets, int(k), keep)
     return keep
 
 
