@@ -4,7 +4,9 @@
     cirn-mj analyse results --suite zs-18-4 [--agents spin ssnet cirn approach]
 
 For each agent's `episodes.jsonl` of the suite (and group), every visited state is looked up in
-the scene's navigation cache (is the target detected? within reach?), which says:
+the scene's navigation cache and judged on the view as the agent observed it (the detections
+cut to `rules.MAX_DETECTIONS`, as the env packs them: is the target detected? would Done
+succeed, by `rules.view_sees_target`?), which says:
 
 - SR by L bucket, and how the episodes ended (success, a failed Done, the step limit);
 - how often MoveAhead was blocked, and how many Dones came right after a blocked move;
@@ -23,27 +25,33 @@ from pathlib import Path
 import numpy as np
 
 from cirn_mj.errors import CirnError
-from cirn_mj.rules import DONE, MOVE_AHEAD, within_reach
+from cirn_mj.rules import DONE, MOVE_AHEAD, view_sees_target
 from cirn_mj.taxonomy import CLASS_ID
 
 L_BUCKETS = (("L=1", 1, 1), ("L 2-4", 2, 4), ("L 5-9", 5, 9), ("L>=10", 10, 10**9))
 
 
 class _Views:
-    """(target detected, target within reach) of a scene's state, from its cache."""
+    """(target detected, Done would succeed) in a scene's state, on the observation the agent
+    had there: the cache's detections packed as the env packs them (`env.pack_detections`,
+    which cuts a busy view to its most visible), judged by `rules.view_sees_target`. (Under
+    noisy perception the agent saw less or more; the success rule still reads these.)"""
 
     def __init__(self):
         self._caches: dict = {}
 
     def __call__(self, scene: str, state: int, target: str) -> tuple[bool, bool]:
+        from cirn_mj.env import pack_detections
         from cirn_mj.navcache import load_scene_cache
 
         if scene not in self._caches:
             self._caches[scene] = load_scene_cache(scene)
         cache = self._caches[scene]
-        inst, _, _, dist = cache.detections(state)
-        is_target = cache.graph.instance_class[np.asarray(inst, dtype=np.intp)] == CLASS_ID[target]
-        return bool(is_target.any()), bool(within_reach(dist[is_target]).any())
+        obs = pack_detections(*cache.detections(state), cache.graph.instance_class)
+        n, target_id = obs["count"], CLASS_ID[target]
+        classes = obs["class_id"][:n]
+        return (bool((classes == target_id).any()),
+                view_sees_target(classes, obs["pixels"][:n], obs["distance"][:n], target_id))
 
 
 def analyse_records(rows: list[dict], views: _Views | None = None) -> dict:
