@@ -105,6 +105,19 @@ def visible_instances(offsets, det_instance, det_pixels, det_distance, n_instanc
     return visible
 
 
+def cells_in_reach(points: np.ndarray, boxes: np.ndarray) -> list[int]:
+    """The cells (rows of `points`, (n, 2) metres) whose horizontal distance to the nearest of
+    `boxes`' footprints (AABBs, (m, 6)) is within reach by the success rule, nearest first: a
+    view from any other cell is farther than that from every box. Decided by
+    `rules.within_reach` (float32), like success itself: a cell whose float64 distance rounds
+    to the limit can still succeed, so it must not be left out."""
+    dx = np.maximum(np.maximum(boxes[:, 0] - points[:, :1], points[:, :1] - boxes[:, 3]), 0)
+    dy = np.maximum(np.maximum(boxes[:, 1] - points[:, 1:], points[:, 1:] - boxes[:, 4]), 0)
+    near = np.hypot(dx, dy).min(axis=1)
+    reach = within_reach(near)
+    return [int(c) for c in np.argsort(near, kind="stable") if reach[c]]
+
+
 class SceneViews:
     """A scene's navigation-graph cells and transitions (MuJoCo's collision checks) with an
     open renderer of its views: what both scene generation's findability check and the
@@ -144,12 +157,7 @@ class SceneViews:
             if not instances:
                 missing.append(cls)
                 continue
-            boxes = self.scene.aabbs[instances]
-            # Horizontal distance of each cell to the nearest instance's footprint.
-            dx = np.maximum(np.maximum(boxes[:, 0] - points[:, :1], points[:, :1] - boxes[:, 3]), 0)
-            dy = np.maximum(np.maximum(boxes[:, 1] - points[:, 1:], points[:, 1:] - boxes[:, 4]), 0)
-            near = np.hypot(dx, dy).min(axis=1)
-            order = [c for c in np.argsort(near, kind="stable") if near[c] <= SUCCESS_DISTANCE]
+            order = cells_in_reach(points, self.scene.aabbs[instances])
             target = CLASS_ID[cls]
             if not any(self._check(NavGraph.state_of(int(c), h, v), target)
                        for c in order for h in range(HEADINGS) for v in range(len(HORIZONS))):
