@@ -79,16 +79,23 @@ def invalid_actions(actions: np.ndarray) -> np.ndarray:
     return (actions < 0) | (actions >= N_ACTIONS)
 
 
-def check_actions(actions, n: int) -> np.ndarray:
-    """`n` actions as an int64 array, or `BadAction` naming the first bad one."""
+def check_action_shape(actions, n: int) -> np.ndarray:
+    """`actions` as an int64 array when it is `n` integers (of any value: `invalid_actions`
+    says which are not actions), or `BadAction` saying what it is instead."""
     actions = np.asarray(actions)
     if actions.shape != (n,) or not np.issubdtype(actions.dtype, np.integer):
         raise BadAction(f"actions must be {n} integers; got shape {actions.shape} of "
                         f"{actions.dtype}; {ALLOWED_ACTIONS}")
+    return actions.astype(np.int64, copy=False)
+
+
+def check_actions(actions, n: int) -> np.ndarray:
+    """`n` actions as an int64 array, or `BadAction` naming the first bad one."""
+    actions = check_action_shape(actions, n)
     bad = invalid_actions(actions)
     if bad.any():
         raise BadAction(bad_action_message(int(actions[bad][0])))
-    return actions.astype(np.int64, copy=False)
+    return actions
 
 
 def _scalar(value) -> bool:

@@ -31,6 +31,13 @@ REQUIRED = ("id", "scene", "room_type", "target", "start", "L", "actions", "stat
             "P", "spl", "end")
 ENDS = ("success", "done", "max_steps", "invalid_action", "agent_error")
 RUNNING = "running"  # the `end` of an episode still being played (the live viewer shows them)
+
+
+def end_label(terminated: bool, success: bool) -> str:
+    """The `end` of an episode the env ended: "success" or "done" (a failed Done) when it
+    terminated, "max_steps" when it was truncated."""
+    return ("success" if success else "done") if terminated else "max_steps"
+
 # Which run a record belongs to, and what its agent observed and how it moved: from run.json,
 # not written per line.
 _RUN_FIELDS = ("suite", "agent", "perception", "motion")
@@ -94,9 +101,11 @@ class EpisodeRecord:
     def finished(cls, id: str, scene: str, room_type: str, target: str, start, L: int, actions,
                  states, end: str, success: bool, distance_to_goal: int,
                  error: str | None = None, geodesic_m: float | None = None,
-                 path_m: float | None = None, poses=None, objects=None) -> EpisodeRecord:
+                 path_m: float | None = None, poses=None, objects=None,
+                 perception: str = "gt", motion: str = "grid") -> EpisodeRecord:
         """The record of an episode that ended (`end` one of ENDS, or RUNNING for a snapshot of
-        one still going, which has not succeeded yet); P and SPL follow from the actions."""
+        one still going, which has not succeeded yet); P and SPL follow from the actions.
+        `perception` and `motion`: the models it ran under (their names, as run.json has them)."""
         success = bool(success) and end != RUNNING
         P = len(actions)
         return cls(id=id, scene=scene, room_type=room_type, target=target,
@@ -108,7 +117,7 @@ class EpisodeRecord:
                    path_m=None if path_m is None else round(float(path_m), 4),
                    # Poses at full precision: the viewer renders the views again from them.
                    poses=None if poses is None else tuple(tuple(float(v) for v in p) for p in poses),
-                   objects=_object_track(objects))
+                   objects=_object_track(objects), perception=str(perception), motion=str(motion))
 
     def to_json(self) -> dict:
         """The record as one line of `episodes.jsonl` holds it (without the run's names)."""

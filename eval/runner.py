@@ -24,8 +24,8 @@ import numpy as np
 
 from cirn_mj.agents import Task, is_batched, is_privileged
 from cirn_mj.episodes import Episode
-from cirn_mj.eval.records import ENDS, RUNNING, EpisodeRecord
-from cirn_mj.rules import ALLOWED_ACTIONS, as_action, invalid_actions
+from cirn_mj.eval.records import ENDS, RUNNING, EpisodeRecord, end_label
+from cirn_mj.rules import ALLOWED_ACTIONS, BadAction, as_action, check_action_shape, invalid_actions
 from cirn_mj.scene import load_scene
 from cirn_mj.taxonomy import CLASS_ID
 
@@ -47,6 +47,7 @@ class _Playing:
 
     spec: EpisodeSpec
     room_type: str
+    models: tuple[str, str]  # the (perception, motion) the episode runs under, by name
     L: int = 0
     actions: list[int] = field(default_factory=list)
     states: list[int] = field(default_factory=list)  # the scene's state ids, start first
@@ -71,7 +72,8 @@ class _Playing:
         e = self.spec.episode
         return EpisodeRecord.finished(self.spec.id, e.scene, self.room_type, e.target, e.start,
                                       self.L, self.actions, self.states, end, success, distance, error,
-                                      self.geodesic_m, self.path_m, self.poses, self.objects)
+                                      self.geodesic_m, self.path_m, self.poses, self.objects,
+                                      *self.models)
 
 
 def _bad_action_message(action) -> str:
@@ -154,13 +156,14 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_
                        max_renderers=2, perception=perception, motion=motion)
     plan = env.planned_action if env.continuous else None
     privileged = is_privileged(agent)
+    models = (env.perception.name, env.motion.label)
     try:
         for spec in specs:
             e = spec.episode
             length = episode_length(max_steps, rooms[e.scene])
             obs, info = env.reset(options={"scene": e.scene, "target": e.target, "start": e.start,
                                            "max_steps": length, "episode_seed": spec.seed})
-            playing = _Playing(spec, rooms[e.scene], info["optimal_length"], states=[info["state"]],
+            playing = _Playing(spec, rooms[e.scene], models, info["optimal_length"], states=[info["state"]],
                                geodesic_m=info["geodesic_m"], poses=info.get("poses"))
             playing.track_objects(0, info.get("objects"))
             try:
@@ -192,8 +195,8 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_
                 if on_step is not None:
                     on_step(playing.record(RUNNING))
                 if terminated or truncated:
-                    end = ("success" if info["success"] else "done") if terminated else "max_steps"
-                    emit(playing.record(end, info["success"], info["distance_to_goal"]))
+                    emit(playing.record(end_label(terminated, info["success"]), info["success"],
+                                        info["distance_to_goal"]))
                     break
     finally:
         env.close()
@@ -214,6 +217,7 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
     env = VectorObjectNavEnv(scenes, n, max_steps=max_steps, targets=targets,
                              cache_directory=cache_directory, autoreset=False, perception=perception)
     scene_index = {name: k for k, name in enumerate(scenes)}
+    models = (env.perception.name, motion.label)
     limit = int(env.scene_max_steps.max())
     act_buf = np.zeros((n, limit), dtype=np.int64)
     state_buf = np.zeros((n, limit + 1), dtype=np.int64)
@@ -254,7 +258,7 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
             target_ids.append(CLASS_ID[e.target])
             states.append(env.state_offsets[k] + local)
             seeds.append(spec.seed)
-            running[slot] = _Playing(spec, rooms[e.scene], geodesic_m=float(geodesic_m))
+            running[slot] = _Playing(spec, rooms[e.scene], models, geodesic_m=float(geodesic_m))
         if filled:
             env.set_episodes(np.array(scene_ids), np.array(target_ids), np.array(states), slots=filled,
                              episode_seed=np.array(seeds))
@@ -277,19 +281,17 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
     while any(r is not None for r in running):
         active = np.array([r is not None for r in running])
         failed: dict[int, tuple[str, str]] = {}
+        # A batch of the wrong shape fails every running episode; a slot whose entry is not
+        # an action fails that episode alone.
         try:
-            raw = agent.act_batch(obs, first.copy())
-            actions = np.asarray(raw)
-            if actions.shape != (n,) or not np.issubdtype(actions.dtype, np.integer):
-                raise _BadBatch(f"act_batch returned {actions.dtype} of shape {actions.shape}; "
-                                f"expected {n} integers in 0..5")
-        except _BadBatch as error:
-            failed = {i: ("invalid_action", str(error)) for i in np.flatnonzero(active)}
+            actions = check_action_shape(agent.act_batch(obs, first.copy()), n)
+        except BadAction as error:
+            failed = {i: ("invalid_action", f"act_batch returned something else: {error}")
+                      for i in np.flatnonzero(active)}
             actions = np.zeros(n, dtype=np.int64)
         except Exception as error:
             failed = {i: ("agent_error", _error_message(error)) for i in np.flatnonzero(active)}
             actions = np.zeros(n, dtype=np.int64)
-        actions = actions.astype(np.int64)
         bad = active & invalid_actions(actions)
         for i in np.flatnonzero(bad):
             failed.setdefault(int(i), ("invalid_action", _bad_action_message(int(actions[i]))))
@@ -307,17 +309,12 @@ def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on
         state_buf[rows[stepping], t[stepping] + 1] = env.state[stepping]
         ended = list(failed)
         for i in np.flatnonzero(stepping & (terminated | truncated)):
-            end = ("success" if info["success"][i] else "done") if terminated[i] else "max_steps"
-            finish(int(i), end, bool(info["success"][i]))
+            finish(int(i), end_label(terminated[i], info["success"][i]), bool(info["success"][i]))
             ended.append(int(i))
         first[:] = False
         if ended:
             first[start(ended)] = True
             obs = env.observe()
-
-
-class _BadBatch(Exception):
-    pass
 
 
 def episode_seed(seed: int, index: int) -> int:

@@ -11,6 +11,7 @@ from cirn_mj.episodes import sample_episodes
 from cirn_mj.errors import CirnError
 from cirn_mj.eval.metrics import compute_metrics
 from cirn_mj.eval.runner import run_episodes, specs_for
+from cirn_mj.rules import within_reach
 from cirn_mj.taxonomy import TARGETS
 
 from conftest import SCENES
@@ -41,7 +42,7 @@ class GreedyBoxAgent:
         k = observations["class_id"].shape[1]
         valid = np.arange(k) < n[:, None]
         target = observations["class_id"] == observations["target"][:, None]
-        near = (observations["distance"] <= 1.5)
+        near = within_reach(observations["distance"])
         seen = (valid & target).any(1)
         close = (valid & target & near).any(1)
         return np.where(close, 5, np.where(seen, 0, 1)).astype(np.int64)
@@ -181,6 +182,46 @@ def test_misbehaving_agents_fail_their_episode_and_the_run_goes_on(specs):
 
     results = run_episodes(BadBatch(), specs[:10], batch=4)
     assert len(results) == 10 and all(r.end == "invalid_action" and r.P == 0 for r in results)
+
+
+def test_a_batch_of_the_wrong_shape_fails_every_running_episode(specs):
+    """`rules.check_action_shape` judges the batch: a wrong shape or a float batch fails all
+    running episodes with its sentence; the run still returns one record per episode."""
+    class Short(GreedyBoxAgent):
+        def act_batch(self, observations, first):
+            return np.zeros(len(first) - 1, dtype=np.int64)
+
+    class Floats(GreedyBoxAgent):
+        def act_batch(self, observations, first):
+            return np.zeros(len(first))
+
+    for agent, shown in ((Short(), "got shape (3,) of int64"), (Floats(), "got shape (4,) of float64")):
+        results = run_episodes(agent, specs[:6], batch=4)
+        assert len(results) == 6 and all(r.end == "invalid_action" and r.P == 0 for r in results)
+        assert all("actions must be 4 integers" in r.error and shown in r.error for r in results)
+
+
+def test_end_labels():
+    from cirn_mj.eval.records import ENDS, end_label
+
+    assert [end_label(True, True), end_label(True, False), end_label(False, False)] == \
+        ["success", "done", "max_steps"]
+    assert {end_label(t, s) for t in (True, False) for s in (True, False)} <= set(ENDS)
+
+
+@pytest.mark.parametrize("engine", ["batched", "single"])
+def test_records_carry_the_perception_and_motion_they_ran_under(specs, engine):
+    for perception in ("gt", "noisy:3"):
+        records = run_episodes(GreedyBoxAgent(), specs[:3], engine=engine, perception=perception,
+                               max_steps=4)
+        assert [(r.perception, r.motion) for r in records] == [(perception, "grid")] * 3
+        assert all("perception" not in r.to_json() for r in records)  # run.json says it, not each line
+
+
+def test_records_under_noisy_motion_say_so(specs):
+    records = run_episodes(GreedyBoxAgent(), specs[:2], mode="online", perception="noisy:2",
+                           motion="noisy:0.5", max_steps=3)
+    assert [(r.perception, r.motion) for r in records] == [("noisy:2", "noisy:0.5")] * 2
 
 
 def test_learned_agents_act_through_the_protocol(specs):
