@@ -160,3 +160,16 @@ def test_the_example_agent_asks_the_rule(monkeypatch):
     assert agent.act(observation(np.nextafter(limit, np.float32(2)))) == rules.MOVE_AHEAD
     monkeypatch.setattr(rules, "SUCCESS_DISTANCE_F32", np.float32(2.0))
     assert agent.act(observation(1.8)) == rules.DONE
+
+
+def test_the_train_bench_rolls_out_the_rules_actions_and_step_reward():
+    """`bench train`'s network-only floor feeds the loss the task's actions and step reward."""
+    import torch
+
+    from cirn_mj.bench.train import ready_rollout
+
+    actions, rewards, dones = ready_rollout(n=4096, rollout=3)
+    assert actions.shape == (3, 4096) and set(actions.unique().tolist()) == set(range(rules.N_ACTIONS))
+    assert len(rewards) == len(dones) == 3
+    assert all(torch.equal(r, torch.full((4096,), rules.STEP_PENALTY)) for r in rewards)
+    assert all(not d.any() for d in dones)

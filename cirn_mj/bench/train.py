@@ -19,16 +19,25 @@ import time
 import torch
 
 from cirn_mj.provenance import machine
+from cirn_mj.rules import N_ACTIONS, STEP_PENALTY
 from cirn_mj.train import TrainConfig, Trainer, a2c_loss
+
+
+def ready_rollout(n: int, rollout: int):
+    """A rollout's actions, rewards and dones for the floor's timing: random actions over the
+    task's (`rules.N_ACTIONS`), every step rewarded as a plain step is (`rules.STEP_PENALTY`),
+    no episode ending; what the loss does with them costs the same whatever they are."""
+    actions = torch.randint(0, N_ACTIONS, (rollout, n), generator=torch.Generator().manual_seed(0))
+    rewards = [torch.full((n,), STEP_PENALTY) for _ in range(rollout)]
+    dones = [torch.zeros(n) for _ in range(rollout)]
+    return actions, rewards, dones
 
 
 def _fwd_bwd(trainer: Trainer, states: list[torch.Tensor], updates: int) -> float:
     """Seconds for `updates` forward/backward/step passes over ready-made rollout states."""
     cfg, net, opt = trainer.cfg, trainer.net, trainer.optimizer
     n = cfg.num_envs
-    actions = torch.randint(0, 6, (cfg.rollout, n), generator=torch.Generator().manual_seed(0))
-    rewards = [torch.full((n,), -0.01) for _ in range(cfg.rollout)]
-    dones = [torch.zeros(n) for _ in range(cfg.rollout)]
+    actions, rewards, dones = ready_rollout(n, cfg.rollout)
     start = time.perf_counter()
     for _ in range(updates):
         recurrent = net.initial_state(n)
