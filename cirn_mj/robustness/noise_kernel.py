@@ -14,6 +14,13 @@ function is evaluated per detection (the quantiles are computed once, in float64
 1 - 2^-17), so the noise does not hang on numpy's CPU-specific SIMD log/sin/cos. A false
 positive's size still goes through one `exp` (libm), so a 1-ulp libm difference on another
 platform could move one such box by a pixel.
+
+The noisy width cut calls the rule's own compiled cut on a view's candidates
+(`cirn_mj.spec.cut_kernel.most_visible`, which `rules.keep_most_visible` runs too), so the cut
+and its tie rule have one implementation. numba's on-disk cache does not notice a change to a
+compiled function in another file that a cached one calls (numba issue #1833): after editing
+`cut_kernel.py`, delete this folder's `__pycache__/noise_kernel.*.nb*` (a fresh install has
+none; `tests/test_detection_cut.py` compares the two cuts on 10,000 views).
 """
 
 from __future__ import annotations
@@ -23,6 +30,8 @@ from statistics import NormalDist
 
 import numba
 import numpy as np
+
+from cirn_mj.spec.cut_kernel import most_visible
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _M1 = np.uint64(0xBF58476D1CE4E5B9)
@@ -178,6 +187,7 @@ def apply_noise(class_id, instance, boxes, pixels, distance, offset, count, k_in
     c_box = np.empty((cap, 4), dtype=out_boxes.dtype)
     c_pix = np.empty(cap, dtype=out_pixels.dtype)
     c_dist = np.empty(cap, dtype=out_distance.dtype)
+    c_keep = np.empty(cap, dtype=np.bool_)
     half = np.float32(0.5)
     c_std, s_std = np.float32(center_std), np.float32(size_std)
     top = np.float32(size - 1)
@@ -239,17 +249,13 @@ def apply_noise(class_id, instance, boxes, pixels, distance, offset, count, k_in
         if direct:
             out = m
         else:
-            # too many for the width: the ones with fewest pixels go (ties: the later), the
-            # rest keep their order (as `rules.keep_most_visible` cuts)
+            # too many for the width: the rule's cut (`most_visible`) picks the ones that
+            # go out, in their order
+            most_visible(c_pix, 0, m, k, c_keep)
             out = 0
             for a in range(m):
-                if m > k:
-                    better = 0
-                    for b in range(m):
-                        if c_pix[b] > c_pix[a] or (c_pix[b] == c_pix[a] and b < a):
-                            better += 1
-                    if better >= k:
-                        continue
+                if not c_keep[a]:
+                    continue
                 out_class[v, out], out_instance[v, out] = c_class[a], c_inst[a]
                 for d in range(4):
                     out_boxes[v, out, d] = c_box[a, d]

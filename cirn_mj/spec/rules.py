@@ -79,16 +79,23 @@ def invalid_actions(actions: np.ndarray) -> np.ndarray:
     return (actions < 0) | (actions >= N_ACTIONS)
 
 
-def check_actions(actions, n: int) -> np.ndarray:
-    """`n` actions as an int64 array, or `BadAction` naming the first bad one."""
+def check_action_shape(actions, n: int) -> np.ndarray:
+    """`actions` as an int64 array when it is `n` integers (of any value: `invalid_actions`
+    says which are not actions), or `BadAction` saying what it is instead."""
     actions = np.asarray(actions)
     if actions.shape != (n,) or not np.issubdtype(actions.dtype, np.integer):
         raise BadAction(f"actions must be {n} integers; got shape {actions.shape} of "
                         f"{actions.dtype}; {ALLOWED_ACTIONS}")
+    return actions.astype(np.int64, copy=False)
+
+
+def check_actions(actions, n: int) -> np.ndarray:
+    """`n` actions as an int64 array, or `BadAction` naming the first bad one."""
+    actions = check_action_shape(actions, n)
     bad = invalid_actions(actions)
     if bad.any():
         raise BadAction(bad_action_message(int(actions[bad][0])))
-    return actions.astype(np.int64, copy=False)
+    return actions
 
 
 def _scalar(value) -> bool:
@@ -209,19 +216,21 @@ MAX_DETECTIONS = 48
 
 def keep_most_visible(pixels, offsets, k: int = MAX_DETECTIONS) -> np.ndarray | None:
     """Which detections to keep (a bool mask over the flat detections) when views with more
-    than `k` keep the `k` with most pixels, ties to the earlier; None when no view has more."""
+    than `k` keep the `k` with most pixels, ties to the earlier; None when no view has more.
+
+    The cut itself is compiled (`cut_kernel.most_visible`), because the noisy perception
+    model applies the same cut inside its kernel: one implementation for both. Imported
+    here, not at the top, so that a run whose views are never busy does not load numba."""
     if len(offsets) == 2 and offsets[1] - offsets[0] <= k:  # one view, not too busy
         return None
-    offsets = np.asarray(offsets)
-    counts = np.diff(offsets)
-    if counts.max(initial=0) <= k:
+    offsets = np.asarray(offsets, dtype=np.int64)
+    if np.diff(offsets).max(initial=0) <= k:
         return None
-    pixels = np.asarray(pixels)
+    from cirn_mj.spec.cut_kernel import cut_views
+
+    pixels = np.ascontiguousarray(pixels)
     keep = np.ones(len(pixels), dtype=bool)
-    for view in np.flatnonzero(counts > k):
-        a, b = offsets[view], offsets[view + 1]
-        order = np.argsort(-pixels[a:b], kind="stable")
-        keep[a + order[k:]] = False
+    cut_views(pixels, offsets, int(k), keep)
     return keep
 
 
