@@ -10,6 +10,7 @@ import os
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
+from itertools import islice
 
 from tqdm import tqdm
 
@@ -106,7 +107,8 @@ def _check_reachable(address: str, timeout: float = 3.0) -> None:
 
 class RaySession:
     """A Ray connection for one command (an evaluation, a scene set's generation): to
-    `address`, or a local instance started here with `workers` CPUs."""
+    `address`, or a local instance started here with `workers` CPUs. Jobs go out in a
+    bounded window (`imap`)."""
 
     def __init__(self, address: str | None, workers: int):
         try:
@@ -129,12 +131,24 @@ class RaySession:
                             f"{str(error).splitlines()[0][:200]}") from None
         self.started = True
 
-    def imap(self, fn: Callable, jobs: Sequence) -> Iterator:
-        """`fn(job)` as one Ray task (one CPU) per job, yielded as they finish."""
+    def window(self) -> int:
+        """How many tasks to keep in flight: twice the cluster's CPUs, so that every CPU has
+        a next task queued while a finished one's result travels back."""
+        cpus = int(self.ray.cluster_resources().get("CPU", 1))
+        return max(2, 2 * cpus)
+
+    def imap(self, fn: Callable, jobs: Sequence, window: int | None = None) -> Iterator:
+        """`fn(job)` as one Ray task (one CPU) per job, yielded as they finish. At most
+        `window` tasks (default `self.window()`) are submitted at a time, and each finished
+        one is replaced before its result is handed over: `ray.wait` looks at the window, not
+        at every job, so the bookkeeping is linear in the number of jobs, and a consumer that
+        stops leaves at most a window of tasks behind."""
         task = self.ray.remote(num_cpus=1)(fn)
-        pending = [task.remote(job) for job in jobs]
+        todo = iter(jobs)
+        pending = [task.remote(job) for job in islice(todo, window or self.window())]
         while pending:
             ready, pending = self.ray.wait(pending, num_returns=1)
+            pending.extend(task.remote(job) for job in islice(todo, 1))
             yield self.ray.get(ready[0])
 
     def run(self, fn: Callable, jobs: Sequence, keep: Callable) -> None:
