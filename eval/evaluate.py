@@ -116,44 +116,18 @@ def _run_shard(args) -> list[dict]:
 
 def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool = True) -> dict:
     """Run (or continue) an evaluation; returns the metrics record."""
-    from tqdm import tqdm
-
     from cirn_mj.agents import is_privileged, load_agent_class, make_agent
-    from cirn_mj.eval.metrics import compute_metrics
-    from cirn_mj.eval.tables import suite_table
     from cirn_mj.scenegen.prepare import prepare_scenes
     from cirn_mj.tasks import load_suite
 
-    if request.mode not in MODES:
-        from cirn_mj.core.errors import unknown
-        raise unknown("mode", request.mode, MODES)
-    if request.backend not in BACKENDS:
-        from cirn_mj.core.errors import unknown
-        raise unknown("backend", request.backend, BACKENDS)
-    if request.episodes is not None and request.episodes < 1:
-        raise CirnError(f"--episodes must be a positive number of episodes per room type, "
-                        f"got {request.episodes}")
-    if request.workers < 1:
-        raise CirnError(f"--workers must be at least 1, got {request.workers}")
-    from cirn_mj.robustness.perception import load_perception
-
-    from cirn_mj.robustness.motion import check_motion_mode, load_motion
-
-    perception = load_perception(request.perception).name  # a bad spec fails here, in one sentence
-    motion = load_motion(request.motion).label
-    check_motion_mode(motion, request.mode)
+    perception, motion = _check_request(request)
     suite = load_suite(request.suite).for_test_set(request.test_set)
     agent_cls = load_agent_class(request.agent)
     # Construct once here: a bad checkpoint or agent fails now, with one sentence.
     agent = make_agent(request.agent, checkpoint=request.checkpoint, suite=suite, seed=suite.seed)
     checkpoint = request.checkpoint or getattr(agent, "checkpoint_path", None)
-    privileged = is_privileged(agent)
     specs = select_specs(suite, request.groups, request.episodes)
-    test_set_folder = "" if suite.test_set == CANONICAL else suite.test_set
-    perception_folder = "" if perception == "gt" else "perception-" + perception.replace(":", "-")
-    motion_folder = "" if motion == "grid" else "motion-" + motion.replace(":", "-")
-    folder = Path(out) / perception_folder / motion_folder / test_set_folder / suite.name / \
-        agent_label(request.agent)
+    folder = _run_folder(Path(out), request, suite, perception, motion)
     run = {"suite": suite.name, "test_set": suite.test_set, "perception": perception, "agent": request.agent,
            "agent_class": agent_cls.__name__,
            "checkpoint": str(checkpoint) if checkpoint else None,
@@ -169,7 +143,58 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
     scenes = sorted({s.episode.scene for s in todo})
     if scenes:
         prepare_scenes(scenes, progress=progress)
-    total = sum(len(v) for v in specs.values())
+    started = time.perf_counter()
+    _run_todo(request, suite, agent, checkpoint, todo, records, folder, ray_session,
+              total=sum(len(v) for v in specs.values()), progress=progress)
+    seconds = time.perf_counter() - started
+    metrics = {"suite": suite.name, "test_set": suite.test_set, "perception": perception,
+               "motion": motion, "agent": request.agent,
+               "checkpoint": run["checkpoint"], "checkpoint_sha256": run["checkpoint_sha256"],
+               "training_seed": _training(agent, "seed"),
+               "training_scene_set": _training(agent, "scene_set"),
+               "training_budget": training_budget(agent),
+               "training_perception": _training(agent, "perception"), "mode": request.mode,
+               "privileged": is_privileged(agent), "machine": machine(),
+               "command": command_line(request, out)}
+    return _write_metrics(metrics, request, suite, specs, records, folder, seconds)
+
+
+def _check_request(request: EvalRequest) -> tuple[str, str]:
+    """One sentence for a bad setting; the perception model's name and the motion's label."""
+    from cirn_mj.core.errors import unknown
+    from cirn_mj.robustness.motion import check_motion_mode, load_motion
+    from cirn_mj.robustness.perception import load_perception
+
+    if request.mode not in MODES:
+        raise unknown("mode", request.mode, MODES)
+    if request.backend not in BACKENDS:
+        raise unknown("backend", request.backend, BACKENDS)
+    if request.episodes is not None and request.episodes < 1:
+        raise CirnError(f"--episodes must be a positive number of episodes per room type, "
+                        f"got {request.episodes}")
+    if request.workers < 1:
+        raise CirnError(f"--workers must be at least 1, got {request.workers}")
+    perception = load_perception(request.perception).name  # a bad spec fails here, in one sentence
+    motion = load_motion(request.motion).label
+    check_motion_mode(motion, request.mode)
+    return perception, motion
+
+
+def _run_folder(out: Path, request: EvalRequest, suite, perception: str, motion: str) -> Path:
+    """`out/[perception-X/][motion-Y/][<test set>/]<suite>/<agent>`: the defaults add nothing."""
+    test_set_folder = "" if suite.test_set == CANONICAL else suite.test_set
+    perception_folder = "" if perception == "gt" else "perception-" + perception.replace(":", "-")
+    motion_folder = "" if motion == "grid" else "motion-" + motion.replace(":", "-")
+    return out / perception_folder / motion_folder / test_set_folder / suite.name / \
+        agent_label(request.agent)
+
+
+def _run_todo(request, suite, agent, checkpoint, todo, records: list, folder: Path, ray_session,
+              total: int, progress: bool) -> None:
+    """Run the episodes still to do, appending each batch's records to `episodes.jsonl` as it
+    lands (and to `records`), with a bar showing the steps a second and the SR so far."""
+    from tqdm import tqdm
+
     started = time.perf_counter()
     steps = 0
     with open(folder / "episodes.jsonl", "ab") as sink, \
@@ -190,20 +215,18 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
         finally:
             if ray_session is not None:
                 ray_session.close()
-    elapsed = time.perf_counter() - started
+
+
+def _write_metrics(metrics: dict, request: EvalRequest, suite, specs, records, folder: Path,
+                   seconds: float) -> dict:
+    """Each group's metrics into `metrics.json` and the suite's table into `table.md`."""
+    from cirn_mj.eval.metrics import compute_metrics
+    from cirn_mj.eval.tables import suite_table
+
     by_id = {r["id"]: r for r in records}
-    metrics = {"suite": suite.name, "test_set": suite.test_set, "perception": perception,
-               "motion": motion, "agent": request.agent,
-               "checkpoint": run["checkpoint"], "checkpoint_sha256": run["checkpoint_sha256"],
-               "training_seed": _training(agent, "seed"),
-               "training_scene_set": _training(agent, "scene_set"),
-               "training_budget": training_budget(agent),
-               "training_perception": _training(agent, "perception"), "mode": request.mode,
-               "privileged": privileged, "machine": machine(),
-               "command": command_line(request, out)}
     for group in request.groups:
         metrics[group] = compute_metrics([by_id[s.id] for s in specs[group]])
-    metrics["seconds"] = round(elapsed, 2)
+    metrics["seconds"] = round(seconds, 2)
     atomic_write(folder / "metrics.json", (json.dumps(metrics, indent=1) + "\n").encode())
     table = suite_table(suite, {agent_label(request.agent): metrics})
     atomic_write(folder / "table.md", (table + "\n").encode())

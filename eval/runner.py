@@ -206,115 +206,138 @@ def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_
 
 def _run_batched(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None,
                  perception="gt", motion="grid"):
-    from cirn_mj.envs.vector_env import VectorObjectNavEnv
+    run = _BatchedRun(specs, batch, max_steps, emit, cache_directory, perception, motion)
+    run.first[run.start(list(range(run.n)))] = True
+    obs = run.env.observe()
+    while any(r is not None for r in run.running):
+        obs = run.step(agent, obs)
 
-    rooms = _room_types(specs)
-    scenes = sorted(rooms)
-    targets: dict[str, set[str]] = {}
-    for s in specs:
-        targets.setdefault(rooms[s.episode.scene], set()).add(s.episode.target)
-    n = min(batch, len(specs))
-    env = VectorObjectNavEnv(scenes, n, max_steps=max_steps, targets=targets,
-                             cache_directory=cache_directory, autoreset=False, perception=perception)
-    scene_index = {name: k for k, name in enumerate(scenes)}
-    models = (env.perception.name, motion.label)
-    limit = int(env.scene_max_steps.max())
-    act_buf = np.zeros((n, limit), dtype=np.int64)
-    state_buf = np.zeros((n, limit + 1), dtype=np.int64)
-    running: list[_Playing | None] = [None] * n
-    pending = iter(specs)
-    first = np.zeros(n, dtype=bool)
-    geodesic: dict[tuple[int, int], np.ndarray] = {}
-    graphs: dict[int, object] = {}
 
-    def graph(k: int):
+class _BatchedRun:
+    """The batched engine: `n` slots of one `VectorObjectNavEnv`, each playing one episode
+    at a time; a slot whose episode ends takes the next pending one."""
+
+    def __init__(self, specs, batch, max_steps, emit, cache_directory, perception, motion):
+        from cirn_mj.envs.vector_env import VectorObjectNavEnv
+
+        self.rooms = _room_types(specs)
+        scenes = sorted(self.rooms)
+        targets: dict[str, set[str]] = {}
+        for s in specs:
+            targets.setdefault(self.rooms[s.episode.scene], set()).add(s.episode.target)
+        self.n = n = min(batch, len(specs))
+        self.env = VectorObjectNavEnv(scenes, n, max_steps=max_steps, targets=targets,
+                                      cache_directory=cache_directory, autoreset=False,
+                                      perception=perception)
+        self.scene_index = {name: k for k, name in enumerate(scenes)}
+        self.models = (self.env.perception.name, motion.label)
+        limit = int(self.env.scene_max_steps.max())
+        self.act_buf = np.zeros((n, limit), dtype=np.int64)
+        self.state_buf = np.zeros((n, limit + 1), dtype=np.int64)
+        self.running: list[_Playing | None] = [None] * n
+        self.pending = iter(specs)
+        self.first = np.zeros(n, dtype=bool)
+        self.rows = np.arange(n)
+        self.emit = emit
+        self.geodesic: dict[tuple[int, int], np.ndarray] = {}
+        self.graphs: dict[int, object] = {}
+
+    def graph(self, k: int):
         """Scene k's NavGraph, rebuilt by the env once (it keeps none, to stay small)."""
-        if k not in graphs:
-            graphs[k] = env.graph(k)
-        return graphs[k]
+        if k not in self.graphs:
+            self.graphs[k] = self.env.graph(k)
+        return self.graphs[k]
 
-    def metres(k: int, target_id: int) -> np.ndarray:
+    def metres(self, k: int, target_id: int) -> np.ndarray:
         """Geodesic metres to the target from each state of scene k (as `ObjectNavEnv`'s)."""
-        if (k, target_id) not in geodesic:
-            geodesic[(k, target_id)] = graph(k).metres_to(graph(k).goal_states(target_id))
-        return geodesic[(k, target_id)]
+        if (k, target_id) not in self.geodesic:
+            graph = self.graph(k)
+            self.geodesic[(k, target_id)] = graph.metres_to(graph.goal_states(target_id))
+        return self.geodesic[(k, target_id)]
 
-    def start(slots: list[int]) -> list[int]:
+    def start(self, slots: list[int]) -> list[int]:
         """Fill `slots` with the next pending episodes; the slots that got one."""
+        env = self.env
         filled, scene_ids, target_ids, states, seeds = [], [], [], [], []
         for slot in slots:
-            spec = next(pending, None)
+            spec = next(self.pending, None)
             if spec is None:
-                running[slot] = None
+                self.running[slot] = None
                 continue
             e = spec.episode
-            k = scene_index[e.scene]
-            local = graph(k).state_at(*e.start)
+            k = self.scene_index[e.scene]
+            local = self.graph(k).state_at(*e.start)
             if local is None:
                 raise ValueError(f"episode {spec.id}: start {e.start} is not a state of {e.scene!r}")
             filled.append(slot)
             scene_ids.append(k)
-            geodesic_m = metres(k, CLASS_ID[e.target])[local]
+            geodesic_m = self.metres(k, CLASS_ID[e.target])[local]
             target_ids.append(CLASS_ID[e.target])
             states.append(env.state_offsets[k] + local)
             seeds.append(spec.seed)
-            running[slot] = _Playing(spec, rooms[e.scene], models, geodesic_m=float(geodesic_m))
+            self.running[slot] = _Playing(spec, self.rooms[e.scene], self.models,
+                                          geodesic_m=float(geodesic_m))
         if filled:
-            env.set_episodes(np.array(scene_ids), np.array(target_ids), np.array(states), slots=filled,
-                             episode_seed=np.array(seeds))
+            env.set_episodes(np.array(scene_ids), np.array(target_ids), np.array(states),
+                             slots=filled, episode_seed=np.array(seeds))
             for slot in filled:
-                running[slot].L = int(env.optimal[slot])
-                state_buf[slot, 0] = env.state[slot]
+                self.running[slot].L = int(env.optimal[slot])
+                self.state_buf[slot, 0] = env.state[slot]
         return filled
 
-    def finish(slot: int, end: str, success: bool, error: str | None = None) -> None:
-        playing, t = running[slot], int(env.steps[slot])
+    def finish(self, slot: int, end: str, success: bool, error: str | None = None) -> None:
+        env, playing, t = self.env, self.running[slot], int(self.env.steps[slot])
         base = env.state_offsets[env.scene[slot]]
-        playing.actions = act_buf[slot, :t].tolist()
-        playing.states = (state_buf[slot, :t + 1] - base).tolist()
-        playing.path_m = graph(int(env.scene[slot])).path_metres(playing.states)
-        emit(playing.record(end, success, int(env.distance_to_goal([slot])[0]), error))
+        playing.actions = self.act_buf[slot, :t].tolist()
+        playing.states = (self.state_buf[slot, :t + 1] - base).tolist()
+        playing.path_m = self.graph(int(env.scene[slot])).path_metres(playing.states)
+        self.emit(playing.record(end, success, int(env.distance_to_goal([slot])[0]), error))
 
-    first[start(list(range(n)))] = True
-    obs = env.observe()
-    rows = np.arange(n)
-    while any(r is not None for r in running):
-        active = np.array([r is not None for r in running])
+    def actions(self, agent, obs, active) -> tuple[np.ndarray, dict[int, tuple[str, str]]]:
+        """The agent's batch of actions, and the running episodes it failed (slot -> end and
+        message). A batch of the wrong shape fails every running episode; a slot whose entry
+        is not an action fails that episode alone."""
         failed: dict[int, tuple[str, str]] = {}
-        # A batch of the wrong shape fails every running episode; a slot whose entry is not
-        # an action fails that episode alone.
         try:
-            actions = check_action_shape(agent.act_batch(obs, first.copy()), n)
+            actions = check_action_shape(agent.act_batch(obs, self.first.copy()), self.n)
         except BadAction as error:
             failed = {i: ("invalid_action", f"act_batch returned something else: {error}")
                       for i in np.flatnonzero(active)}
-            actions = np.zeros(n, dtype=np.int64)
+            actions = np.zeros(self.n, dtype=np.int64)
         except Exception as error:
             failed = {i: ("agent_error", _error_message(error)) for i in np.flatnonzero(active)}
-            actions = np.zeros(n, dtype=np.int64)
-        bad = active & invalid_actions(actions)
-        for i in np.flatnonzero(bad):
+            actions = np.zeros(self.n, dtype=np.int64)
+        for i in np.flatnonzero(active & invalid_actions(actions)):
             failed.setdefault(int(i), ("invalid_action", _bad_action_message(int(actions[i]))))
+        return actions, failed
+
+    def step(self, agent, obs):
+        """One step of every running episode; the observation of the next."""
+        env = self.env
+        active = np.array([r is not None for r in self.running])
+        actions, failed = self.actions(agent, obs, active)
         # Failed episodes end where they stand, before the others step; their slots idle
         # through this step and take new episodes after it.
         for i, (end, message) in failed.items():
-            finish(i, end, False, message)
-            running[i] = None
+            self.finish(i, end, False, message)
+            self.running[i] = None
         stepping = active.copy()
         stepping[list(failed)] = False
         actions = np.where(stepping, actions, 1)  # idle slots turn on the spot, ignored
         t = env.steps.copy()
         obs, _, terminated, truncated, info = env.step(actions)
-        act_buf[rows[stepping], t[stepping]] = actions[stepping]
-        state_buf[rows[stepping], t[stepping] + 1] = env.state[stepping]
+        self.act_buf[self.rows[stepping], t[stepping]] = actions[stepping]
+        self.state_buf[self.rows[stepping], t[stepping] + 1] = env.state[stepping]
         ended = list(failed)
         for i in np.flatnonzero(stepping & (terminated | truncated)):
-            finish(int(i), end_label(terminated[i], info["success"][i]), bool(info["success"][i]))
+            self.finish(int(i), end_label(terminated[i], info["success"][i]),
+                        bool(info["success"][i]))
             ended.append(int(i))
-        first[:] = False
+        self.first[:] = False
         if ended:
-            first[start(ended)] = True
+            self.first[self.start(ended)] = True
             obs = env.observe()
+        return obs
 
 
 def episode_seed(seed: int, index: int) -> int:

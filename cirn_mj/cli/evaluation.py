@@ -11,9 +11,19 @@ DEFAULT_NOTES = "eval/REPORT_NOTES.md"  # the hand-written analysis the committe
 
 
 def add_commands(sub) -> None:
-    """Register eval, report, benchmark and reproduce on the `cirn-mj` subparsers `sub`."""
-    from cirn_mj.train.config import defaults
+    """Register eval, eval-runs, analyse, robustness, report, benchmark and reproduce on the
+    `cirn-mj` subparsers `sub`."""
+    _add_eval(sub)
+    _add_eval_runs(sub)
+    _add_analyse(sub)
+    _add_robustness(sub)
+    _add_report(sub)
+    _add_benchmark(sub)
+    _add_reproduce(sub)
 
+
+def _add_eval(sub) -> None:
+    """`cirn-mj eval`: one agent on one suite's committed episodes."""
     v = sub.add_parser("eval", help="evaluate an agent on a suite's committed episodes")
     v.add_argument("--suite", required=True, help="a suite name (see `cirn-mj suites`)")
     v.add_argument("--agent", required=True,
@@ -38,6 +48,9 @@ def add_commands(sub) -> None:
     v.add_argument("--fresh", action="store_true", help="discard an earlier run in the folder instead of continuing it")
     v.set_defaults(run=_cmd_eval)
 
+
+def _add_eval_runs(sub) -> None:
+    """`cirn-mj eval-runs`: finished training runs, for the report's seed and scaling tables."""
     w = sub.add_parser("eval-runs", help="evaluate finished training runs (extra seeds, scaling) for the report")
     w.add_argument("runs", nargs="*", help="training run folders (with done.json and best.pt), or seed "
                    "checkpoints they wrote (agents/checkpoints/seeds/<run>.pt)")
@@ -49,6 +62,9 @@ def add_commands(sub) -> None:
     w.add_argument("--test-sets", nargs="+", default=["canonical", "test-400"])
     w.set_defaults(run=_cmd_eval_runs)
 
+
+def _add_analyse(sub) -> None:
+    """`cirn-mj analyse`: what agents did in their episodes."""
     a = sub.add_parser("analyse", help="what agents did in their episodes: blocked moves, Dones, an ideal stop")
     a.add_argument("results", nargs="?", default="results", help="results folder (default: results)")
     a.add_argument("--suite", required=True)
@@ -56,6 +72,9 @@ def add_commands(sub) -> None:
     a.add_argument("--group", default="train", help="train (seen classes, default) or test")
     a.set_defaults(run=_cmd_analyse)
 
+
+def _add_robustness(sub) -> None:
+    """`cirn-mj robustness`: the perception and motion sweeps."""
     b = sub.add_parser("robustness", help="agents under noisy perception and noisy/physics motion (issue 14); "
                        "CIRN's and the noise-aware CIRN's extra training seeds (agents/checkpoints/seeds/, "
                        "from eval-runs) are swept under perception noise too")
@@ -71,6 +90,9 @@ def add_commands(sub) -> None:
     b.add_argument("--plot", default="eval/robustness.png", help="where the plot goes")
     b.set_defaults(run=_cmd_robustness)
 
+
+def _add_report(sub) -> None:
+    """`cirn-mj report`: the tables beside the paper's, and the plots."""
     p = sub.add_parser("report", help="tables beside the paper's, and a plot, from a results folder")
     p.add_argument("results", nargs="?", default="results", help="results folder (default: results)")
     p.add_argument("--out", default="eval/REPORT.md", help="markdown file; results.png goes beside it")
@@ -81,6 +103,9 @@ def add_commands(sub) -> None:
                    "that `cirn-mj report DIR` rebuilds it where the results are not")
     p.set_defaults(run=_cmd_report)
 
+
+def _add_benchmark(sub) -> None:
+    """`cirn-mj benchmark`: the main job."""
     m = sub.add_parser("benchmark", help="the main job: random, SSNet and CIRN on every suite, tables printed")
     m.add_argument("--agents", nargs="+", default=["random", "ssnet", "cirn"])
     m.add_argument("--suites", nargs="+", help="suites (default: all)")
@@ -90,6 +115,11 @@ def add_commands(sub) -> None:
     m.add_argument("--test-set", help="evaluate on this scene set's test rooms instead (e.g. test-400: "
                    "generated and cached first, about 15 min on two cores)")
     m.set_defaults(run=_cmd_benchmark)
+
+
+def _add_reproduce(sub) -> None:
+    """`cirn-mj reproduce`: everything from scratch."""
+    from cirn_mj.train.config import defaults
 
     d = defaults()
     r = sub.add_parser("reproduce", help="from scratch: scenes, caches, 8 trainings for the 12 models, evaluations, report")
@@ -105,7 +135,6 @@ def add_commands(sub) -> None:
                    "(outside a source checkout: to checkpoints/ in $CIRN_MJ_CACHE)")
     r.add_argument("--stages", help="comma-separated subset of scenes,caches,train,eval,report")
     r.set_defaults(run=_cmd_reproduce)
-
 
 def _cmd_eval(args) -> None:
     from cirn_mj.eval.evaluate import GROUP_CHOICES, EvalRequest, evaluate
