@@ -171,7 +171,11 @@ def apply_noise(class_id, instance, boxes, pixels, distance, offset, count, k_in
     The input detections are flat (rows; `boxes` (rows, 4)), in any layout: view v's are the
     min(count[v], k_in) rows from offset[v]. So a vector env's table of every state's
     detections is read where it lies, with no gathered copy per step, and stacked (n, k_in)
-    arrays are the same with offset[v] = v * k_in."""
+    arrays are the same with offset[v] = v * k_in.
+
+    One loop, longer than the project's functions: split into four inlined numba parts (the
+    seen detections, the false positives, the cut, the padding) it made the same bytes but a
+    noisy `VectorObjectNavEnv` step about 9% slower (4,096 envs, alternating runs, 2026-12-24)."""
     n = len(count)
     k = out_class.shape[1]
     n_table = len(detect_table)
