@@ -60,3 +60,11 @@ def test_the_public_api_is_importable_from_the_top_and_costs_nothing_until_used(
             "import gymnasium; assert gymnasium.spec('cirn_mj/ObjectNav-v0').entry_point == "
             "'cirn_mj.envs.env:ObjectNavEnv'")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_every_module_says_what_it_is():
+    import ast
+
+    bare = [str(path.relative_to(layers.ROOT)) for path in layers.library_modules().values()
+            if not ast.get_docstring(ast.parse(path.read_text()))]
+    assert bare == []
