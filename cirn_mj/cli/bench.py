@@ -1,20 +1,27 @@
-"""`cirn-mj bench render|env|train|eval|scenes`: the speed benchmarks of `cirn_mj.bench`."""
+"""`cirn-mj bench render|env|train|eval|scenes|viewer`: the speed benchmarks of `cirn_mj.bench`,
+and `cirn-mj bench table`, which writes their saved records (`--save DIR`) into
+`docs/performance.md` (`cirn_mj.bench.table`)."""
 
 from __future__ import annotations
 
 import json
+import shlex
+import time
+from datetime import datetime, timezone
 
 from cirn_mj.errors import CirnError
 
 
 def add_commands(sub) -> None:
     """Register bench on the `cirn-mj` subparsers `sub`."""
-    b = sub.add_parser("bench", help="speed benchmarks")
-    b.add_argument("what", help="render, env, train, eval or scenes")
+    b = sub.add_parser("bench", help="speed benchmarks, and the table of their saved results")
+    b.add_argument("what", help="render, env, train, eval, scenes or viewer (the bench-view timings); "
+                                "table: write the saved records into docs/performance.md")
     b.add_argument("--agents", nargs="+", default=["cirn", "ssnet"], help="train: agents to time")
     b.add_argument("--suite", default="zs-18-4", help="train, eval, scenes: the suite to use")
-    b.add_argument("--scenes", nargs="+", help="scene names or paths (default: the canonical test scenes)")
-    b.add_argument("--views", type=int, default=200, help="views (render) or steps (env) per scene")
+    b.add_argument("--scenes", nargs="+", help="scene names or paths (default: the canonical test scenes; viewer: the first, "
+                        "default living_room_test_00)")
+    b.add_argument("--views", type=int, default=200, help="views (render) or steps (env) per scene; steps of the episode (viewer)")
     b.add_argument("--size", type=int, default=300)
     b.add_argument("--rooms", type=int, default=12,
                    help="scenes: rooms generated on one worker (2x that on 2 workers, local and Ray); "
@@ -22,7 +29,13 @@ def add_commands(sub) -> None:
     b.add_argument("--train-set", default="procedural-10k",
                    help="scenes: the big set whose train rooms are trained on (must be generated)")
     b.add_argument("--json", action="store_true", help="print one JSON object")
-    b.set_defaults(run=_cmd_bench)
+    b.add_argument("--save", metavar="DIR",
+                   help="also write the result, dated, with the machine and its load, to DIR/<what>.json "
+                        "(docs/bench holds the records docs/performance.md is made from)")
+    b.add_argument("--records", metavar="DIR", default="docs/bench", help="table: the records to read")
+    b.add_argument("--doc", metavar="FILE", default="docs/performance.md",
+                   help="table: the document whose generated part is rewritten")
+    b.set_defaults(run=lambda args: _cmd_bench(args, b))
 
 
 def _test_scenes() -> list[str]:
@@ -74,6 +87,19 @@ def _scenes(args) -> dict:
     return bench_scenes(rooms=args.rooms, train_set=args.train_set, suite=args.suite)
 
 
+def _viewer(args) -> dict:
+    from cirn_mj.viewer.bench import bench_view
+
+    scene = args.scenes[0] if args.scenes else "living_room_test_00"
+    return bench_view(scene, steps=args.views)
+
+
+def _viewer_summary(args, result: dict) -> str:
+    from cirn_mj.bench.table import figures
+
+    return "\n".join(f"{name:>28}: {value}" for name, value in figures(result))
+
+
 def _scenes_summary(args, result: dict) -> str:
     from cirn_mj.bench.scenes import summary
 
@@ -109,12 +135,35 @@ BENCHMARKS = {
     "train": (_train, _train_summary),
     "eval": (_eval, _eval_summary),
     "scenes": (_scenes, _scenes_summary),
+    "viewer": (_viewer, _viewer_summary),
 }
+# Options that are not the benchmark's own settings, left out of a record's command.
+NOT_SETTINGS = ("what", "json", "save", "records", "doc", "run", "command")
 
 
-def _cmd_bench(args) -> None:
+def _command(args, parser) -> str:
+    """The command line that gives this run's settings (those not at their default)."""
+    words = ["cirn-mj", "bench", args.what]
+    for dest, value in vars(args).items():
+        if dest in NOT_SETTINGS or value == parser.get_default(dest):
+            continue
+        words += [f"--{dest.replace('_', '-')}", *map(str, value if isinstance(value, list) else [value])]
+    return shlex.join(words + ["--json"])
+
+
+def _cmd_bench(args, parser) -> None:
+    from cirn_mj.bench import table
+
+    if args.what == "table":
+        print(f"wrote {table.write_table(args.records, args.doc)}")
+        return
     if args.what not in BENCHMARKS:
-        raise CirnError(f"unknown benchmark {args.what!r}; allowed: {', '.join(BENCHMARKS)}")
+        raise CirnError(f"unknown benchmark {args.what!r}; allowed: {', '.join(BENCHMARKS)}, table")
     run, summary = BENCHMARKS[args.what]
+    started, load_before, clock = datetime.now(timezone.utc), table.load_average(), time.perf_counter()
     result = run(args)
+    if args.save:
+        table.save_record(args.save, table.make_record(
+            args.what, _command(args, parser), result, started, time.perf_counter() - clock,
+            load_before, table.load_average()))
     print(json.dumps(result) if args.json else summary(args, result))
