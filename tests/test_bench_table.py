@@ -63,6 +63,15 @@ def test_the_table_is_written_between_the_markers_and_the_history_is_kept(tmp_pa
     assert "| train | 2026-12-17 (reused) | the development VM (2-core x86_64), idle | not recorded |" in block
     assert "Reused: the README's figure of 2026-12-17; not rerun here" in block
     first = text
+    # a bench's figures measured now come before its reused ones, whatever the file names
+    (folder / "a-old-env.json").write_text(json.dumps(_record(
+        "env", {"online_steps_per_s": 463.0}, date="2026-12-13", reused="the README's figure of 2026-12-13")))
+    table.write_table(folder, doc)
+    text = doc.read_text()
+    assert text.index("### env (`env.json`)") < text.index("### env (`a-old-env.json`)") < text.index("### train")
+    (folder / "a-old-env.json").unlink()
+    table.write_table(folder, doc)
+    assert doc.read_text() == first
     table.write_table(folder, doc)  # again: the same file, not a second table
     assert doc.read_text() == first and first.count(table.START) == 1
 
@@ -79,9 +88,9 @@ def test_the_cli_writes_a_new_document_with_a_history_section(tmp_path, folder, 
 @pytest.mark.parametrize("content, says", [
     ('{"bench": "env", "date": ', "is not valid JSON"),
     ('[1, 2]', "must be a JSON object, got list"),
-    ('{"bench": "env", "date": "2026-12-23", "result": {}}', "missing: machine"),
+    ('{"bench": "env", "date": "2026-12-23", "result": {}}', "needs 'machine' as an object or a string, got nothing"),
     ('{"bench": "env", "date": "yesterday", "machine": "vm", "result": {}}', "'date' must be an ISO date"),
-    ('{"bench": "env", "date": "2026-12-23", "machine": "vm", "result": [1]}', "'result' must be a JSON object"),
+    ('{"bench": "env", "date": "2026-12-23", "machine": "vm", "result": [1]}', "needs 'result' as an object, got list"),
 ])
 def test_a_malformed_record_is_refused_and_nothing_is_written(tmp_path, folder, capsys, content, says):
     (folder / "bad.json").write_text(content)

@@ -29,7 +29,9 @@ from cirn_mj.provenance import machine
 
 START = "<!-- bench-table:start -->"
 END = "<!-- bench-table:end -->"
-REQUIRED = ("bench", "date", "machine", "result")
+# The keys a record must have, and the JSON types each may hold.
+FIELDS = {"bench": (str,), "date": (str,), "machine": (dict, str), "result": (dict,)}
+JSON_NAMES = {str: "a string", dict: "an object"}
 # A 1-minute load average above this share of the cores means the bench shared them.
 BUSY_LOAD_PER_CORE = 0.5
 
@@ -68,19 +70,13 @@ def _check(path: Path, record) -> dict:
     """`record` read from `path`, or one sentence saying what is wrong with it."""
     if not isinstance(record, dict):
         raise CirnError(f"{path}: a bench record must be a JSON object, got {type(record).__name__}")
-    missing = [key for key in REQUIRED if key not in record]
-    if missing:
-        raise CirnError(f"{path}: a bench record needs the keys {', '.join(REQUIRED)}; "
-                        f"missing: {', '.join(missing)}")
-    if not isinstance(record["bench"], str) or not record["bench"]:
-        raise CirnError(f"{path}: 'bench' must be the bench's name, got {record['bench']!r}")
-    if not isinstance(record["result"], dict):
-        raise CirnError(f"{path}: 'result' must be a JSON object, got {type(record['result']).__name__}")
-    if not isinstance(record["machine"], (dict, str)):
-        raise CirnError(f"{path}: 'machine' must be provenance.machine()'s object or a sentence, "
-                        f"got {type(record['machine']).__name__}")
+    for key, types in FIELDS.items():
+        if not isinstance(record.get(key), types):
+            got = type(record[key]).__name__ if key in record else "nothing"
+            raise CirnError(f"{path}: a bench record needs {key!r} as "
+                            f"{' or '.join(JSON_NAMES[t] for t in types)}, got {got}")
     try:
-        datetime.fromisoformat(str(record["date"]))
+        datetime.fromisoformat(record["date"])
     except ValueError:
         raise CirnError(f"{path}: 'date' must be an ISO date such as 2026-12-23 or "
                         f"2026-12-23T23:50:00+00:00, got {record['date']!r}") from None
@@ -88,7 +84,7 @@ def _check(path: Path, record) -> dict:
 
 
 def load_records(folder: str | Path) -> list[tuple[Path, dict]]:
-    """Every record in `folder` (`*.json`, by file name), each checked."""
+    """Every record in `folder` (`*.json`), each checked, ordered by bench."""
     folder = Path(folder)
     paths = sorted(folder.glob("*.json")) if folder.is_dir() else []
     if not paths:
@@ -101,7 +97,8 @@ def load_records(folder: str | Path) -> list[tuple[Path, dict]]:
         except (UnicodeDecodeError, json.JSONDecodeError) as error:
             raise CirnError(f"{path} is not valid JSON ({error})") from None
         records.append((path, _check(path, record)))
-    return records
+    # By bench, the figures measured now before those reused from earlier notes.
+    return sorted(records, key=lambda pr: (pr[1]["bench"], bool(pr[1].get("reused")), pr[0].name))
 
 
 def _when(date: str) -> str:
@@ -116,8 +113,8 @@ def describe_machine(m: dict | str) -> str:
     if isinstance(m, str):
         return m
     parts = [f"{m.get('cpu_count', '?')}-core {m.get('processor') or '?'}"]
-    if m.get("gl_renderer"):
-        parts.append(str(m["gl_renderer"]))
+    if m.get("gl_renderer") or m.get("gl_backend"):
+        parts.append(str(m.get("gl_renderer") or f"MUJOCO_GL={m['gl_backend']}"))
     parts += [f"{name} {m[name]}" for name in ("mujoco", "numpy", "torch") if m.get(name)]
     return ", ".join(parts)
 
@@ -165,10 +162,12 @@ def render_block(records: list[tuple[Path, dict]], folder: str | Path) -> str:
              f"Made by `cirn-mj bench table` from the records in `{Path(folder).as_posix()}/` "
              "(one a bench, written by `cirn-mj bench WHAT --json --save "
              f"{Path(folder).as_posix()}`); edit those, not this part.", "",
-             "Caveat: load is the machine's 1-minute load average before → after the run; "
-             "'shared' means other work ran on the cores beside the bench (above half a load "
-             "per core), so its rates are lower than on an idle machine. Figures marked "
-             "'reused' were not measured again; the record says why.", "",
+             "Caveat: load is the machine's 1-minute load average before → after the run (a "
+             "moving average: it carries the minute before, and the bench's own processes); "
+             "'shared' means it was above half a load per core, so other work may have run on "
+             "the cores beside the bench and its rates may be lower than on an idle machine. "
+             "Figures marked 'reused' were not measured again; the record says why and when "
+             "they were.", "",
              "| bench | measured | machine | load | command |", "|---|---|---|---|---|"]
     for _, r in records:
         when = _when(str(r["date"])) + (" (reused)" if r.get("reused") else "")
