@@ -68,3 +68,12 @@ def test_every_module_says_what_it_is():
     bare = [str(path.relative_to(layers.ROOT)) for path in layers.library_modules().values()
             if not ast.get_docstring(ast.parse(path.read_text()))]
     assert bare == []
+
+
+def test_every_package_of_the_library_is_shipped():
+    import tomllib
+
+    config = tomllib.loads((layers.ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    packages = {name for name, path in layers.library_modules().items()
+                if path.name == "__init__.py"}
+    assert packages <= set(config["packages"])
