@@ -44,9 +44,9 @@ import math
 
 import numpy as np
 
-from cirn_mj.spec.rules import (DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT,
-                           within_reach)
 from cirn_mj.render.sim import IMAGE_SIZE
+from cirn_mj.spec.rules import (DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT,
+                                within_reach)
 
 
 def _target_in_reach(class_id, distance, count, target) -> np.ndarray:

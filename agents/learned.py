@@ -84,8 +84,9 @@ def detach_recurrent(recurrent):
 
 def save_checkpoint(path: str | Path, record: dict) -> Path:
     """Write atomically (temporary file, then rename): a killed run never leaves half a file."""
-    from cirn_mj.core.files import atomic_write
     import io
+
+    from cirn_mj.core.files import atomic_write
 
     buffer = io.BytesIO()
     torch.save(dict(record, format=CHECKPOINT_FORMAT), buffer)

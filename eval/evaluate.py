@@ -21,10 +21,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cirn_mj.core.errors import CirnError
-from cirn_mj.eval.records import append_rows, read_rows
 from cirn_mj.core.files import atomic_write
 from cirn_mj.core.parallel import BACKENDS, RaySession
 from cirn_mj.core.provenance import machine
+from cirn_mj.eval.records import append_rows, read_rows
 from cirn_mj.world.scene_sets import CANONICAL
 
 MODES = ("cached", "online")

@@ -429,8 +429,8 @@ REFERENCE_AGENTS = ("spin", "approach")  # drawn as flat lines: they are trained
 
 def train_rooms_per_type(scene_set: str | None) -> int:
     """Training rooms per room type of a scene set's train split (None: the canonical 20)."""
-    from cirn_mj.world.scene_sets import load_scene_set
     from cirn_mj.spec.taxonomy import ROOM_TYPES
+    from cirn_mj.world.scene_sets import load_scene_set
 
     return load_scene_set(scene_set or CANONICAL).count("train", ROOM_TYPES[0])
 

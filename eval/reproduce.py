@@ -14,7 +14,8 @@ import time
 from pathlib import Path
 
 from cirn_mj.core.errors import CirnError
-from cirn_mj.train.config import LEARNED_AGENTS as LEARNED, defaults
+from cirn_mj.train.config import LEARNED_AGENTS as LEARNED
+from cirn_mj.train.config import defaults
 
 TRAINING = defaults()
 EVALUATED = ("random", "ssnet", "cirn", "oracle")
@@ -36,7 +37,8 @@ def _train_one(args) -> dict:
     else:
         result = train(cfg, out=out, progress=True, twins=twins)
     if ship:
-        from cirn_mj.train.shipping import ship as ship_run, shipped_message
+        from cirn_mj.train.shipping import ship as ship_run
+        from cirn_mj.train.shipping import shipped_message
 
         for folder in [out, *twins.values()]:
             shipped = ship_run(folder)
@@ -67,13 +69,13 @@ def training_jobs(runs: dict, suites: list[str], episodes: int, threads: int, sh
 def reproduce(out: str | Path = "reproduce", backend: str = "local", address: str | None = None,
               episodes: int = TRAINING["episodes"], eval_episodes: int | None = None, suites=None,
               threads: int = TRAINING["threads"], ship: bool = False, stages=STAGES) -> dict:
-    from cirn_mj.eval.evaluate import EvalRequest, evaluate
     from cirn_mj.core.parallel import RaySession
+    from cirn_mj.eval.evaluate import EvalRequest, evaluate
     from cirn_mj.eval.report import write_report
-    from cirn_mj.scenegen.prepare import prepare_scenes
-    from cirn_mj.world.scene import scenes_dir
     from cirn_mj.scenegen import canonical_scenes, generate_canonical
+    from cirn_mj.scenegen.prepare import prepare_scenes
     from cirn_mj.tasks import all_suites, load_suite
+    from cirn_mj.world.scene import scenes_dir
 
     if episodes < 1:
         raise CirnError(f"--episodes must be a positive number of training episodes, got {episodes}")

@@ -81,8 +81,8 @@ def training_config(path: Path) -> dict:
     default (`cirn_mj.train.config.defaults`), `episodes` the run's whole budget (a run carried
     on to a larger budget is no seed of the shipped model, whichever part its checkpoint is from)."""
     from cirn_mj.agents.learned import read_checkpoint
-    from cirn_mj.train.shipping import run_budget
     from cirn_mj.train.config import defaults
+    from cirn_mj.train.shipping import run_budget
 
     training = read_checkpoint(path).get("training", {})
     config = {**defaults(training.get("config", {}).get("agent")), **training.get("config", {})}

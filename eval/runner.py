@@ -23,11 +23,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cirn_mj.agents import Task, is_batched, is_privileged
-from cirn_mj.nav.episodes import Episode
 from cirn_mj.eval.records import ENDS, RUNNING, EpisodeRecord, end_label
-from cirn_mj.spec.rules import ALLOWED_ACTIONS, BadAction, as_action, check_action_shape, invalid_actions
-from cirn_mj.world.scene import load_scene
+from cirn_mj.nav.episodes import Episode
+from cirn_mj.spec.rules import (ALLOWED_ACTIONS, BadAction, as_action, check_action_shape,
+                                invalid_actions)
 from cirn_mj.spec.taxonomy import CLASS_ID
+from cirn_mj.world.scene import load_scene
 
 __all__ = ["ENDS", "EpisodeSpec", "episode_seed", "run_episodes", "specs_for"]
 

@@ -35,7 +35,7 @@ import json
 from pathlib import Path
 
 from cirn_mj.core.errors import CirnError
-from cirn_mj.train.shipping import seed_checkpoint, seeds_folder
+from cirn_mj.train.shipping import seed_checkpoint
 
 DEFAULT_TEST_SETS = ("canonical", "test-400")
 
@@ -65,7 +65,8 @@ def noise_trained(config: dict) -> bool:
 def noise_trained_message(name: str, config: dict, checkpoint: Path) -> str:
     """What becomes of a noise-trained run's checkpoint: swept by `cirn-mj robustness` when it
     is another seed of the shipped noise-aware model, else how to evaluate it."""
-    from cirn_mj.eval.robustness import NOISE_TRAINED, Variant, noise_trained_checkpoint, seed_checkpoints
+    from cirn_mj.eval.robustness import (NOISE_TRAINED, Variant, noise_trained_checkpoint,
+                                         seed_checkpoints)
 
     suite = config["suite"]
     shipped = noise_trained_checkpoint(suite)
@@ -83,8 +84,8 @@ def half_checkpoint(run_dir: Path, folder: Path | None = None) -> Path:
     """A run's `best.pt` as float16 weights in `folder` (default: `seeds_folder()`), named
     after the run."""
     from cirn_mj.agents.learned import half_weights, read_checkpoint, save_checkpoint
-    from cirn_mj.train.shipping import run_totals
     from cirn_mj.train.loop import read_config, read_log
+    from cirn_mj.train.shipping import run_totals
 
     best = read_checkpoint(run_dir / "best.pt")
     record = {**best, "weights": half_weights(best["weights"])}

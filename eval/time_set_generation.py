@@ -21,9 +21,9 @@ import time
 from cirn_mj.bench.scenes import temporary_data_folder
 from cirn_mj.core.errors import CirnError
 from cirn_mj.core.provenance import machine
-from cirn_mj.world.scene_sets import SceneSet, load_scene_set
-from cirn_mj.scenegen.set_generation import generate_set
 from cirn_mj.eval.script_output import print_result
+from cirn_mj.scenegen.set_generation import generate_set
+from cirn_mj.world.scene_sets import SceneSet, load_scene_set
 
 
 def time_sample(scene_set: SceneSet | str = "procedural-10k", every: int = 10, workers: int = 2,

@@ -21,12 +21,12 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from cirn_mj.core.errors import CirnError, unknown
-from cirn_mj.nav.navgraph import START_RULES
 from cirn_mj.core.paths import suites_dir
-from cirn_mj.spec.rules import TRAIN_STEPS, eval_steps
+from cirn_mj.nav.navgraph import START_RULES
 from cirn_mj.scenegen.canonical import canonical_scenes
-from cirn_mj.world.scene_sets import CANONICAL, SPLITS, load_scene_set
+from cirn_mj.spec.rules import TRAIN_STEPS, eval_steps
 from cirn_mj.spec.taxonomy import ROOM_TYPES, ClassSplit, get_split
+from cirn_mj.world.scene_sets import CANONICAL, SPLITS, load_scene_set
 
 SUITES_DIR = suites_dir()
 GROUPS = ("test_class", "train_class", "val")  # episode datasets of a suite

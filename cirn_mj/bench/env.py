@@ -22,11 +22,11 @@ import numpy as np
 from cirn_mj.bench import gl_machine, median
 from cirn_mj.bench.render import time_limit
 from cirn_mj.envs.env import ObjectNavEnv
+from cirn_mj.envs.vector_env import VectorObjectNavEnv
 from cirn_mj.nav.navcache import load_scene_cache
+from cirn_mj.render.sim import Pose
 from cirn_mj.scenegen.prepare import prepare_scenes
 from cirn_mj.spec.rules import DONE
-from cirn_mj.render.sim import Pose
-from cirn_mj.envs.vector_env import VectorObjectNavEnv
 
 VECTOR_ENVS = 4096
 BLOCK = 25

@@ -19,9 +19,9 @@ from cirn_mj.eval.runner import run_episodes, specs_for
 def bench_eval(suite: str = "zs-18-4", episodes: int = 1000) -> dict:
     from cirn_mj.agents import make_agent
     from cirn_mj.agents.learned import shipped_checkpoint
+    from cirn_mj.core.provenance import machine
     from cirn_mj.envs.env import ObjectNavEnv
     from cirn_mj.scenegen.prepare import prepare_scenes
-    from cirn_mj.core.provenance import machine
     from cirn_mj.tasks import load_suite
 
     s = load_suite(suite)

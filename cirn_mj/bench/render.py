@@ -23,8 +23,8 @@ import numpy as np
 
 from cirn_mj.bench import gl_machine, median
 from cirn_mj.nav.navgraph import HORIZONS
-from cirn_mj.world.scene import Scene, load_scene
 from cirn_mj.render.sim import AGENT_CAMERA, AGENT_RADIUS, IMAGE_SIZE, Pose, SceneRenderer, set_pose
+from cirn_mj.world.scene import Scene, load_scene
 
 
 def bench_poses(scene: Scene, n: int, seed: int = 0) -> list[Pose]:

@@ -78,8 +78,8 @@ def _eval(args) -> dict:
 
 def _scenes(args) -> dict:
     from cirn_mj.bench.scenes import bench_scenes
-    from cirn_mj.world.scene_sets import load_scene_set
     from cirn_mj.tasks import load_suite
+    from cirn_mj.world.scene_sets import load_scene_set
 
     if args.rooms < 0:
         raise CirnError(f"--rooms must be 0 (the training part only) or more, got {args.rooms}")

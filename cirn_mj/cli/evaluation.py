@@ -204,7 +204,8 @@ def _cmd_analyse(args) -> None:
 
 
 def _cmd_robustness(args) -> None:
-    from cirn_mj.eval.robustness import load_summaries, robustness_plot, robustness_table, run_robustness
+    from cirn_mj.eval.robustness import (load_summaries, robustness_plot, robustness_table,
+                                         run_robustness)
 
     if args.motion_episodes < 1:
         raise CirnError(f"--motion-episodes must be a positive number of episodes, got {args.motion_episodes}")

@@ -74,8 +74,8 @@ def _cmd_generate(args) -> None:
 
 
 def _generate_set(args) -> None:
-    from cirn_mj.world.scene_sets import load_scene_set
     from cirn_mj.scenegen.set_generation import generate_set
+    from cirn_mj.world.scene_sets import load_scene_set
 
     if args.room_type or args.seed is not None or args.canonical or args.out:
         raise CirnError("--set generates a whole scene set into the data folder; it takes "
@@ -97,8 +97,8 @@ def _generate_set(args) -> None:
 def _cmd_scene_sets(args) -> None:
     import json
 
-    from cirn_mj.world.scene_sets import SPLITS, scene_sets
     from cirn_mj.scenegen.set_generation import set_status
+    from cirn_mj.world.scene_sets import SPLITS, scene_sets
 
     rows = []
     for scene_set in scene_sets().values():
@@ -140,8 +140,8 @@ def _cmd_render(args) -> None:
 
 def _cmd_contact_sheet(args) -> None:
     from cirn_mj.render.pictures import contact_sheet
-    from cirn_mj.world.scene import available_scenes, scenes_dir
     from cirn_mj.spec.taxonomy import ROOM_TYPES
+    from cirn_mj.world.scene import available_scenes, scenes_dir
 
     names = available_scenes()
     if not names:

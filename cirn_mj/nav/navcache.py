@@ -21,18 +21,18 @@ from pathlib import Path
 
 import numpy as np
 
-from cirn_mj.render.detections import Detections
 from cirn_mj.core.errors import CirnError
 from cirn_mj.core.files import atomic_write
 from cirn_mj.core.geometry import GRID
-from cirn_mj.nav.navgraph import HEADINGS, HORIZONS, NavGraph, build_transitions
 from cirn_mj.core.parallel import map_with_progress
 from cirn_mj.core.paths import cache_dir
 from cirn_mj.core.provenance import mujoco_version
-from cirn_mj.spec.rules import MIN_PIXELS, SUCCESS_DISTANCE, keep_most_visible, within_reach
-from cirn_mj.world.scene import Scene, load_scene
+from cirn_mj.nav.navgraph import HEADINGS, HORIZONS, NavGraph, build_transitions
+from cirn_mj.render.detections import Detections
 from cirn_mj.render.sim import IMAGE_SIZE, Pose, SceneRenderer, compile_with_agent
+from cirn_mj.spec.rules import MIN_PIXELS, SUCCESS_DISTANCE, keep_most_visible, within_reach
 from cirn_mj.spec.taxonomy import CLASS_ID
+from cirn_mj.world.scene import Scene, load_scene
 
 CACHE_VERSION = 1
 

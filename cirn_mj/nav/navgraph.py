@@ -23,9 +23,9 @@ import numpy as np
 
 from cirn_mj.core.errors import unknown
 from cirn_mj.core.geometry import GRID, points_in_polygon
-from cirn_mj.world.scene import Scene
-from cirn_mj.spec.rules import DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
 from cirn_mj.render.sim import AGENT_GEOM, AGENT_JOINTS, compile_with_agent
+from cirn_mj.spec.rules import DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
+from cirn_mj.world.scene import Scene
 
 HEADINGS = 8
 HORIZONS = (0.0, 30.0)

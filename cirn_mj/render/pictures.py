@@ -14,12 +14,12 @@ import cv2
 import numpy as np
 from tqdm import tqdm
 
-from cirn_mj.render.detections import Detections
 from cirn_mj.core.files import atomic_write
 from cirn_mj.core.geometry import GRID
-from cirn_mj.world.scene import Scene
+from cirn_mj.render.detections import Detections
 from cirn_mj.render.sim import AGENT_RADIUS, Pose, SceneRenderer
 from cirn_mj.spec.taxonomy import ROOM_TYPES
+from cirn_mj.world.scene import Scene
 
 
 def instance_colours(n: int) -> np.ndarray:

@@ -33,8 +33,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from cirn_mj.render.detections import MIN_PIXELS, SEGMENT_ID_MASK, DetectionExtractor, Detections
 from cirn_mj.core.errors import CirnError
+from cirn_mj.render.detections import MIN_PIXELS, SEGMENT_ID_MASK, DetectionExtractor, Detections
 from cirn_mj.render.gl import acquire_context, current_switch, gl_function, release_context
 from cirn_mj.world.scene import Scene, load_scene
 

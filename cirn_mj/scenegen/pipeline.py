@@ -28,6 +28,7 @@ import numpy as np
 from cirn_mj.core.errors import CirnError
 from cirn_mj.core.files import atomic_write
 from cirn_mj.core.geometry import GRID, points_in_polygon
+from cirn_mj.render.sim import AGENT_RADIUS
 from cirn_mj.scenegen.compose import compose, mesh_files, to_xml, with_meshdir
 from cirn_mj.scenegen.furnish import furnish_stage
 from cirn_mj.scenegen.meshes import write_meshes
@@ -35,7 +36,6 @@ from cirn_mj.scenegen.planner import PlacementError, RoomPlanner
 from cirn_mj.scenegen.settle import free_world, settle_stage
 from cirn_mj.scenegen.shell import footprint_stage, style_stage, walls_stage
 from cirn_mj.scenegen.spec import SceneLayout
-from cirn_mj.render.sim import AGENT_RADIUS
 from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS, check_room_type
 
 if TYPE_CHECKING:  # navcache renders, so it is imported only once a layout has passed

@@ -60,10 +60,10 @@ def make_room(job) -> RoomFiles:
     """One job (module level, for spawned workers and Ray): `(room, files, build_cache, size)`,
     `files` the room's verified (xml, manifest) bytes when only its cache is missing."""
     from cirn_mj.nav.navcache import build_scene_cache, cache_bytes
-    from cirn_mj.world.scene import load_scene
+    from cirn_mj.render.sim import IMAGE_SIZE
     from cirn_mj.scenegen.meshes import write_meshes
     from cirn_mj.scenegen.pipeline import generate_checked, manifest_bytes
-    from cirn_mj.render.sim import IMAGE_SIZE
+    from cirn_mj.world.scene import load_scene
 
     room, files, build_cache, size = job
     start = time.perf_counter()

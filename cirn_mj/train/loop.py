@@ -158,8 +158,8 @@ class Trainer:
     def __init__(self, cfg: TrainConfig, out: Path, cache_directory=None, progress: bool = True,
                  twins: dict | None = None):
         """`twins`: {suite name: run folder} of suites that train alike (module docstring)."""
-        from cirn_mj.tasks import load_suite
         from cirn_mj.envs.vector_env import VectorObjectNavEnv
+        from cirn_mj.tasks import load_suite
 
         self.cfg, self.out, self.progress = cfg, Path(out), progress
         self._curves_drawn = -CURVE_EVERY_S  # the first checkpoint draws its curves

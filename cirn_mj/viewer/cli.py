@@ -117,7 +117,8 @@ def _cmd_view(args) -> None:
         print(f"wrote {path} ({path.stat().st_size / 1e6:.1f} MB); open it with "
               f"`cirn-mj view {path}` or viser's static client (see `cirn-mj view --help`)")
         return
-    from cirn_mj.viewer.server import EpisodeViewer, start_server, stop_server, wait_until_interrupted
+    from cirn_mj.viewer.server import (EpisodeViewer, start_server, stop_server,
+                                       wait_until_interrupted)
 
     server = start_server(args.host, args.port)
     viewer = EpisodeViewer(server, records)

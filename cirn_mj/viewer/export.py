@@ -23,10 +23,10 @@ from pathlib import Path
 
 from cirn_mj.core.errors import CirnError
 from cirn_mj.core.files import atomic_write
+from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.frames import FrameRenderer
 from cirn_mj.viewer.observed import object_poses_at, record_objects
 from cirn_mj.viewer.overlay import EpisodeOverlay
-from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.room import RoomView, opening_camera
 from cirn_mj.viewer.server import DEFAULT_HOST, check_port, free_port, start_server, stop_server
 

@@ -30,18 +30,19 @@ import mujoco
 import numpy as np
 
 from cirn_mj.agents.states import cirn_state, class_boxes, similarity_table, stack_observations
-from cirn_mj.envs.env import pack_detections
-from cirn_mj.robustness.motion import body_corners, moved_aabb  # the physics mover's boxing of a moved body
-from cirn_mj.spec.rules import view_sees_target
 from cirn_mj.core.errors import CirnError
-from cirn_mj.nav.navcache import SceneCache, load_scene_cache
-from cirn_mj.robustness.perception import PerceptionModel, load_perception
-from cirn_mj.render.sim import IMAGE_SIZE, Pose, SceneRenderer
-from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY
+from cirn_mj.envs.env import pack_detections
 from cirn_mj.eval.records import EpisodeRecord
+from cirn_mj.nav.navcache import SceneCache, load_scene_cache
+from cirn_mj.render.sim import IMAGE_SIZE, Pose, SceneRenderer
+# the physics mover's boxing of a moved body
+from cirn_mj.robustness.motion import body_corners, moved_aabb
+from cirn_mj.robustness.perception import PerceptionModel, load_perception
+from cirn_mj.spec.rules import view_sees_target
+from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY
 from cirn_mj.viewer.observed import (GROUND_TRUTH, ObjectPose, ViewDetections, episode_seed,
-                                     object_poses_at, record_objects, record_perception, record_poses,
-                                     suite_seed)
+                                     object_poses_at, record_objects, record_perception,
+                                     record_poses, suite_seed)
 
 ANNOTATION_SCALE = 2  # boxes and labels are drawn on a 2x upscale, so the text stays legible
 TARGET_COLOUR = (40, 200, 60)  # RGB

@@ -31,8 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from cirn_mj.core.errors import CirnError
-from cirn_mj.robustness.perception import FALSE_POSITIVE, is_false_positive
 from cirn_mj.render.sim import Pose
+from cirn_mj.robustness.perception import FALSE_POSITIVE, is_false_positive
 
 GROUND_TRUTH = "gt"
 

@@ -8,10 +8,10 @@ from __future__ import annotations
 import numpy as np
 import viser.transforms as vtf
 
+from cirn_mj.eval.records import RUNNING, EpisodeRecord
+from cirn_mj.render.sim import AGENT_HALF_HEIGHT, AGENT_RADIUS, CAMERA_FOVY, CAMERA_HEIGHT, Pose
 from cirn_mj.spec.rules import ACTIONS
 from cirn_mj.world.scene import Scene
-from cirn_mj.render.sim import AGENT_HALF_HEIGHT, AGENT_RADIUS, CAMERA_FOVY, CAMERA_HEIGHT, Pose
-from cirn_mj.eval.records import RUNNING, EpisodeRecord
 
 ROOT = "/episode"
 PATH_HEIGHT = 0.04  # metres above the floor, so the path is not hidden in it

@@ -9,10 +9,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.frames import Frame
 from cirn_mj.viewer.observed import GROUND_TRUTH, object_poses_at, record_objects, record_perception
 from cirn_mj.viewer.overlay import action_text
-from cirn_mj.eval.records import EpisodeRecord
 
 ALL = "all"
 OUTCOMES = (ALL, "success", "failure")

@@ -8,8 +8,8 @@ from __future__ import annotations
 import argparse
 
 from cirn_mj.core.files import atomic_write
-from cirn_mj.viewer import browser
 from cirn_mj.eval.records import find_episode, load_records
+from cirn_mj.viewer import browser
 from cirn_mj.viewer.server import loopback_viewer
 
 SIZE = {"width": 1440, "height": 1020}

@@ -20,13 +20,13 @@ import time
 import numpy as np
 
 from cirn_mj.core.errors import CirnError
-from cirn_mj.world.scene import Scene
+from cirn_mj.eval.records import RUNNING, EpisodeRecord
 from cirn_mj.viewer import panel
 from cirn_mj.viewer.frames import RenderThread
 from cirn_mj.viewer.observed import object_poses_at, record_objects
 from cirn_mj.viewer.overlay import EpisodeOverlay
-from cirn_mj.eval.records import RUNNING, EpisodeRecord
 from cirn_mj.viewer.room import RoomView, opening_camera
+from cirn_mj.world.scene import Scene
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8080

@@ -20,9 +20,9 @@ import cv2
 import numpy as np
 
 from cirn_mj.core.errors import CirnError
-from cirn_mj.world.scene import Scene
 from cirn_mj.render.sim import AGENT_RADIUS, CAMERA_FOVY, Pose
 from cirn_mj.viewer.observed import object_poses_at
+from cirn_mj.world.scene import Scene
 
 FLOOR = (236, 226, 212)  # RGB
 OBJECT = (170, 170, 170)

@@ -19,10 +19,10 @@ import cv2
 import numpy as np
 
 from cirn_mj.core.errors import CirnError
+from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.frames import ANNOTATION_SCALE, FrameRenderer
 from cirn_mj.viewer.observed import GROUND_TRUTH, record_objects, record_perception
 from cirn_mj.viewer.overlay import action_text
-from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.viewer.topdown import RoomMap
 
 CODECS = {".mp4": (("avc1", "H.264"), ("vp09", "VP9")), ".webm": (("VP90", "VP9"),)}

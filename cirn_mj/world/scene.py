@@ -24,8 +24,8 @@ import numpy as np
 from cirn_mj.core.errors import CirnError, unknown
 from cirn_mj.core.geometry import point_in_polygon
 from cirn_mj.core.paths import scenes_dir
-from cirn_mj.world.scene_sets import CANONICAL, find_room, room_location
 from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY, check_room_type
+from cirn_mj.world.scene_sets import CANONICAL, find_room, room_location
 
 MANIFEST_FORMAT = 1
 
