@@ -27,6 +27,7 @@ cache file's own bytes carry the time it was zipped and its metadata how long it
 from __future__ import annotations
 
 import argparse
+import contextlib
 import hashlib
 import inspect
 import io
@@ -92,9 +93,38 @@ def _repository() -> Path:
         top = subprocess.run(["git", "rev-parse", "--show-toplevel"], cwd=here, check=True,
                              capture_output=True, text=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
-        raise CirnError("compare_generation needs a git checkout of cirn-mj (it checks the "
+        raise CirnError("the comparison needs a git checkout of cirn-mj (it checks the "
                         "older commit out beside this one)") from None
     return Path(top)
+
+
+@contextlib.contextmanager
+def older_checkout(against: str):
+    """(the commit's full hash, a temporary worktree of it, this checkout's root), for the
+    `with` block; the worktree is removed after it."""
+    repo = _repository()
+    resolved = subprocess.run(["git", "rev-parse", "--verify", f"{against}^{{commit}}"], cwd=repo,
+                              capture_output=True, text=True)
+    if resolved.returncode != 0:
+        raise CirnError(f"--against {against!r} is not a commit of {repo}")
+    commit = resolved.stdout.strip()
+    with tempfile.TemporaryDirectory(prefix="cirn-mj-compare-") as tmp:
+        tree = Path(tmp) / "older"
+        subprocess.run(["git", "worktree", "add", "--detach", "--quiet", str(tree), commit],
+                       cwd=repo, check=True, capture_output=True)
+        try:
+            yield commit, tree, repo
+        finally:
+            subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=repo,
+                           capture_output=True)
+
+
+def worker(tree: Path, source: str, *args: str, env: dict | None = None) -> subprocess.Popen:
+    """A long-lived Python process running `source` with `tree`'s cirn_mj (put before the
+    installed one), talking through pipes of text lines."""
+    env = dict(os.environ if env is None else env, PYTHONPATH=str(tree))
+    return subprocess.Popen([sys.executable, "-c", source, *args], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, text=True, env=env, cwd=tree)
 
 
 def compare(against: str, scene_set: str = "procedural-10k", rooms: int = 30, every: int = 300,
@@ -112,33 +142,17 @@ def compare(against: str, scene_set: str = "procedural-10k", rooms: int = 30, ev
     if indices[-1] >= available:
         raise CirnError(f"--start {start} + --every {every} x --rooms {rooms} passes the "
                         f"{available} rooms of scene set {scene_set!r}")
-    repo = _repository()
-    resolved = subprocess.run(["git", "rev-parse", "--verify", f"{against}^{{commit}}"], cwd=repo,
-                              capture_output=True, text=True)
-    if resolved.returncode != 0:
-        raise CirnError(f"--against {against!r} is not a commit of {repo}")
-    commit = resolved.stdout.strip()
-    with tempfile.TemporaryDirectory(prefix="cirn-mj-compare-") as tmp:
-        tree = Path(tmp) / "older"
-        subprocess.run(["git", "worktree", "add", "--detach", "--quiet", str(tree), commit],
-                       cwd=repo, check=True, capture_output=True)
-        try:
-            return {"against": commit, "set": scene_set, "rooms": rooms, "every": every,
-                    "start": start, "mode": mode, **_run(tree, repo, scene_set, indices, mode),
-                    "machine": machine()}
-        finally:
-            subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=repo,
-                           capture_output=True)
+    with older_checkout(against) as (commit, tree, repo):
+        return {"against": commit, "set": scene_set, "rooms": rooms, "every": every,
+                "start": start, "mode": mode, **_run(tree, repo, scene_set, indices, mode),
+                "machine": machine()}
 
 
 def _run(older: Path, newer: Path, scene_set: str, indices: list[int], mode: str) -> dict:
     warm = str(indices[0] + 1)
     procs = {}
     for name, tree in (("older", older), ("this", newer)):
-        env = dict(os.environ, PYTHONPATH=str(tree))  # its cirn_mj before the installed one
-        procs[name] = subprocess.Popen([sys.executable, "-c", _WORKER, scene_set, warm],
-                                       stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
-                                       env=env, cwd=tree)
+        procs[name] = worker(tree, _WORKER, scene_set, warm)
     try:
         for name, proc in procs.items():
             if proc.stdout.readline().strip() != "ready":
