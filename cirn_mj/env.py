@@ -23,6 +23,8 @@ walked, for Habitat's SPL.
 
 from __future__ import annotations
 
+import functools
+
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
@@ -55,11 +57,10 @@ def pack_detections(instance, boxes, pixels, distance, class_of_instance, k: int
     if keep is not None:
         instance, boxes, pixels, distance = instance[keep], boxes[keep], pixels[keep], distance[keep]
     n = len(instance)
-    obs_class = np.full(k, -1, dtype=np.int32)
-    obs_boxes = np.zeros((k, 4), dtype=np.int32)
-    obs_pixels = np.zeros(k, dtype=np.int32)
-    obs_distance = np.zeros(k, dtype=np.float32)
-    obs_instance = np.full(k, -1, dtype=np.int32)
+    padding = _padding(k)  # copies of one empty view's arrays: cheaper than filling new ones
+    obs_class, obs_instance = padding["class_id"].copy(), padding["instance"].copy()
+    obs_boxes, obs_pixels = padding["boxes"].copy(), padding["pixels"].copy()
+    obs_distance = padding["distance"].copy()
     obs_instance[:n] = instance
     obs_class[:n] = class_of_instance[np.asarray(instance, dtype=np.intp)]
     obs_boxes[:n] = boxes
@@ -67,6 +68,18 @@ def pack_detections(instance, boxes, pixels, distance, class_of_instance, k: int
     obs_distance[:n] = distance
     return {"count": n, "class_id": obs_class, "instance": obs_instance, "boxes": obs_boxes,
             "pixels": obs_pixels, "distance": obs_distance}
+
+
+@functools.cache
+def _padding(k: int) -> dict:
+    """The observation arrays of a view without detections, `k` slots (class and instance
+    -1, zeros); `pack_detections` fills copies of them. Read-only."""
+    arrays = {"class_id": np.full(k, -1, dtype=np.int32), "instance": np.full(k, -1, dtype=np.int32),
+              "boxes": np.zeros((k, 4), dtype=np.int32), "pixels": np.zeros(k, dtype=np.int32),
+              "distance": np.zeros(k, dtype=np.float32)}
+    for a in arrays.values():
+        a.flags.writeable = False
+    return arrays
 
 
 class ObjectNavEnv(gym.Env):
@@ -107,7 +120,12 @@ class ObjectNavEnv(gym.Env):
         self.max_renderers = max(1, int(max_renderers))
         self._similarity: dict[str, np.ndarray] = {}
         self._distances: dict[tuple[str, int], np.ndarray] = {}
+        self._start_states: dict[tuple[str, int], np.ndarray] = {}
         self._metres: dict[tuple[str, int], np.ndarray] = {}
+        # Per scene, what its graph said of the states and moves an episode met: a state's
+        # pose and a cell-to-cell move's metres (each a few microseconds to compute, asked for
+        # at every step; at most one entry per state and per move).
+        self._graph_answers: dict[str, tuple[dict, dict]] = {}
         self.action_space = spaces.Discrete(N_ACTIONS)
         k, v = MAX_DETECTIONS, len(VOCABULARY)
         obs = {
@@ -150,8 +168,15 @@ class ObjectNavEnv(gym.Env):
         return kept[key]
 
     def _starts(self, name: str, class_id: int) -> np.ndarray:
-        return self.scene_cache(name).graph.start_states(self.goal_distances(name, class_id),
-                                                         self.start_rule)
+        """The start states of episodes for `class_id` in scene `name` (kept: every reset
+        asks for those of each of the room's targets)."""
+        key = (name, class_id)
+        if key not in self._start_states:
+            starts = self.scene_cache(name).graph.start_states(self.goal_distances(name, class_id),
+                                                               self.start_rule)
+            starts.flags.writeable = False
+            self._start_states[key] = starts
+        return self._start_states[key]
 
     def _similarities(self, target: str) -> np.ndarray:
         """Cosine of every vocabulary class to `target`, indexed by class id."""
@@ -223,6 +248,7 @@ class ObjectNavEnv(gym.Env):
                                 f"(start rule {self.start_rule!r})")
             state = int(starts[int(rng.integers(len(starts)))])
         self.cache, self.graph, self._dist = cache, graph, dist
+        self._poses, self._move_metres = self._graph_answers.setdefault(name, ({}, {}))
         self.scene_name, self.target, self.target_id = name, target, target_id
         self._sim = self._similarities(target)
         self._state, self._steps, self._done = state, 0, False
@@ -264,8 +290,12 @@ class ObjectNavEnv(gym.Env):
         else:
             before = self._state
             self._state = rules.next_states(self.graph.next_state, self._state, action)
-            if self._state // STATES_PER_CELL != before // STATES_PER_CELL:  # moved to another cell
-                self._path_m += self.graph.path_metres((before, self._state))
+            move = (before // STATES_PER_CELL, self._state // STATES_PER_CELL)
+            if move[0] != move[1]:  # moved to another cell
+                metres = self._move_metres.get(move)
+                if metres is None:
+                    metres = self._move_metres[move] = self.graph.path_metres((before, self._state))
+                self._path_m += metres
         if action != rules.DONE:
             self._path.append(self._state)
         obs = self._observe()
@@ -360,16 +390,23 @@ class ObjectNavEnv(gym.Env):
 
     def _view_similarity(self, obs) -> float:
         n = obs["count"]
-        return float(rules.best_similarity(self._sim, obs["class_id"][:n], [0, n])[0])
+        return float(rules.best_similarity(self._sim, obs["class_id"], (0, n))[0])
 
     def _sees_target(self, obs) -> bool:
         n = obs["count"]
         return rules.sees_target(obs["class_id"][:n], obs["distance"][:n], self.target_id)
 
+    def _grid_pose(self, state: int) -> tuple:
+        """`graph.pose_of(state)`, asked of the graph once per state of a scene."""
+        pose = self._poses.get(state)
+        if pose is None:
+            pose = self._poses[state] = self.graph.pose_of(state)
+        return pose
+
     def _info(self, success: bool) -> dict:
         d = self._dist[self._state]
         info = {"success": success, "scene": self.scene_name, "target": self.target,
-                "pose": self.graph.pose_of(self._state), "state": self._state,
+                "pose": self._grid_pose(self._state), "state": self._state,
                 "distance_to_goal": int(d), "optimal_length": self._optimal,
                 "steps": self._steps, "path": list(self._path),
                 "geodesic_m": self._geodesic, "path_m": self._path_m}

@@ -6,7 +6,8 @@ observation arrays the envs build (`class_id`, `instance`, `boxes`, `pixels`, `d
 the same keys, dtypes and width. The task's success rule keeps reading ground truth; a model
 changes only what the agent is shown.
 
-- `gt`: the ground truth, unchanged (the input dict itself is returned).
+- `gt`: the ground truth, unchanged (the input dict itself is returned; from flat
+  detections, `apply_flat`, the views gathered and padded).
 - `noisy:S`, severity S in 0..5 (0 is `gt`, bit for bit), parameters per severity in
   `tasks/perception/noisy.toml`. In the manner of RobustNav's graded corruptions:
 
@@ -228,9 +229,17 @@ class PerceptionModel:
         holds them: each of `detections`' arrays has one row per detection, and view v's
         are the min(count[v], k_in) rows from offset[v]. Returns the detection keys and
         `count`, stacked (N, `width`); the same as `apply` on the views stacked k_in wide.
-        Only models that change what is observed have it (a vector env gathers the ground
-        truth itself)."""
-        raise NotImplementedError(f"perception model {self.name!r} does not take flat detections")
+        The identity gathers the ground truth (one compiled pass,
+        `cirn_mj.gather_kernel`), padded to `width` as the envs pad; it reads no keys."""
+        from cirn_mj.gather_kernel import gather_views
+
+        if width < k_in:
+            raise CirnError(f"width {width} is narrower than the {k_in} detections a view may "
+                            f"hold: the ground truth is never cut here")
+        out, count = _flat_outputs(detections, len(count), width), np.ascontiguousarray(count)
+        gather_views(*(detections[key] for key in DETECTION_KEYS), np.asarray(offset), count,
+                     int(k_in), *(out[key] for key in DETECTION_KEYS), out["count"])
+        return out
 
     def __repr__(self) -> str:
         return f"<perception {self.name}>"
@@ -324,15 +333,15 @@ class NoisyPerception(PerceptionModel):
     def apply_flat(self, detections, offset, count, k_in, episode_seed, step, state, width):
         from cirn_mj.noise_kernel import apply_noise, gaussian_table
 
+        if self.severity == 0:
+            return super().apply_flat(detections, offset, count, k_in, episode_seed, step,
+                                      state, width)
         P = self.parameters
         count = np.ascontiguousarray(count)
         n = len(count)
         keys = [np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=np.int64), (n,)))
                 for a in (episode_seed, step, state)]
-        # the kernel writes every slot, padding included
-        out = {key: np.empty((n, width, *np.shape(detections[key])[1:]), OBSERVED_DTYPES[key])
-               for key in DETECTION_KEYS}
-        out["count"] = np.empty(n, np.int64)
+        out = _flat_outputs(detections, n, width)
         fp_cdf = self._poisson_cdf if P.fp_rate else np.zeros(0)
         apply_noise(*(detections[key] for key in DETECTION_KEYS), np.asarray(offset), count,
                     int(k_in), *keys, self._detect_table, gaussian_table(),
@@ -341,6 +350,25 @@ class NoisyPerception(PerceptionModel):
                     FALSE_POSITIVE, out["class_id"], out["instance"], out["boxes"],
                     out["pixels"], out["distance"], out["count"])
         return out
+
+
+def _flat_outputs(detections: dict, n: int, width: int) -> dict:
+    """Empty observation arrays for n views `width` wide, in the observed dtypes, and their
+    `count`: what `apply_flat`'s kernels fill, every slot, padding included. They share one
+    fresh block of memory: with six blocks a step, freed and taken again, glibc at times
+    handed the pages back and faulted them in anew (after other work, a vector env's next
+    50 steps faulted in 180 MB and ran 3x slower)."""
+    shapes = {key: (n, width, *np.shape(detections[key])[1:]) for key in DETECTION_KEYS}
+    shapes["count"] = (n,)
+    dtypes = {**OBSERVED_DTYPES, "count": np.dtype(np.int64)}
+    order = sorted(shapes, key=lambda key: -np.dtype(dtypes[key]).itemsize)  # aligned
+    sizes = [math.prod(shapes[key]) * np.dtype(dtypes[key]).itemsize for key in order]
+    block = np.empty(sum(sizes), np.uint8)
+    out, start = {}, 0
+    for key, size in zip(order, sizes):
+        out[key] = block[start:start + size].view(dtypes[key]).reshape(shapes[key])
+        start += size
+    return out
 
 
 def as_perception(model) -> PerceptionModel:

@@ -6,8 +6,8 @@ most `MAX_DETECTIONS` per view), the same reward, success, termination and trunc
 flat tables over all states of all its scenes when it is built:
 
 - `next_state` (all states x 5), scenes' state ids shifted to one global range;
-- every state's detections, flat with offsets (the ground truth is gathered per step; a
-  noisy perception model reads each view's rows where they lie, in one compiled pass);
+- every state's detections, flat with offsets (the perception model reads each view's
+  rows where they lie, in one compiled pass: the ground truth gathered, or a noisy view);
 - per (state, target the scene can be asked for): the distance to the nearest goal (Done
   succeeds exactly where it is 0) and which class in view is the most similar to the target
   (the best similarity is looked up from it). These columns are the scene's own: a room uses
@@ -38,7 +38,7 @@ from cirn_mj.embeddings import load_embeddings
 from cirn_mj.errors import CirnError
 from cirn_mj.navcache import load_scene_cache, visible_instances
 from cirn_mj.navgraph import DEFAULT_START_RULE, UNREACHABLE, NavGraph, check_start_rule
-from cirn_mj.perception import OBSERVED_DTYPES, as_perception
+from cirn_mj.perception import as_perception
 from cirn_mj.rules import MAX_DETECTIONS, episode_length
 from cirn_mj.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 
@@ -312,19 +312,15 @@ class VectorObjectNavEnv:
     def _observe(self) -> dict:
         targets = {"target": self._target_ids[self.target],
                    "target_name": self._target_names[self.target]}
-        if not self.perception.identity:
-            # The model reads each view's detections where they lie in the table: no
-            # gathered copy of the ground truth per step, only the noisy observation.
-            local = self.state - self.state_offsets[self.scene]  # the scene's own state id, as ObjectNavEnv's
-            seen = self.perception.apply_flat(
-                self._table_fields, self.det_offset[self.state], self.det_count[self.state],
-                self._gather_width, self.episode_seed, self.steps, local, width=self.max_detections)
-            return {"count": seen.pop("count"), **seen, **targets}
-        slot, count = self._detection_slots(self.state)
-        rec = np.take(self._records, slot, axis=0)  # (N, K, ROW) int16
-        return {"count": count.astype(np.int64),
-                **{key: np.ascontiguousarray(field, dtype=OBSERVED_DTYPES[key])
-                   for key, field in self._row_fields(rec).items()}, **targets}
+        # The model reads each view's detections where they lie in the table, in one
+        # compiled pass: the ground truth is gathered into the observation's arrays directly,
+        # a noisy model writes only its noisy observation. The noise is keyed by the scene's
+        # own state id, as ObjectNavEnv's; the identity reads no keys.
+        state = self.state if self.perception.identity else self.state - self.state_offsets[self.scene]
+        seen = self.perception.apply_flat(
+            self._table_fields, self.det_offset[self.state], self.det_count[self.state],
+            self._gather_width, self.episode_seed, self.steps, state, width=self.max_detections)
+        return {"count": seen.pop("count"), **seen, **targets}
 
     def _info(self, success: np.ndarray, dist: np.ndarray | None = None) -> dict:
         if dist is None:

@@ -188,6 +188,25 @@ def test_done_always_terminates(env, scene_cache):
     assert terminated and not truncated
 
 
+def test_poses_metres_and_starts_kept_per_scene_are_the_graphs(env, scene_cache):
+    """The env keeps, per scene, the poses, move lengths and start states it has asked the
+    graph for: episodes after the first read them back, and still report what the graph says."""
+    graph = scene_cache(BATHROOM).graph
+    rng = np.random.default_rng(3)
+    for episode in range(6):
+        _, info = env.reset(seed=episode, options={"max_steps": 40})
+        assert info["state"] in env._starts(BATHROOM, env.target_id)
+        walked, done = 0.0, False
+        while not done:
+            before = info["state"]
+            _, _, terminated, truncated, info = env.step(int(rng.integers(0, DONE)))
+            walked += graph.path_metres((before, info["state"]))  # 0.0 within a cell
+            assert info["pose"] == graph.pose_of(info["state"]) and info["path_m"] == walked
+            done = terminated or truncated
+    assert np.array_equal(env._starts(BATHROOM, env.target_id),
+                          graph.start_states(env.goal_distances(BATHROOM, env.target_id)))
+
+
 def test_step_penalty_and_similarity_shaping(scene_cache):
     """Rewards of random walks against the rule, recomputed from the cached detections and
     the embeddings' similarities (looked up by class name, not by the env's table)."""

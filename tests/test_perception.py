@@ -182,7 +182,7 @@ def test_flat_detections_anywhere_in_a_table_equal_the_stacked_views():
     """`apply_flat` (what the vector env calls on its table of every state's detections)
     reads view v's rows from offset[v], whatever lies between them, in int16 rows as the
     table stores them, cut at k_in: the same observation as `apply` on the views stacked
-    k_in wide."""
+    k_in wide (for the identity, those views padded to the width)."""
     model = load_perception("noisy:5")
     k_in = 12
     source = make_obs(n=30, k=20, seed=4)  # up to 20 stored detections per view
@@ -205,8 +205,18 @@ def test_flat_detections_anywhere_in_a_table_equal_the_stacked_views():
     assert_same(model.apply_flat(fields, offset, stored, k_in, *keys, width=k_in + 4),
                 model.apply(stacked, *keys, width=k_in + 4))
     assert (stored > k_in).any() and (stored < k_in).any()  # the cut, and short views
-    with pytest.raises(NotImplementedError, match="'gt'"):
-        load_perception("gt").apply_flat(fields, offset, stored, k_in, *keys, width=k_in)
+    # The identity gathers the views as they lie, padded to the width as the envs pad.
+    width = k_in + 4
+    expected = {key: source[key][:, :width].copy() for key in KEYS}
+    expected["count"] = np.minimum(stored, k_in)
+    beyond = np.arange(width) >= expected["count"][:, None]
+    for key, pad in (("class_id", -1), ("instance", -1), ("boxes", 0), ("pixels", 0), ("distance", 0)):
+        expected[key][beyond] = pad
+    for identity in ("gt", "noisy:0"):
+        assert_same(load_perception(identity).apply_flat(fields, offset, stored, k_in, *keys,
+                                                         width=width), expected)
+    with pytest.raises(CirnError, match="width 11 is narrower than the 12 detections"):
+        load_perception("gt").apply_flat(fields, offset, stored, k_in, *keys, width=k_in - 1)
 
 
 def test_noise_is_independent_of_the_other_detections():
