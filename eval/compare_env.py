@@ -37,7 +37,7 @@ import sys
 
 from cirn_mj.core.errors import CirnError
 from cirn_mj.eval.compare_generation import older_checkout, worker
-from cirn_mj.eval.script_output import print_result
+from cirn_mj.eval.script_output import add_output_arguments, print_result
 from cirn_mj.core.provenance import machine
 
 EPISODE = 30  # training's episode length (rules.TRAIN_STEPS; not imported, as in the worker)
@@ -251,11 +251,12 @@ def main(argv=None) -> int:
                         help="the first ROOMS canonical test rooms")
     parser.add_argument("--check-steps", type=int, default=60, help="steps digested of each env")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--json", action="store_true", help="print the result as JSON")
+    add_output_arguments(parser)
     args = parser.parse_args(argv)
     return print_result(lambda: compare(args.against, args.envs, args.steps, args.cached_steps,
                                         args.rounds, args.rooms, args.check_steps, args.seed),
-                        args.json, _text, status=lambda result: 0 if result["identical"] else 1)
+                        args.json, _text, status=lambda result: 0 if result["identical"] else 1,
+                        save=args.save, name="compare-env")
 
 
 def _text(result: dict) -> str:

@@ -39,7 +39,7 @@ import tempfile
 from pathlib import Path
 
 from cirn_mj.core.errors import CirnError
-from cirn_mj.eval.script_output import print_result
+from cirn_mj.eval.script_output import add_output_arguments, print_result
 from cirn_mj.core.provenance import machine
 
 
@@ -201,11 +201,12 @@ def main(argv=None) -> int:
     parser.add_argument("--every", type=int, default=300, help="every k-th room of the set")
     parser.add_argument("--start", type=int, default=0, help="index of the first room")
     parser.add_argument("--mode", default="side-by-side", help=" or ".join(MODES))
-    parser.add_argument("--json", action="store_true", help="print the result as JSON")
+    add_output_arguments(parser)
     args = parser.parse_args(argv)
     return print_result(lambda: compare(args.against, args.set, args.rooms, args.every,
                                         args.start, args.mode), args.json, _text,
-                        status=lambda result: 0 if result["identical"] else 1)
+                        status=lambda result: 0 if result["identical"] else 1,
+                        save=args.save, name="compare-generation")
 
 
 def _text(result: dict) -> str:

@@ -21,7 +21,7 @@ import time
 from cirn_mj.bench.scenes import temporary_data_folder
 from cirn_mj.core.errors import CirnError
 from cirn_mj.core.provenance import machine
-from cirn_mj.eval.script_output import print_result
+from cirn_mj.eval.script_output import add_output_arguments, print_result
 from cirn_mj.scenegen.set_generation import generate_set
 from cirn_mj.world.scene_sets import SceneSet, load_scene_set
 
@@ -68,10 +68,11 @@ def main(argv=None) -> int:
     parser.add_argument("--every", type=int, default=10, help="sample every k-th room")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--backend", default="local", help="local or ray")
-    parser.add_argument("--json", action="store_true")
+    add_output_arguments(parser)
     args = parser.parse_args(argv)
     return print_result(lambda: time_sample(args.set, args.every, args.workers, args.backend,
-                                            progress=not args.json), args.json, _text)
+                                            progress=not args.json), args.json, _text,
+                        save=args.save, name="set-generation" + ("-ray" if args.backend == "ray" else ""))
 
 
 def _text(out: dict) -> str:

@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from cirn_mj.bench import table
+from cirn_mj.core.errors import CirnError
 from conftest import run_cli
 
 HEAD = "# Performance\n\nHand-written intro.\n\n"
@@ -139,3 +140,18 @@ def test_save_records_the_run_with_its_command_date_machine_and_load(tmp_path, c
     doc = tmp_path / "performance.md"
     table.write_table(tmp_path, doc)
     assert "| `views_per_s` | 1,007 |" in doc.read_text()
+
+
+def test_a_measuring_script_saves_its_result_as_a_record_the_table_reads(tmp_path, capsys):
+    from cirn_mj.bench.table import load_records
+    from cirn_mj.eval.script_output import print_result
+
+    code = print_result(lambda: {"ratio": 1.25, "identical": True}, True, str,
+                        save=str(tmp_path), name="compare-env")
+    assert code == 0 and '"ratio": 1.25' in capsys.readouterr().out
+    ((path, record),) = load_records(tmp_path)
+    assert path.name == "compare-env.json" and record["result"]["ratio"] == 1.25
+    assert record["command"].startswith("python -m cirn_mj.eval.")
+    assert print_result(lambda: (_ for _ in ()).throw(CirnError("bad")), True, str,
+                        save=str(tmp_path / "none")) == 2
+    assert not (tmp_path / "none").exists()  # nothing saved for a refused input
