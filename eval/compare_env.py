@@ -119,14 +119,15 @@ _WORKER = "\n".join(inspect.getsource(f) for f in (
     digest_step, vector_actions, cached_actions, step_cached, check_digests)) + r"""
 import json, resource, sys, time
 import numpy as np
-try:  # the package layout moved; either tree's
-    from cirn_mj.envs.vector_env import VectorObjectNavEnv
-except ImportError:
-    from cirn_mj.vector_env import VectorObjectNavEnv
-try:
+import os, cirn_mj
+# Either layout, asked of this tree's own folder: an editable install's finder would hand a
+# tree from before the subpackages (before 2026-12-24) the installed checkout's modules.
+if os.path.isdir(os.path.join(os.path.dirname(cirn_mj.__file__), "envs")):
     from cirn_mj.envs.env import ObjectNavEnv
-except ImportError:
+    from cirn_mj.envs.vector_env import VectorObjectNavEnv
+else:
     from cirn_mj.env import ObjectNavEnv
+    from cirn_mj.vector_env import VectorObjectNavEnv
 config = json.loads(sys.argv[1])
 start = time.perf_counter()
 cached = ObjectNavEnv(mode="cached", max_steps=config["episode"])

@@ -71,10 +71,13 @@ def room_digest(room) -> str:
 # and each room's digest (`room_digest`'s source goes along, so both trees use this one).
 _WORKER = "import hashlib, io\n" + inspect.getsource(room_digest) + r"""
 import json, sys, time
-try:
-    from cirn_mj.world.scene_sets import load_scene_set
+import os, cirn_mj
+# Either layout, asked of this tree's own folder: an editable install's finder would hand a
+# tree from before the subpackages (before 2026-12-24) the installed checkout's modules.
+if os.path.isdir(os.path.join(os.path.dirname(cirn_mj.__file__), "world")):
     from cirn_mj.scenegen.set_generation import make_room
-except ImportError:  # a tree from before the library's subpackages (before 2026-12-24)
+    from cirn_mj.world.scene_sets import load_scene_set
+else:
     from cirn_mj.scene_sets import load_scene_set
     from cirn_mj.set_generation import make_room
 rooms = load_scene_set(sys.argv[1]).rooms()
