@@ -19,7 +19,8 @@ The noisy width cut calls the rule's own compiled cut on a view's candidates
 (`cirn_mj.spec.cut_kernel.most_visible`, which `rules.keep_most_visible` runs too), so the cut
 and its tie rule have one implementation. numba's on-disk cache does not notice a change to a
 compiled function in another file that a cached one calls (numba issue #1833): after editing
-`cut_kernel.py`, delete this folder's `__pycache__/noise_kernel.*.nb*` (a fresh install has
+`cut_kernel.py` or the padding (`gather_kernel.pad_view`, inlined here), delete this folder's
+`__pycache__/noise_kernel.*.nb*` (a fresh install has
 none; `tests/test_detection_cut.py` compares the two cuts on 10,000 views).
 """
 
@@ -31,6 +32,7 @@ from statistics import NormalDist
 import numba
 import numpy as np
 
+from cirn_mj.robustness.gather_kernel import pad_view
 from cirn_mj.spec.cut_kernel import most_visible
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
@@ -266,14 +268,7 @@ def apply_noise(class_id, instance, boxes, pixels, distance, offset, count, k_in
                 out_pixels[v, out], out_distance[v, out] = c_pix[a], c_dist[a]
                 out += 1
         out_count[v] = out
-        # padding as the envs pad (class and instance -1, zeros)
-        for j in range(out, k):
-            out_class[v, j] = -1
-            out_instance[v, j] = -1
-            for d in range(4):
-                out_boxes[v, j, d] = 0
-            out_pixels[v, j] = 0
-            out_distance[v, j] = 0
+        pad_view(out_class, out_instance, out_boxes, out_pixels, out_distance, v, out)
 
 
 __all__ = ["apply_noise", "flicker_array", "gaussian_table", "hash_array"]
