@@ -20,8 +20,8 @@ The noisy width cut calls the rule's own compiled cut on a view's candidates
 and its tie rule have one implementation. numba's on-disk cache does not notice a change to a
 compiled function in another file that a cached one calls (numba issue #1833): after editing
 `cut_kernel.py` or the padding (`gather_kernel.pad_view`, inlined here), delete this folder's
-`__pycache__/noise_kernel.*.nb*` (a fresh install has
-none; `tests/test_detection_cut.py` compares the two cuts on 10,000 views).
+`__pycache__/noise_kernel.*.nb*` (a fresh install has none; `tests/test_detection_cut.py`
+compares the two cuts on 10,000 views).
 """
 
 from __future__ import annotations
