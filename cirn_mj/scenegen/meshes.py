@@ -9,6 +9,7 @@ so that regenerating gives the same bytes. Scenes refer to them by name; the fil
 from __future__ import annotations
 
 from collections.abc import Callable
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -40,66 +41,44 @@ def mug_handle() -> trimesh.Trimesh:
     return ring
 
 
-def bowl() -> trimesh.Trimesh:
-    return _shell([(0.035, 0.0), (0.07, 0.025), (0.085, 0.06)], 0.006)
-
-
-def vase() -> trimesh.Trimesh:
-    return _revolve([(0.0, 0.0), (0.05, 0.0), (0.075, 0.08), (0.07, 0.16), (0.035, 0.24),
-                     (0.03, 0.29), (0.045, 0.32), (0.0, 0.32)])
-
-
-def lampshade() -> trimesh.Trimesh:
-    # A truncated cone, open at both ends; the wider end down.
-    return _shell([(0.13, 0.0), (0.08, 0.16)], 0.004)
-
-
-def small_lampshade() -> trimesh.Trimesh:
-    return _shell([(0.085, 0.0), (0.05, 0.1)], 0.003)
-
-
-def bottle() -> trimesh.Trimesh:
-    return _revolve([(0.0, 0.0), (0.035, 0.0), (0.035, 0.16), (0.014, 0.21), (0.012, 0.24),
-                     (0.0, 0.24)])
-
-
-def wine_bottle() -> trimesh.Trimesh:
-    return _revolve([(0.0, 0.0), (0.037, 0.0), (0.037, 0.2), (0.03, 0.24), (0.013, 0.27),
-                     (0.012, 0.32), (0.0, 0.32)])
-
-
 def toilet_bowl() -> trimesh.Trimesh:
     bowl_mesh = _shell([(0.12, 0.0), (0.17, 0.2), (0.2, 0.4)], 0.015)
     bowl_mesh.apply_scale([1.0, 1.25, 1.0])  # toilets are longer than wide
     return bowl_mesh
 
 
-def pot() -> trimesh.Trimesh:
-    return _shell([(0.1, 0.0), (0.105, 0.14)], 0.005)
-
-
-def kettle() -> trimesh.Trimesh:
-    return _revolve([(0.0, 0.0), (0.09, 0.0), (0.095, 0.08), (0.07, 0.17), (0.03, 0.19),
-                     (0.0, 0.19)])
-
-
-def plant_pot() -> trimesh.Trimesh:
-    return _shell([(0.09, 0.0), (0.13, 0.28)], 0.01)
-
-
-MESHES: dict[str, Callable[[], trimesh.Trimesh]] = {
-    "mug_handle": mug_handle,
-    "bowl": bowl,
-    "vase": vase,
-    "lampshade": lampshade,
-    "small_lampshade": small_lampshade,
-    "bottle": bottle,
-    "wine_bottle": wine_bottle,
-    "toilet_bowl": toilet_bowl,
-    "pot": pot,
-    "kettle": kettle,
-    "plant_pot": plant_pot,
+# The other meshes are a (radius, z) profile each: an open vessel's outer profile and wall
+# thickness (`_shell`; a lampshade is a truncated cone, open at both ends, wider end down), or
+# a solid of revolution's outline (`_revolve`).
+VESSELS = {
+    "bowl": ([(0.035, 0.0), (0.07, 0.025), (0.085, 0.06)], 0.006),
+    "lampshade": ([(0.13, 0.0), (0.08, 0.16)], 0.004),
+    "small_lampshade": ([(0.085, 0.0), (0.05, 0.1)], 0.003),
+    "pot": ([(0.1, 0.0), (0.105, 0.14)], 0.005),
+    "plant_pot": ([(0.09, 0.0), (0.13, 0.28)], 0.01),
 }
+SOLIDS = {
+    "vase": [(0.0, 0.0), (0.05, 0.0), (0.075, 0.08), (0.07, 0.16), (0.035, 0.24), (0.03, 0.29),
+             (0.045, 0.32), (0.0, 0.32)],
+    "bottle": [(0.0, 0.0), (0.035, 0.0), (0.035, 0.16), (0.014, 0.21), (0.012, 0.24), (0.0, 0.24)],
+    "wine_bottle": [(0.0, 0.0), (0.037, 0.0), (0.037, 0.2), (0.03, 0.24), (0.013, 0.27),
+                    (0.012, 0.32), (0.0, 0.32)],
+    "kettle": [(0.0, 0.0), (0.09, 0.0), (0.095, 0.08), (0.07, 0.17), (0.03, 0.19), (0.0, 0.19)],
+}
+
+
+def _builder(name: str) -> Callable[[], trimesh.Trimesh]:
+    if name in VESSELS:
+        return partial(_shell, *VESSELS[name])
+    if name in SOLIDS:
+        return partial(_revolve, SOLIDS[name])
+    return {"mug_handle": mug_handle, "toilet_bowl": toilet_bowl}[name]
+
+
+# In the order the scenes' MJCF lists them (part of the committed scenes' bytes).
+MESHES: dict[str, Callable[[], trimesh.Trimesh]] = {name: _builder(name) for name in (
+    "mug_handle", "bowl", "vase", "lampshade", "small_lampshade", "bottle", "wine_bottle",
+    "toilet_bowl", "pot", "kettle", "plant_pot")}
 
 
 def obj_bytes(mesh: trimesh.Trimesh) -> bytes:
