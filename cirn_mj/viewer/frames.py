@@ -50,6 +50,16 @@ FALSE_POSITIVE_COLOUR = (0, 220, 255)  # cyan: in neither the similarity colour 
 EPISODES_KEPT = 4  # episodes whose frames stay in memory (a 200-step episode: about 55 MB)
 
 
+class _Observed:
+    """A field of a frame's observation, read from `Frame.observed` under the same name."""
+
+    def __set_name__(self, owner, name: str) -> None:
+        self.name = name
+
+    def __get__(self, frame, owner=None):
+        return self if frame is None else getattr(frame.observed, self.name)
+
+
 @dataclass(frozen=True)
 class Frame:
     """One step of an episode as the viewer shows it. What is drawn from the detections
@@ -69,29 +79,11 @@ class Frame:
     similarity_table: np.ndarray = field(repr=False)  # vocabulary x vocabulary cosines
     perception: str = GROUND_TRUTH
 
-    # The agent's observation, detection by detection (observation order).
-    @property
-    def class_id(self) -> np.ndarray:
-        return self.observed.class_id
-
-    @property
-    def boxes(self) -> np.ndarray:
-        """(n, 4) x1, y1, x2, y2 in ego pixels (x2, y2 exclusive)."""
-        return self.observed.boxes
-
-    @property
-    def pixels(self) -> np.ndarray:
-        return self.observed.pixels
-
-    @property
-    def distance(self) -> np.ndarray:
-        """(n,) float32 metres, as observations hold them."""
-        return self.observed.distance
-
-    @property
-    def false_positive(self) -> np.ndarray:
-        """(n,) bool: observed detections that are false positives (no object there)."""
-        return self.observed.false_positive
+    # The agent's observation, detection by detection (observation order): class ids, boxes
+    # ((n, 4) x1, y1, x2, y2 in ego pixels, x2 and y2 exclusive), pixel counts, distances
+    # ((n,) float32 metres, as observations hold them) and which detections are false
+    # positives (no object there).
+    class_id, boxes, pixels, distance, false_positive = (_Observed() for _ in range(5))
 
     @cached_property
     def missed(self) -> ViewDetections:
