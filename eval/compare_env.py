@@ -2,7 +2,8 @@
 processes, and whether both give the same observations bit for bit.
 
     python -m cirn_mj.eval.compare_env --against COMMIT [--envs 4096] [--steps 500]
-        [--cached-steps 100000] [--rounds 10] [--rooms 40] [--check-steps 60] [--seed 0] [--json]
+        [--cached-steps 100000] [--rounds 10] [--rooms 40] [--check-steps 60] [--seed 0]
+        [--memory-rooms N] [--json] [--save DIR]
 
 The older commit is checked out into a temporary git worktree (as `compare_generation`
 does) and each version runs in a long-lived process of its own, on the canonical test rooms
@@ -22,6 +23,11 @@ actions and digests everything they return (sha256 per key of the observations, 
 flags and info; arrays by dtype, shape and bytes). Keys present in only one version (a field
 added since) are listed, not compared. Prints each version's rates, per-round extremes and
 peak RSS, the ratios this / older, and `identical`; exit status 1 when a compared key differs.
+
+With `--memory-rooms N`, each version then builds a `VectorObjectNavEnv` over N room entries
+(the 80 canonical train rooms repeated: the tables of N rooms of their size, which is how many
+rooms a training over a scene set's train rooms holds) in a fresh process of its own, one
+after the other, and reports its peak memory (`memory_ratio`: this / older).
 
 The older version's caches are built (once) in a folder of their own under the cache folder,
 `compare-<commit>`: older code deletes caches of other keys beside its own.
@@ -159,15 +165,53 @@ for line in sys.stdin:
 """
 
 
+# A fresh process per version: the peak memory of a VectorObjectNavEnv over N room entries
+# (the canonical train rooms, repeated to N: the tables of N rooms of their size).
+_MEMORY_WORKER = r"""
+import json, os, resource, sys, time
+import numpy as np
+import cirn_mj
+if os.path.isdir(os.path.join(os.path.dirname(cirn_mj.__file__), "envs")):
+    from cirn_mj.envs.vector_env import VectorObjectNavEnv
+else:
+    from cirn_mj.vector_env import VectorObjectNavEnv
+from cirn_mj.scenegen.canonical import canonical_scenes
+n = int(sys.argv[1])
+train = [c.name for c in canonical_scenes("train")]
+start = time.perf_counter()
+env = VectorObjectNavEnv((train * (n // len(train) + 1))[:n], 256, max_steps=30, seed=0)
+env.reset(seed=0)
+rng = np.random.default_rng(0)
+for _ in range(20):
+    env.step(rng.integers(0, 6, 256))
+print(json.dumps({"build_s": time.perf_counter() - start,
+                  "peak_rss_gib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20}))
+"""
+
+
+def memory(tree: Path, repo: Path, older_env: dict, rooms: int) -> dict:
+    """Each version's peak memory over `rooms` room entries, one process after the other."""
+    out = {}
+    for name, (where, env) in (("older", (tree, older_env)), ("this", (repo, None))):
+        proc = worker(where, _MEMORY_WORKER, str(rooms), env=env)
+        line, _ = proc.communicate(timeout=3600)
+        if proc.returncode != 0 or not line:
+            raise RuntimeError(f"the {name} version's memory worker failed")
+        out[name] = json.loads(line)
+    return {"memory_rooms": rooms, **{f"{name}_memory": out[name] for name in out},
+            "memory_ratio": out["this"]["peak_rss_gib"] / out["older"]["peak_rss_gib"]}
+
+
 def compare(against: str, envs: int = 4096, steps: int = 500, cached_steps: int = 100000,
             rounds: int = 10, rooms: int = CANONICAL_TEST_ROOMS, check_steps: int = 60,
-            seed: int = 0) -> dict:
+            seed: int = 0, memory_rooms: int = 0) -> dict:
     """Step this checkout's envs against commit `against`'s (see the module docstring)."""
     from cirn_mj.core.paths import cache_dir
 
     for name, value, least in (("--envs", envs, 1), ("--rounds", rounds, 1),
                                ("--rooms", rooms, 1), ("--check-steps", check_steps, 1),
-                               ("--steps", steps, rounds), ("--cached-steps", cached_steps, rounds)):
+                               ("--steps", steps, rounds), ("--cached-steps", cached_steps, rounds),
+                               ("--memory-rooms", memory_rooms, 0)):
         if value < least:
             raise CirnError(f"{name} {value} must be at least {least}"
                             + (" (one step a round)" if least == rounds > 1 else ""))
@@ -185,6 +229,8 @@ def compare(against: str, envs: int = 4096, steps: int = 500, cached_steps: int 
             for proc in procs.values():
                 proc.stdin.close()
                 proc.wait(timeout=120)
+        if memory_rooms:
+            result.update(memory(tree, repo, older_env, memory_rooms))
     return {"against": commit, "envs": envs, "steps": steps, "cached_steps": cached_steps,
             "rounds": rounds, "episode_steps": EPISODE, "check_steps": check_steps,
             "seed": seed, **result, "machine": machine()}
@@ -252,10 +298,14 @@ def main(argv=None) -> int:
                         help="the first ROOMS canonical test rooms")
     parser.add_argument("--check-steps", type=int, default=60, help="steps digested of each env")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--memory-rooms", type=int, default=0, metavar="N",
+                        help="also each version's peak memory over N room entries (9600: the "
+                             "procedural-10k train set's size; the canonical train rooms repeated)")
     add_output_arguments(parser)
     args = parser.parse_args(argv)
     return print_result(lambda: compare(args.against, args.envs, args.steps, args.cached_steps,
-                                        args.rounds, args.rooms, args.check_steps, args.seed),
+                                        args.rounds, args.rooms, args.check_steps, args.seed,
+                                        args.memory_rooms),
                         args.json, _text, status=lambda result: 0 if result["identical"] else 1,
                         save=args.save, name="compare-env")
 
@@ -275,6 +325,11 @@ def _text(result: dict) -> str:
     if result["only_this"] or result["only_older"]:
         lines.append("not compared (one version only): "
                      + ", ".join(result["only_this"] + result["only_older"]))
+    if "memory_rooms" in result:
+        lines.append(f"peak memory over {result['memory_rooms']:,} room entries: "
+                     + ", ".join(f"{name} {result[name + '_memory']['peak_rss_gib']:.2f} GiB"
+                                 for name in VERSIONS)
+                     + f" (ratio {result['memory_ratio']:.3f})")
     lines.append(f"outputs: the same bit for bit ({len(result['compared'])} keys over "
                  f"{result['check_steps']} steps)" if result["identical"] else
                  "outputs DIFFER in " + ", ".join(result["differing"]))

@@ -41,7 +41,8 @@ def test_the_verdict_compares_shared_keys_and_lists_the_others():
 
 def test_a_checkout_against_its_own_head_steps_the_same(scene_cache):
     scene_cache("bathroom_test_00")  # the first canonical test room, in the tests' cache folder
-    result = compare("HEAD", envs=4, steps=6, cached_steps=40, rounds=2, rooms=1, check_steps=8)
+    result = compare("HEAD", envs=4, steps=6, cached_steps=40, rounds=2, rooms=1, check_steps=8,
+                     memory_rooms=2)
     assert len(result["against"]) == 40 and result["rooms"] == 1 and result["envs"] == 4
     for name in ("older", "this"):
         for kind in ("vector", "cached"):
@@ -50,6 +51,9 @@ def test_a_checkout_against_its_own_head_steps_the_same(scene_cache):
     assert result["vector_ratio"] == pytest.approx(
         result["this"]["vector"]["steps_per_s"] / result["older"]["vector"]["steps_per_s"])
     assert result["identical"] and result["differing"] == []
+    assert result["memory_rooms"] == 2 and result["this_memory"]["peak_rss_gib"] > 0.05
+    assert result["memory_ratio"] == pytest.approx(
+        result["this_memory"]["peak_rss_gib"] / result["older_memory"]["peak_rss_gib"])
     assert {"vector.obs.class_id", "vector.step.reward", "cached.obs.distance",
             "cached.info.state"} <= set(result["compared"])
 
@@ -59,6 +63,8 @@ def test_bad_input_is_one_sentence(capsys):
         compare("HEAD", steps=3, rounds=4)
     with pytest.raises(CirnError, match="--envs 0 must be at least 1"):
         compare("HEAD", envs=0)
+    with pytest.raises(CirnError, match="--memory-rooms -1 must be at least 0"):
+        compare("HEAD", memory_rooms=-1)
     with pytest.raises(CirnError, match="passes the 40 canonical test rooms"):
         compare("HEAD", rooms=41)
     with pytest.raises(CirnError, match="not a commit"):
