@@ -175,9 +175,9 @@ if os.path.isdir(os.path.join(os.path.dirname(cirn_mj.__file__), "envs")):
     from cirn_mj.envs.vector_env import VectorObjectNavEnv
 else:
     from cirn_mj.vector_env import VectorObjectNavEnv
-from cirn_mj.scenegen.canonical import canonical_scenes
+from pathlib import Path
 n = int(sys.argv[1])
-train = [c.name for c in canonical_scenes("train")]
+train = sorted(p.stem for p in Path("scenes_xml").glob("*_train_*.xml"))  # (the tree's own)
 start = time.perf_counter()
 env = VectorObjectNavEnv((train * (n // len(train) + 1))[:n], 256, max_steps=30, seed=0)
 env.reset(seed=0)
