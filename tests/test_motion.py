@@ -166,16 +166,19 @@ def test_physics_pushes_a_garbage_can_and_the_views_show_it_moved(kitchen):
     centre = 0.5 * (can.lo + can.hi)
     mover = PhysicsMover(scene, 128)
     try:
+        # The can stands by a wall, and the bumper refuses to press it into one: approaches
+        # with the can in the base's way, 0.35-0.9 m ahead, nearest first, until one pushes it.
         candidates = []
         for s in range(0, graph.n_states, 2):
             x, y, h, _ = graph.pose_of(s)
-            d = math.dist((x, y), centre[:2])
-            bearing = math.degrees(math.atan2(centre[1] - y, centre[0] - x)) - h
-            if 0.35 < d < 0.8 and abs((bearing + 180) % 360 - 180) < 5:
-                candidates.append((d, s))
+            dx, dy = centre[0] - x, centre[1] - y
+            along = dx * math.cos(math.radians(h)) + dy * math.sin(math.radians(h))
+            across = -dx * math.sin(math.radians(h)) + dy * math.cos(math.radians(h))
+            if 0.35 < along < 0.9 and abs(across) < 0.3:
+                candidates.append((along, s))
         assert candidates
         pushed = False
-        for _, s in sorted(candidates)[:6]:
+        for _, s in sorted(candidates)[:12]:
             mover.reset(Pose(*graph.pose_of(s)), 0)
             look = Pose(*graph.pose_of(s))
             before = mover.renderer.detect(look)

@@ -235,20 +235,24 @@ class Pusher:
 @pytest.fixture(scope="module")
 def pushed(scene_cache):
     """A physics run's record (and its spec) whose agent walked into the kitchen's garbage can
-    and pushed it: MoveAhead from a start facing it from about half a metre, looking down 30
+    and pushed it: MoveAhead from a start with the can ahead in its way, looking down 30
     degrees so that the can stays in view."""
     cache = scene_cache(KITCHEN)
     graph, scene = cache.graph, cache.scene
     can = next(i for i in scene.instances if i.body == CAN)
     centre = 0.5 * (can.lo + can.hi)
+    # The can stands by a wall and the bumper refuses to press it into one: starts with the
+    # can in the base's way 0.35-0.9 m ahead (pushing it along the wall), nearest first.
     candidates = []
     for s in range(0, graph.n_states, 2):
         x, y, h, _ = graph.pose_of(s)
-        bearing = math.degrees(math.atan2(centre[1] - y, centre[0] - x)) - h
-        if 0.35 < math.dist((x, y), centre[:2]) < 0.8 and abs((bearing + 180) % 360 - 180) < 5:
-            candidates.append((math.dist((x, y), centre[:2]), s))
+        dx, dy = centre[0] - x, centre[1] - y
+        along = dx * math.cos(math.radians(h)) + dy * math.sin(math.radians(h))
+        across = -dx * math.sin(math.radians(h)) + dy * math.cos(math.radians(h))
+        if 0.35 < along < 0.9 and abs(across) < 0.3:
+            candidates.append((along, s))
     target = next(i.cls for i in scene.instances if i.cls in ("Toaster", "Apple", "Microwave", "Fridge"))
-    for _, s in sorted(candidates)[:4]:
+    for _, s in sorted(candidates)[:12]:
         x, y, h, _ = graph.pose_of(s)
         specs = specs_for([Episode(KITCHEN, target, (x, y, h, 30.0), 2)], "push")
         record = run_episodes(Pusher(), specs, mode="online", motion="physics", max_steps=PUSH_STEPS)[0]

@@ -11,11 +11,12 @@ step's messages only inside a redraw: merged, a slider step in headless Chromium
 WebGL) took about a fifth less time here (`cirn-mj bench-view`), and the picture is the same.
 Nothing in the viewer picks or highlights single objects, which would need them apart.
 
-The exception is what the agent can push under physics motion (`motion.PUSHABLE` classes
-standing on the floor, at most a few a room): each such body is kept out of the merged meshes
-as its own small mesh under a frame node `/room/objects/<body>` at the body's pose, and
-`RoomView.place` moves those frames to where a record's track says the body was at the
-step shown (`observed.object_poses_at`); every other record shows them where they stand.
+The exception is what the agent can push under physics motion (`motion.is_pushable`: garbage
+cans and laundry hampers standing on the floor, at most a few a room): each such body is kept
+out of the merged meshes as its own small mesh under a frame node `/room/objects/<body>` at
+the body's pose, and `RoomView.place` moves those frames to where a record's track says the
+body was at the step shown (`observed.object_poses_at`); every other record shows them where
+they stand.
 
 Two edits are made to a copy of the model first, for looking in from outside:
 
@@ -132,10 +133,11 @@ def _cut_down(model: mujoco.MjModel, g: int) -> None:
 
 
 def pushable_bodies(scene: Scene) -> tuple[str, ...]:
-    """The bodies that physics motion lets the agent push (`motion.physics_spec` frees them)."""
-    from cirn_mj.motion import PUSHABLE
+    """The bodies that physics motion lets the agent push (`motion.is_pushable`, the test
+    `motion.physics_spec` frees them by)."""
+    from cirn_mj import motion
 
-    return tuple(i.body for i in scene.instances if i.cls in PUSHABLE and i.support == "floor")
+    return tuple(i.body for i in scene.instances if motion.is_pushable(i))
 
 
 def _shown_geoms(model: mujoco.MjModel) -> dict[str, list[int]]:
