@@ -11,8 +11,8 @@ import pytest
 
 from cirn_mj.env import ObjectNavEnv
 from cirn_mj.errors import CirnError
-from cirn_mj.motion import (LOCOBOT_LINEAR, LOCOBOT_ROTATIONAL, STOP_TOLERANCE, NoisyMover, PhysicsMover,
-                            load_motion)
+from cirn_mj.motion import (CONTACT_MARGIN, LOCOBOT_LINEAR, LOCOBOT_ROTATIONAL, STOP_TOLERANCE, NoisyMover,
+                            PhysicsMover, load_motion)
 from cirn_mj.navgraph import CollisionChecker
 from cirn_mj.rules import LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
 from cirn_mj.sim import Pose
@@ -248,3 +248,178 @@ def test_grid_motion_gives_todays_records_from_either_engine(kitchen):
         assert "poses" not in row  # grid records carry no poses
         graph = kitchen.graph
         assert row["path_m"] == pytest.approx(graph.path_metres(row["states"]), abs=1e-4)
+
+
+# --- physics: what the module docstring promises (issue 31) ----------------------------------
+def test_every_pushable_class_stands_on_a_floor_and_the_viewer_asks_motion():
+    import json
+
+    from cirn_mj import motion
+    from cirn_mj.paths import scenes_dir
+    from cirn_mj.scene import load_scene
+    from cirn_mj.viewer.room import pushable_bodies
+
+    on_floor = set()
+    for path in sorted(scenes_dir().glob("*_t*_*.json")):
+        manifest = json.loads(path.read_text())
+        on_floor |= {i["class"] for i in manifest["instances"] if i["support"] == "floor"}
+    assert set(motion.PUSHABLE) <= on_floor, set(motion.PUSHABLE) - on_floor
+    scene = load_scene(KITCHEN)
+    assert pushable_bodies(scene) == motion.physics_spec(scene)[1] == ("GarbageCan_0",)
+    # One rule: the viewer's answer follows motion's.
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(motion, "is_pushable", lambda instance: False)
+        assert pushable_bodies(scene) == ()
+
+
+@pytest.mark.parametrize("contacts, trips", [
+    ([(0, -1, 1.0, 0.029)], True),  # a wall straight ahead, 2.9 cm away
+    ([(0, -1, 1.0, 0.031)], False),  # beyond the look-ahead
+    ([(0, -1, 0.5, 0.014)], True),  # 60 degrees off: 2.8 cm of travel to it
+    ([(0, -1, 0.5, 0.016)], False),
+    ([(0, -1, 0.1, 0.002)], True),  # grazing, 84 degrees off: it trips just before the touch
+    ([(0, -1, 0.0, 0.0005)], False),  # running parallel to a wall it does not touch
+    ([(-1, 0, 1.0, 0.01)], False),  # normal from the wall to the base: the wall is behind it
+    ([(0, 1, 0.9, 0.02), (1, -1, 0.9, 0.01)], True),  # it pushes a can that would reach a wall
+    ([(0, 1, -0.5, 0.02), (1, -1, 0.9, 0.0)], False),  # a can it moves away from, by a wall
+    ([(0, 1, 0.9, 0.0), (1, 2, 0.8, 0.0), (-1, 2, -0.7, 0.02)], True),  # can pushes hamper into wall
+    ([(0, 1, 0.9, 0.0), (1, -2, 1.0, -0.001)], False),  # the floor is no obstacle
+])
+def test_the_bumper_rule(contacts, trips):
+    from cirn_mj.motion import bumper_trips
+
+    assert bumper_trips(contacts) is trips
+
+
+def _one_wall(mover):
+    """Make the mover's room one wall (the longest piece of the shell): every other geom but
+    the floor stops colliding. Returns the wall's id, its inner face's inward normal and a
+    point of that face, and the unit vector along it."""
+    from cirn_mj.motion import geom_boxes
+
+    m, d = mover.model, mover.data
+    walls = [g for g in range(m.ngeom) if m.geom(g).name.startswith("shell_wall")]
+    boxes = geom_boxes(m, d, walls)
+    wall = walls[int(np.argmax(np.max(boxes[:, 3:5] - boxes[:, :2], axis=1)))]
+    box = boxes[walls.index(wall)]
+    for g in range(m.ngeom):
+        if g not in (wall, mover._agent_geom, m.geom("shell_floor").id):
+            m.geom_contype[g] = m.geom_conaffinity[g] = 0
+    axis = int(np.argmin(box[3:5] - box[:2]))  # the wall's thin axis
+    centre = 0.5 * (box[:3] + box[3:])
+    inward = np.zeros(2)
+    inward[axis] = 1.0 if centre[axis] < np.mean(mover.renderer.scene.bounds[axis::2]) else -1.0
+    face = centre[:2] + inward * 0.5 * (box[3 + axis] - box[axis])
+    along = np.array([inward[1], -inward[0]])
+    return wall, inward, face, along, 0.5 * (box[4 - axis] - box[1 - axis])
+
+
+@pytest.mark.parametrize("angle", [30, 60, 80, 85, 88, 89.5])
+def test_the_base_never_slides_along_a_wall(kitchen, angle):
+    """Driven at a wall `angle` degrees off its normal, the base follows exactly the path it
+    takes with no wall there until the bumper trips, touches the wall never, and then stays."""
+    paths = {}
+    for with_wall in (True, False):
+        mover = PhysicsMover(kitchen.scene, 16)
+        try:
+            wall, inward, face, along, half = _one_wall(mover)
+            if not with_wall:
+                mover.model.geom_contype[wall] = mover.model.geom_conaffinity[wall] = 0
+            heading = -inward * math.cos(math.radians(angle)) + along * math.sin(math.radians(angle))
+            start = face + inward * (0.2 + 0.05) - along * (half - 0.3)  # 5 cm off, near one end
+            touched = []
+            mover.monitor = lambda mv: touched.extend(
+                d for g1, g2, d in zip(mv.data.contact.geom1[:mv.data.ncon], mv.data.contact.geom2[:mv.data.ncon],
+                                       mv.data.contact.dist[:mv.data.ncon]) if wall in (g1, g2) and d < 0)
+            mover.reset(Pose(*start, math.degrees(math.atan2(heading[1], heading[0])), 0.0), 0)
+            path, bumped = [], None
+            for k in range(8):
+                pose = mover.step(MOVE_AHEAD, k + 1)
+                path.append((pose.x, pose.y))
+                if mover.bumped and bumped is None:
+                    bumped = k
+            assert not touched
+            paths[with_wall] = (np.array(path), bumped)
+        finally:
+            mover.close()
+    (near, bumped), (free, never) = paths[True], paths[False]
+    assert never is None
+    # How close the path with no wall comes to the wall's face (the base's edge to it).
+    closest = float(np.min((free - face) @ inward)) - 0.2
+    if bumped is None:  # it ran past: the wall changed nothing
+        assert closest > 0 and np.array_equal(near, free)
+    else:
+        assert np.array_equal(near[:bumped], free[:bumped])  # no force from the wall before the trip
+        assert np.abs(near[bumped:] - near[bumped]).max() < 0.02  # then it stays where it stopped
+    if closest < 0:  # the path with no wall goes through it: the bumper must have tripped
+        assert bumped is not None
+    if closest > CONTACT_MARGIN:
+        assert bumped is None
+
+
+def test_a_pushed_can_is_not_pressed_into_the_wall(kitchen):
+    """Pushing the garbage can straight at the wall it stands by trips the bumper: the can
+    stays about where it stood, never in the wall, and the base stops short of it."""
+    graph, scene = kitchen.graph, kitchen.scene
+    can = next(i for i in scene.instances if i.body == "GarbageCan_0")
+    centre = 0.5 * (can.lo + can.hi)[:2]
+    mover = PhysicsMover(scene, 16)
+    try:
+        from cirn_mj.motion import FIXED
+
+        overlap = []
+        can_owner = 1 + mover.pushed_objects.index("GarbageCan_0")
+
+        def watch(mv):
+            n = mv.data.ncon
+            owner = mv._owner[mv.data.contact.geom[:n]]
+            for (a, b), dist in zip(owner, mv.data.contact.dist[:n]):
+                if {a, b} == {can_owner, FIXED}:
+                    overlap.append(-dist)
+
+        mover.monitor = watch
+        # Grid poses facing the nearest wall (heading along its inward normal, reversed) with
+        # the can straight ahead.
+        wall_gap = [centre[0] - scene.bounds[0], scene.bounds[2] - centre[0],
+                    centre[1] - scene.bounds[1], scene.bounds[3] - centre[1]]
+        heading = (180.0, 0.0, 270.0, 90.0)[int(np.argmin(wall_gap))]
+        ux, uy = math.cos(math.radians(heading)), math.sin(math.radians(heading))
+
+        def across(s):
+            x, y = graph.pose_of(s)[:2]
+            return abs(ux * (centre[1] - y) - uy * (centre[0] - x))
+
+        starts = [s for s in range(0, graph.n_states, 2) if graph.pose_of(s)[2] == heading
+                  and 0.3 < math.dist(graph.pose_of(s)[:2], centre) < 0.8 and across(s) < 0.2]
+        assert starts
+        for s in starts:
+            mover.reset(Pose(*graph.pose_of(s)), 0)
+            before = mover.object_poses()["GarbageCan_0"][:2]
+            bumps = sum(mover.step(MOVE_AHEAD, k + 1) is not None and mover.bumped for k in range(5))
+            assert bumps >= 1
+            assert math.dist(mover.object_poses()["GarbageCan_0"][:2], before) < 0.03
+        assert max(overlap, default=0.0) < 0.002
+    finally:
+        mover.close()
+
+
+def test_noisy_never_moves_backward_at_any_multiplier(kitchen):
+    m, length = 5.0, 0.25
+    # The bound on the error before the multiplier, as it was, let a strong noise go backward.
+    gaussian = LOCOBOT_LINEAR.translation
+    old = [length + m * gaussian.sample(np.random.default_rng(k), (-0.95 * length, None))[0] for k in range(300)]
+    assert min(old) < 0
+    mover = NoisyMover(kitchen.scene, multiplier=m)
+    start = _free_pose(kitchen.graph, mover.checker)
+    forward = []
+    for seed in range(300):
+        mover.reset(start, seed)
+        end = mover.step(MOVE_AHEAD, 1)
+        forward.append(end.x - start.x)  # heading 0
+    assert min(forward) >= 0  # (a sweep may stop it short, never behind where it stood)
+    assert np.std(forward) > 0.1  # the noise is five times LoCoBot's
+    # Up to M = 1.08 the bound never binds: the draws are LoCoBot's truncated normals as drawn.
+    for m in (0.5, 1.0, 1.08):
+        a = [gaussian.sample(np.random.default_rng(k), (-0.95 * length / m, None)) for k in range(200)]
+        b = [gaussian.sample(np.random.default_rng(k)) for k in range(200)]
+        assert np.array_equal(a, b)
