@@ -538,7 +538,9 @@ class PhysicsMover(Mover):
         other objects, as `bumper_trips` takes them (MuJoCo's distance between geoms; the
         objects carry no look-ahead of their own, so that resting ones cost nothing)."""
         m, d = self.model, self.data
-        box = self._boxes[k - 1][[0, 1, 3, 4]] + np.array([-1, -1, 1, 1]) * CONTACT_MARGIN
+        i = self._pushed_ids[k - 1]  # its box now: it may have moved since the action began
+        box = moved_aabb(self._corners[self.pushed_objects[k - 1]], d.xpos[i], d.xmat[i].reshape(3, 3))
+        box = box[[0, 1, 3, 4]] + np.array([-1, -1, 1, 1]) * CONTACT_MARGIN
         fixed = self._fixed_ids[(self._fixed_boxes[:, 0] <= box[2]) & (self._fixed_boxes[:, 2] >= box[0])
                                 & (self._fixed_boxes[:, 1] <= box[3]) & (self._fixed_boxes[:, 3] >= box[1])]
         others = [g for j, geoms in enumerate(self._object_geoms) if j + 1 != k for g in geoms]
