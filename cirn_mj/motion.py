@@ -23,12 +23,12 @@
   `CONTACT_MARGIN` (3 cm) of further travel along the heading: the obstacle's distance is
   below 3 cm times the cosine between its contact normal and the heading. So the base stops
   before it touches anything it closes on, at any angle, and never slides along a wall: it
-  moves on only past obstacles it runs parallel to or away from, without touching them. A
-  pushed object stops where it is when the base does, short of the obstacle (it coasts the
-  centimetre or two its friction allows); one pushed along a wall may touch it and slide on
-  it, pressed only by the small part of the push across the heading (no object overlaps a
-  wall or fixture by 1 cm: `python -m cirn_mj.eval.probe_physics`). The floor is no
-  obstacle; objects on furniture are fixed ones.
+  moves on only past obstacles it runs parallel to or away from, without touching them. The
+  objects it pushes stop with it, where they are, short of the obstacle (their velocity is
+  zeroed too); one pushed along a wall may touch it and slide on it, pressed only by the
+  small part of the push across the heading (no object overlaps a wall or fixture by 1 cm:
+  `python -m cirn_mj.eval.probe_physics`). The floor is no obstacle; objects on furniture are
+  fixed ones.
 
 Continuous poses need online rendering: `noisy` and `physics` run in `mode="online"` only.
 An episode still starts on a grid state, and the task's rules (success, reward) judge the
@@ -297,13 +297,9 @@ def is_pushable(instance) -> bool:
     return instance.cls in PUSHABLE and instance.support == "floor"
 
 
-def bumper_trips(contacts) -> bool:
-    """The bumper's rule (module docstring) on the contacts near the base: (owner1, owner2,
-    closing, distance) each, owners as `PhysicsMover._owner` codes them, `closing` the dot
-    product of the unit normal from 1 to 2 with the direction of travel. The base pushes the
-    objects it is closing on within `CONTACT_MARGIN`, and they push those they close on in
-    turn; it trips when any of them (the base too) would reach a fixed obstacle within
-    `CONTACT_MARGIN` of travel along the direction: distance < CONTACT_MARGIN * closing."""
+def pushed_by_base(contacts) -> set[int]:
+    """The objects (owner codes) the base pushes, given the contacts near it as `bumper_trips`
+    takes them: those it is closing on within `CONTACT_MARGIN`, and those they close on."""
     pushers, grew = {AGENT}, True
     while grew:
         grew = False
@@ -312,6 +308,16 @@ def bumper_trips(contacts) -> bool:
                 if p in pushers and o > AGENT and o not in pushers and c > 0:
                     pushers.add(o)
                     grew = True
+    return pushers - {AGENT}
+
+
+def bumper_trips(contacts) -> bool:
+    """The bumper's rule (module docstring) on the contacts near the base: (owner1, owner2,
+    closing, distance) each, owners as `PhysicsMover._owner` codes them, `closing` the dot
+    product of the unit normal from 1 to 2 with the direction of travel. It trips when the
+    base or an object it pushes (`pushed_by_base`) would reach a fixed obstacle within
+    `CONTACT_MARGIN` of travel along the direction: distance < CONTACT_MARGIN * closing."""
+    pushers = pushed_by_base(contacts) | {AGENT}
     return any(p in pushers and o == FIXED and c > 0 and dist < CONTACT_MARGIN * c
                for a, b, closing, dist in contacts
                for p, o, c in ((a, b, closing), (b, a, -closing)))
@@ -479,7 +485,8 @@ class PhysicsMover(Mover):
     def _move(self, speed: float) -> None:
         """MoveAhead: `speed` along the heading for MOVE_TIME, then SETTLE_TIME at zero command
         while the base coasts to rest, the bumper checked before every step of both (it brakes
-        the wheels: the base's velocity is zeroed, the command stays zero)."""
+        the wheels: the base's velocity and that of the objects it pushes are zeroed, and the
+        command stays zero)."""
         d, q, v, act = self.data, self._q, self._v, self._act
         mujoco.mj_collision(self.model, d)  # the contacts where the base starts, for the first check
         hold = int(round(MOVE_TIME / TIMESTEP))
@@ -487,10 +494,14 @@ class PhysicsMover(Mover):
         for k in range(int(round((MOVE_TIME + SETTLE_TIME) / TIMESTEP))):
             heading = d.qpos[q[2]]
             direction = (math.cos(heading), math.sin(heading))
-            if not self.bumped and self._blocked(direction):
+            stopped = None if self.bumped else self._blocked(direction)
+            if stopped is not None:  # the base and what it pushes stop where they are
                 self.bumped = True
                 self.bumped_at = (float(d.qpos[q[0]]), float(d.qpos[q[1]]))
                 d.qvel[v[0]] = d.qvel[v[1]] = 0.0
+                for k in stopped:
+                    adr = self.model.body_dofadr[self._pushed_ids[k - 1]]
+                    d.qvel[adr:adr + 6] = 0.0
             forward = speed if k < hold and not self.bumped else 0.0
             d.ctrl[act[0]], d.ctrl[act[1]] = forward * direction[0], forward * direction[1]
             self._steps(1)
@@ -504,19 +515,20 @@ class PhysicsMover(Mover):
             mujoco.mj_step(m, d)
             self.monitor(self)
 
-    def _blocked(self, direction: tuple[float, float]) -> bool:
-        """Whether the bumper trips (`bumper_trips`): on the base's contacts the last simulation
-        step found, and on the distances of the objects it pushes to what is near them."""
+    def _blocked(self, direction: tuple[float, float]) -> set[int] | None:
+        """The objects the base pushes if the bumper trips (`bumper_trips`), else None: on the
+        base's contacts the last simulation step found, and on the distances of the objects
+        it pushes to what is near them."""
         d = self.data
         n = d.ncon
         if n == 0:
-            return False
+            return None
         contact = d.contact  # the bindings make a new view of the list at every access
         geom = contact.geom[:n]
         mine = geom == self._agent_geom
         near = mine.any(axis=1)
         if not near.any():  # most steps: only the objects touch the floor they stand on
-            return False
+            return None
         first = mine[near, 0]
         other = np.where(first, geom[near, 1], geom[near, 0])
         # MuJoCo's contact normal points from geom1 to geom2: turn it to point away from the base.
@@ -531,7 +543,7 @@ class PhysicsMover(Mover):
             near_k = self._object_contacts(k, direction)
             found += near_k
             pushed |= {o for _, o, c, _ in near_k if o > AGENT and c > 0}
-        return bumper_trips(found)
+        return pushed_by_base(found) if bumper_trips(found) else None
 
     def _object_contacts(self, k: int, direction: tuple[float, float]) -> list[tuple]:
         """What is within `CONTACT_MARGIN` of pushable object k (owner code k): fixed geoms and
