@@ -423,3 +423,34 @@ def test_noisy_never_moves_backward_at_any_multiplier(kitchen):
         a = [gaussian.sample(np.random.default_rng(k), (-0.95 * length / m, None)) for k in range(200)]
         b = [gaussian.sample(np.random.default_rng(k)) for k in range(200)]
         assert np.array_equal(a, b)
+
+
+def test_physics_runs_repeat_and_a_monitor_changes_nothing(scene_cache):
+    """The same start and actions give the same run: after other episodes on the same mover,
+    on a fresh mover, whatever the seed, and with a monitor watching every step (which makes
+    the turns and looks run step by step)."""
+    cache = scene_cache(SCENES["bedroom"])  # a laundry hamper to push
+    graph = cache.graph
+    rng = np.random.default_rng(5)
+    start = Pose(*graph.pose_of(int(rng.integers(graph.n_states))))
+    actions = rng.choice([MOVE_AHEAD] * 3 + [ROTATE_LEFT, ROTATE_RIGHT, LOOK_DOWN, LOOK_UP], size=40)
+
+    def run(mover, seed=0):
+        mover.reset(start, seed)
+        return np.array([np.concatenate([[mover.step(int(a), k + 1).x], mover.data.qpos])
+                         for k, a in enumerate(actions)])
+
+    mover, fresh = PhysicsMover(cache.scene, 16), PhysicsMover(cache.scene, 16)
+    try:
+        first = run(mover)
+        mover.reset(Pose(*graph.pose_of(0)), 0)
+        for k in range(10):
+            mover.step(MOVE_AHEAD, k + 1)
+        assert np.array_equal(run(mover, seed=99), first)
+        steps = []
+        fresh.monitor = lambda m: steps.append(m.data.time)
+        assert np.array_equal(run(fresh), first)
+        assert len(steps) == 30 * len(actions)
+    finally:
+        mover.close()
+        fresh.close()
