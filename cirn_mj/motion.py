@@ -287,7 +287,8 @@ CONTACT_MARGIN = 0.03  # m
 # floor (`sim.AGENT_FLOOR_CLEARANCE`), and skipping that pair spares MuJoCo a test every step.
 FLOOR_BIT = 2
 FLOOR_GEOM = SHELL_PREFIX + "floor"
-# What each geom belongs to, for the bumper (`bumper_trips`): pushable object k is k + 1.
+# What each geom belongs to (`PhysicsMover.geom_owner`, for the bumper and the probe):
+# pushable object k (of `PhysicsMover.pushed_objects`) is k + 1.
 FIXED, FLOOR, AGENT = -1, -2, 0
 
 
@@ -313,7 +314,7 @@ def pushed_by_base(contacts) -> set[int]:
 
 def bumper_trips(contacts) -> bool:
     """The bumper's rule (module docstring) on the contacts near the base: (owner1, owner2,
-    closing, distance) each, owners as `PhysicsMover._owner` codes them, `closing` the dot
+    closing, distance) each, owners as `PhysicsMover.geom_owner` codes them, `closing` the dot
     product of the unit normal from 1 to 2 with the direction of travel. It trips when the
     base or an object it pushes (`pushed_by_base`) would reach a fixed obstacle within
     `CONTACT_MARGIN` of travel along the direction: distance < CONTACT_MARGIN * closing."""
@@ -407,8 +408,8 @@ class PhysicsMover(Mover):
         self._act = [m.actuator(f"{j}_velocity").id for j in AGENT_JOINTS[:3]] + [m.actuator("agent_tilt").id]
         self._agent_geom = m.geom(AGENT_GEOM).id
         self._pushed_ids = [m.body(b).id for b in self.pushed_objects]
-        self._owner = self._geom_owners()
-        self._object_geoms = [np.flatnonzero(self._owner == k + 1) for k in range(len(self._pushed_ids))]
+        self.geom_owner = self._geom_owners()  # per geom: AGENT, object k + 1, FLOOR or FIXED
+        self._object_geoms = [np.flatnonzero(self.geom_owner == k + 1) for k in range(len(self._pushed_ids))]
         self.renderer = SceneRenderer(scene, size, model=m, data=d)
         self._instance_of = {inst.body: k for k, inst in enumerate(scene.instances)}
         mujoco.mj_forward(m, d)
@@ -420,7 +421,7 @@ class PhysicsMover(Mover):
         # base's top: it is the tallest thing that moves) and their world boxes, which never move.
         from cirn_mj.sim import AGENT_FLOOR_CLEARANCE, AGENT_HALF_HEIGHT
 
-        fixed = np.flatnonzero((self._owner == FIXED) & ((m.geom_contype | m.geom_conaffinity) != 0))
+        fixed = np.flatnonzero((self.geom_owner == FIXED) & ((m.geom_contype | m.geom_conaffinity) != 0))
         boxes = geom_boxes(m, d, fixed)
         low = boxes[:, 2] < AGENT_FLOOR_CLEARANCE + 2 * AGENT_HALF_HEIGHT + CONTACT_MARGIN
         self._fixed_ids, self._fixed_boxes = fixed[low], boxes[low][:, [0, 1, 3, 4]]
@@ -533,7 +534,7 @@ class PhysicsMover(Mover):
         other = np.where(first, geom[near, 1], geom[near, 0])
         # MuJoCo's contact normal points from geom1 to geom2: turn it to point away from the base.
         closing = (contact.frame[:n][near, :2] @ np.asarray(direction)) * np.where(first, 1.0, -1.0)
-        found = [(AGENT, int(self._owner[g]), float(c), float(s))
+        found = [(AGENT, int(self.geom_owner[g]), float(c), float(s))
                  for g, c, s in zip(other, closing, contact.dist[:n][near])]
         pushed = {o for _, o, c, _ in found if o > AGENT and c > 0}
         done: set[int] = set()
@@ -569,7 +570,7 @@ class PhysicsMover(Mover):
                 else:  # touching: the direction between the two geoms' centres
                     normal = d.geom_xpos[g2][:2] - d.geom_xpos[g1][:2]
                     normal = normal / max(float(np.linalg.norm(normal)), 1e-12)
-                out.append((k, int(self._owner[g2]), float(normal @ np.asarray(direction)), float(dist)))
+                out.append((k, int(self.geom_owner[g2]), float(normal @ np.asarray(direction)), float(dist)))
         return out
 
     def _object_boxes(self) -> dict[int, np.ndarray]:

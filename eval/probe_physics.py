@@ -38,10 +38,10 @@ MOVED = 0.001  # m: an object that moved further in an action was pushed
 class _Watch:
     """The monitor: the deepest overlaps seen so far, from the contacts after each step."""
 
-    def __init__(self, mover):
+    def __init__(self):
         from cirn_mj.motion import AGENT, FIXED
 
-        self.mover, self.agent, self.fixed = mover, AGENT, FIXED
+        self.agent, self.fixed = AGENT, FIXED
         self.object_overlap, self.base_overlap, self.worst = 0.0, 0.0, None
 
     def __call__(self, mover) -> None:
@@ -53,7 +53,7 @@ class _Watch:
         dist = contact.dist[:n]
         if dist.min() >= 0:
             return
-        owner = mover._owner[contact.geom[:n]]
+        owner = mover.geom_owner[contact.geom[:n]]
         for (a, b), depth, geoms in zip(owner, -dist, contact.geom[:n]):
             if depth <= 0 or self.fixed not in (a, b):
                 continue
@@ -66,10 +66,11 @@ class _Watch:
                 self.worst = [m.geom(int(g)).name for g in geoms]
 
 
-def _starts(cache, mover, rng, count: int) -> list[tuple]:
+def _starts(cache, rng, count: int) -> list[tuple]:
     """`count` grid poses with a pushable object ahead, 0.3-1.5 m along the heading and within
     the base's swept width of its line (so that moving ahead meets it); random states where the
     room has none."""
+    from cirn_mj.motion import is_pushable
     from cirn_mj.sim import AGENT_RADIUS
 
     graph = cache.graph
@@ -77,8 +78,8 @@ def _starts(cache, mover, rng, count: int) -> list[tuple]:
     poses = np.array([graph.pose_of(int(s))[:3] for s in states])
     heading = np.radians(poses[:, 2])
     good = []
-    for box in mover._boxes.values():
-        centre, half = 0.5 * (box[:3] + box[3:]), 0.5 * (box[3:] - box[:3])
+    for inst in filter(is_pushable, cache.scene.instances):  # where each episode starts them
+        centre, half = 0.5 * (inst.lo + inst.hi), 0.5 * (inst.hi - inst.lo)
         dx, dy = centre[0] - poses[:, 0], centre[1] - poses[:, 1]
         along = dx * np.cos(heading) + dy * np.sin(heading)
         across = -dx * np.sin(heading) + dy * np.cos(heading)
@@ -97,12 +98,12 @@ def _room(name: str, actions: int, rng: np.random.Generator) -> dict:
 
     cache = load_scene_cache(name)
     mover = PhysicsMover(cache.scene, 16)
-    watch = _Watch(mover)
+    watch = _Watch()
     mover.monitor = watch
     choices = [MOVE_AHEAD] * 6 + [ROTATE_LEFT, ROTATE_RIGHT] * 2 + [LOOK_UP, LOOK_DOWN]
     pushes = bumps = left = done = 0
     try:
-        for start in _starts(cache, mover, rng, math.ceil(actions / EPISODE_ACTIONS)):
+        for start in _starts(cache, rng, math.ceil(actions / EPISODE_ACTIONS)):
             mover.reset(Pose(*start), 0)
             for step in range(1, min(EPISODE_ACTIONS, actions - done) + 1):
                 before = mover.object_poses()

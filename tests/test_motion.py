@@ -372,7 +372,7 @@ def test_a_pushed_can_is_not_pressed_into_the_wall(kitchen):
 
         def watch(mv):
             n = mv.data.ncon
-            owner = mv._owner[mv.data.contact.geom[:n]]
+            owner = mv.geom_owner[mv.data.contact.geom[:n]]
             for (a, b), dist in zip(owner, mv.data.contact.dist[:n]):
                 if {a, b} == {can_owner, FIXED}:
                     overlap.append(-dist)
