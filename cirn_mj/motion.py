@@ -14,7 +14,8 @@
   planar joints driven by velocity actuators through simulated time, the camera on a tilt
   joint under a position servo. MoveAhead holds a velocity command along the heading, a turn
   a yaw-rate command. Garbage cans and laundry hampers standing on the floor (`is_pushable`)
-  are free bodies the base can push, and the views show them where they end up.
+  are free bodies the base can push, and the views show them where they end up; at rest
+  they sleep (MuJoCo's sleeping islands) until something touches them.
 
   The bumper (`bumper_trips`), checked before every simulation step of a MoveAhead and of
   the coasting after it, stops the base (its velocity zeroed, the command zero for the rest
