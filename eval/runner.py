@@ -103,7 +103,8 @@ def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batc
     `perception`: what the agent observes ("gt", "noisy:3", `cirn_mj.robustness.perception`); its noise
     is keyed by each episode's seed, so both engines and both modes give the same records.
     `motion`: how actions move the agent ("grid", "noisy[:M]", "physics"; `cirn_mj.robustness.motion`);
-    the last two run online and one by one, their noise keyed by the episode's seed too."""
+    the last two run online and one by one; `noisy`'s noise is keyed by the episode's seed
+    too, and `physics` has none (it ignores the seed)."""
     from cirn_mj.robustness.motion import check_motion_mode, load_motion
 
     motion = load_motion(motion)

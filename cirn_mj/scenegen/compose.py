@@ -20,9 +20,9 @@ from dataclasses import dataclass, field
 from cirn_mj.scenegen.meshes import mesh_assets
 from cirn_mj.scenegen.shell import DOOR_HEIGHT, WALL_HEIGHT, WALL_THICKNESS
 from cirn_mj.scenegen.spec import SceneLayout
+from cirn_mj.world.scene import SHELL_PREFIX
 
 OBJECT_GROUP = 1  # object geoms; the shell is group 0
-SHELL_PREFIX = "shell_"
 NUMBER_FORMAT = "%.6g"  # dm_control's precision 6
 
 # Each element's attributes in the MJCF schema's order (dm_control's, which orders them on

@@ -28,6 +28,9 @@ from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY, check_room_type
 from cirn_mj.world.scene_sets import CANONICAL, find_room, room_location
 
 MANIFEST_FORMAT = 1
+# The shell's geoms (floor, ceiling, walls, lintels, doors) are named with this prefix, in the
+# world body; the generator writes them so, and physics and the viewer find them by it.
+SHELL_PREFIX = "shell_"
 
 _SCENE_KEYS = ("format", "name", "room_type", "seed", "split", "footprint", "bounds", "instances")
 _INSTANCE_KEYS = ("body", "class", "class_id", "kind", "support", "aabb")
