@@ -40,11 +40,12 @@ import inspect
 import json
 import os
 import sys
+from pathlib import Path
 
 from cirn_mj.core.errors import CirnError
+from cirn_mj.core.provenance import machine
 from cirn_mj.eval.compare_generation import older_checkout, worker
 from cirn_mj.eval.script_output import add_output_arguments, print_result
-from cirn_mj.core.provenance import machine
 
 EPISODE = 30  # training's episode length (rules.TRAIN_STEPS; not imported, as in the worker)
 CANONICAL_TEST_ROOMS = 40

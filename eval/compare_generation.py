@@ -39,9 +39,8 @@ import tempfile
 from pathlib import Path
 
 from cirn_mj.core.errors import CirnError
-from cirn_mj.eval.script_output import add_output_arguments, print_result
 from cirn_mj.core.provenance import machine
-
+from cirn_mj.eval.script_output import add_output_arguments, print_result
 
 
 def room_digest(room) -> str:

@@ -70,8 +70,8 @@ def _starts(cache, rng, count: int) -> list[tuple]:
     """`count` grid poses with a pushable object ahead, 0.3-1.5 m along the heading and within
     the base's swept width of its line (so that moving ahead meets it); random states where the
     room has none."""
-    from cirn_mj.robustness.motion import is_pushable
     from cirn_mj.render.sim import AGENT_RADIUS
+    from cirn_mj.robustness.motion import is_pushable
 
     graph = cache.graph
     states = np.arange(0, graph.n_states, 2)  # horizon 0
@@ -91,10 +91,10 @@ def _starts(cache, rng, count: int) -> list[tuple]:
 
 def _room(name: str, actions: int, rng: np.random.Generator) -> dict:
     """Probe one room with `actions` random actions (`EPISODE_ACTIONS` an episode)."""
-    from cirn_mj.robustness.motion import PhysicsMover
     from cirn_mj.nav.navcache import load_scene_cache
-    from cirn_mj.spec.rules import LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
     from cirn_mj.render.sim import Pose
+    from cirn_mj.robustness.motion import PhysicsMover
+    from cirn_mj.spec.rules import LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
 
     cache = load_scene_cache(name)
     mover = PhysicsMover(cache.scene, 16)

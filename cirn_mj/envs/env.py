@@ -30,18 +30,19 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.error import ResetNeeded
 
-from cirn_mj.spec import rules
-from cirn_mj.spec.embeddings import load_embeddings
 from cirn_mj.core.errors import CirnError, unknown
 from cirn_mj.nav.navcache import SceneCache, load_scene_cache
+from cirn_mj.nav.navgraph import (DEFAULT_START_RULE, HEADINGS, HORIZONS, STATES_PER_CELL,
+                                  UNREACHABLE, NavGraph, check_start_rule)
+from cirn_mj.render.sim import IMAGE_SIZE, Pose
 from cirn_mj.robustness.motion import check_motion_mode, load_motion, make_mover
 from cirn_mj.robustness.perception import as_perception
-from cirn_mj.nav.navgraph import (DEFAULT_START_RULE, HEADINGS, HORIZONS, STATES_PER_CELL, UNREACHABLE,
-                              NavGraph, check_start_rule)
-from cirn_mj.spec.rules import ACTIONS, MAX_DETECTIONS, N_ACTIONS, BadAction, episode_length, eval_steps
-from cirn_mj.world.scene import available_scenes
-from cirn_mj.render.sim import IMAGE_SIZE, Pose
+from cirn_mj.spec import rules
+from cirn_mj.spec.embeddings import load_embeddings
+from cirn_mj.spec.rules import (ACTIONS, MAX_DETECTIONS, N_ACTIONS, BadAction, episode_length,
+                                eval_steps)
 from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS, VOCABULARY
+from cirn_mj.world.scene import available_scenes
 
 RESET_OPTIONS = ("scene", "target", "start", "max_steps", "episode_seed")
 

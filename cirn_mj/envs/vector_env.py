@@ -33,12 +33,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from cirn_mj.spec import rules
-from cirn_mj.spec.embeddings import load_embeddings
 from cirn_mj.core.errors import CirnError
 from cirn_mj.nav.navcache import load_scene_cache, visible_instances
 from cirn_mj.nav.navgraph import DEFAULT_START_RULE, UNREACHABLE, NavGraph, check_start_rule
 from cirn_mj.robustness.perception import as_perception
+from cirn_mj.spec import rules
+from cirn_mj.spec.embeddings import load_embeddings
 from cirn_mj.spec.rules import MAX_DETECTIONS, episode_length
 from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 

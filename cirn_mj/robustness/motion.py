@@ -47,9 +47,9 @@ import mujoco
 import numpy as np
 
 from cirn_mj.core.errors import CirnError, unknown
+from cirn_mj.render.sim import AGENT_GEOM, AGENT_JOINTS, AGENT_RADIUS, Pose, add_agent
 from cirn_mj.spec.rules import DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT
 from cirn_mj.world.scene import SHELL_PREFIX, Scene
-from cirn_mj.render.sim import AGENT_GEOM, AGENT_JOINTS, AGENT_RADIUS, Pose, add_agent
 
 MOTIONS = ("grid", "noisy", "physics")
 MOVE_STEP = 0.25  # metres of a MoveAhead along an axis (the grid's step)

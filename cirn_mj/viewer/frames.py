@@ -35,8 +35,7 @@ from cirn_mj.envs.env import pack_detections
 from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.nav.navcache import SceneCache, load_scene_cache
 from cirn_mj.render.sim import IMAGE_SIZE, Pose, SceneRenderer
-# the physics mover's boxing of a moved body
-from cirn_mj.robustness.motion import body_corners, moved_aabb
+from cirn_mj.robustness.motion import body_corners, moved_aabb  # physics' boxing of moved bodies
 from cirn_mj.robustness.perception import PerceptionModel, load_perception
 from cirn_mj.spec.rules import view_sees_target
 from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY
