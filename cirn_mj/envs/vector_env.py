@@ -31,6 +31,8 @@ starts new ones in their slots.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 import numpy as np
 
 from cirn_mj.core.errors import CirnError
@@ -41,6 +43,20 @@ from cirn_mj.spec import rules
 from cirn_mj.spec.embeddings import load_embeddings
 from cirn_mj.spec.rules import MAX_DETECTIONS, episode_length
 from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS, VOCABULARY
+
+
+@dataclass
+class _SceneRows:
+    """The flat tables' rows as `VectorObjectNavEnv` builds them, scene after scene."""
+
+    next_state: _Rows
+    per_target: _Rows
+    records: _Rows
+    counts: _Rows
+    starts: _Rows
+    n_columns: int
+    best_dtype: np.dtype
+    offsets: list[int] = field(default_factory=lambda: [0])
 
 
 class VectorObjectNavEnv:
@@ -60,6 +76,8 @@ class VectorObjectNavEnv:
         `max_steps`: episode length (None: the evaluation lengths, 100 or 200 by room type;
         or a dict from room type to length). `perception`: what the agents observe
         (`cirn_mj.robustness.perception`, "gt" or e.g. "noisy:3"); rewards and success stay ground truth."""
+        from cirn_mj.scenegen.prepare import prepare_scenes
+
         if num_envs < 1:
             raise CirnError(f"num_envs must be at least 1, got {num_envs}")
         self.num_envs = int(num_envs)
@@ -68,79 +86,94 @@ class VectorObjectNavEnv:
         self.autoreset = bool(autoreset)
         self.perception = as_perception(perception)
         targets = dict(TARGETS if targets is None else targets)
-        embeddings = embeddings or load_embeddings()
         self.rng = np.random.default_rng(seed)
-        # The target classes in play, and each class's similarity to each of them.
+        self._similarity_tables(targets, embeddings or load_embeddings())
+        prepare_scenes(self.scenes, cache_directory, caches=False, progress=False)
+        draw = self._build_tables(targets, max_steps, cache_directory)
+        self._index_draws(draw, targets)
+        self._episode_arrays()
+
+    def _similarity_tables(self, targets: dict, embeddings) -> None:
+        """The target classes in play, and each vocabulary class's similarity to each."""
         self.target_classes = sorted({CLASS_ID[c] for cs in targets.values() for c in cs})
         if not self.target_classes:
             raise CirnError("no target classes given")
-        t_index = {c: i for i, c in enumerate(self.target_classes)}
         sim = np.stack([embeddings.similarities(VOCABULARY[c], VOCABULARY)
                         for c in self.target_classes]).astype(np.float32)  # (T, V)
         # (T, V + 1): the last column, -inf, is the best similarity of an empty view (and
         # what a padding detection's class -1 reads).
         self._sim = np.concatenate([sim, np.full((len(sim), 1), rules.NOTHING_IN_VIEW, np.float32)], axis=1)
-        lookups = [_exact_lookup(row) for row in sim]
+        self._sim_rows = sim
+        self._lookups = [_exact_lookup(row) for row in sim]
+
+    def _build_tables(self, targets: dict, max_steps, cache_directory) -> list[list[tuple]]:
+        """Every scene's rows of the flat tables, one cache at a time (kept only as the compact
+        rows: thousands of rooms fit); each scene's episode draws (target, first start, starts)."""
         # A room's columns are its room type's distinct targets: as wide as the widest type.
         n_columns = max(len({CLASS_ID[c] for c in cs}) for cs in targets.values())
         self._column = np.full((len(self.scenes), len(self.target_classes)), -1, dtype=np.int8)
         best_dtype = _index_dtype(len(VOCABULARY))
-
-        offsets, draw = [0], []
         self._cells, self._instance_class, self._n_instances = [], [], []
-        next_state = _Rows((5,), np.int32)
         # Goal distances fit int8 in today's rooms (at most 30 actions); a room needing more
         # widens the table.
-        per_target = _Rows((n_columns,), np.dtype([("dist", np.int8), ("best", best_dtype)]))
-        records, counts_rows, starts = _Rows((self.ROW,), np.int16), _Rows((), np.uint8), _Rows((), np.int32)
+        rows = _SceneRows(next_state=_Rows((5,), np.int32),
+                          per_target=_Rows((n_columns,), np.dtype([("dist", np.int8), ("best", best_dtype)])),
+                          records=_Rows((self.ROW,), np.int16), counts=_Rows((), np.uint8),
+                          starts=_Rows((), np.int32), n_columns=n_columns, best_dtype=best_dtype)
         self.scene_max_steps = np.empty(len(self.scenes), dtype=np.int32)
-        from cirn_mj.scenegen.prepare import prepare_scenes
-
-        prepare_scenes(self.scenes, cache_directory, caches=False, progress=False)
-        # One cache at a time, kept only as the compact rows below: thousands of rooms fit.
+        draw = []
         for k, name in enumerate(self.scenes):
             cache = load_scene_cache(name, cache_directory)
-            g = cache.graph
-            base, n = offsets[-1], g.n_states
-            next_state.add((g.next_state.astype(np.int64) + base).astype(self._state_dtype(base + n)))
-            offsets.append(base + n)
-            # What `graph(k)` needs beyond the tables (a few bytes a state).
-            self._cells.append(np.array(g.cells))
-            self._instance_class.append(np.array(g.instance_class))
-            self._n_instances.append(g.visible.shape[1])
-            inst, boxes, pixels, distance, det_offsets = self._truncated_detections(cache)
-            counts = np.diff(det_offsets)
-            cls = g.instance_class[inst]
-            records.add(self._detection_rows(cls, inst, boxes, pixels, distance))
-            counts_rows.add(counts.astype(np.uint8))  # at most MAX_DETECTIONS (48) a view
-            allowed = [t for t in targets.get(cache.scene.room_type, ()) if CLASS_ID[t] in g.instance_class]
-            dist = np.full((n, n_columns), UNREACHABLE, dtype=np.int32)
-            best = np.full((n, n_columns), len(VOCABULARY), dtype=best_dtype)
-            rows = np.repeat(np.arange(n), counts)  # the state of each detection
-            for c in dict.fromkeys(CLASS_ID[t] for t in allowed):  # distinct, in order
-                ti, j = t_index[c], int((self._column[k] >= 0).sum())
-                self._column[k, ti] = j
-                dist[:, j] = g.distances_to(rules.views_seeing(cls, distance, rows, n, c))
-                # Best similarity in view (-inf: nothing in view), kept as the class giving it.
-                best[:, j] = lookups[ti](rules.best_similarity(sim[ti], cls, det_offsets))
-            rows_of = np.empty((n, n_columns), dtype=[("dist", _signed_dtype(dist.max(initial=0))),
-                                                       ("best", best_dtype)])
-            rows_of["dist"], rows_of["best"] = dist, best
-            per_target.add(rows_of)
-            draw.append([])
-            for t in allowed:  # as drawn before: repeated targets count twice
-                ti = t_index[CLASS_ID[t]]
-                s = g.start_states(dist[:, self._column[k, ti]], self.start_rule) + base
-                if len(s):
-                    draw[-1].append((ti, starts.n, len(s)))
-                    starts.add(s.astype(self._state_dtype(base + n)))
+            draw.append(self._add_scene(k, cache, targets, rows))
             self.scene_max_steps[k] = episode_length(max_steps, cache.scene.room_type)
+        self.state_offsets = np.array(rows.offsets, dtype=np.int64)
+        self.next_state = rows.next_state.array()
+        self._per_target = rows.per_target.array()
+        self._flatten_detections(rows.records, rows.counts)
+        self._starts = rows.starts.array()
+        return draw
 
-        self.state_offsets = np.array(offsets, dtype=np.int64)
-        self.next_state = next_state.array()
-        self._per_target = per_target.array()
-        self._flatten_detections(records, counts_rows)
-        # Episode draws: per scene its targets; per (scene, target) its starts, flat.
+    def _add_scene(self, k: int, cache, targets: dict, rows: _SceneRows) -> list[tuple]:
+        """Scene k's transitions, detections and per-target rows; its draws."""
+        g = cache.graph
+        base, n = rows.offsets[-1], g.n_states
+        rows.next_state.add((g.next_state.astype(np.int64) + base).astype(self._state_dtype(base + n)))
+        rows.offsets.append(base + n)
+        # What `graph(k)` needs beyond the tables (a few bytes a state).
+        self._cells.append(np.array(g.cells))
+        self._instance_class.append(np.array(g.instance_class))
+        self._n_instances.append(g.visible.shape[1])
+        inst, boxes, pixels, distance, det_offsets = self._truncated_detections(cache)
+        counts = np.diff(det_offsets)
+        cls = g.instance_class[inst]
+        rows.records.add(self._detection_rows(cls, inst, boxes, pixels, distance))
+        rows.counts.add(counts.astype(np.uint8))  # at most MAX_DETECTIONS (48) a view
+        allowed = [t for t in targets.get(cache.scene.room_type, ()) if CLASS_ID[t] in g.instance_class]
+        dist = np.full((n, rows.n_columns), UNREACHABLE, dtype=np.int32)
+        best = np.full((n, rows.n_columns), len(VOCABULARY), dtype=rows.best_dtype)
+        state_of = np.repeat(np.arange(n), counts)  # the state of each detection
+        t_index = {c: i for i, c in enumerate(self.target_classes)}
+        for c in dict.fromkeys(CLASS_ID[t] for t in allowed):  # distinct, in order
+            ti, j = t_index[c], int((self._column[k] >= 0).sum())
+            self._column[k, ti] = j
+            dist[:, j] = g.distances_to(rules.views_seeing(cls, distance, state_of, n, c))
+            # Best similarity in view (-inf: nothing in view), kept as the class giving it.
+            best[:, j] = self._lookups[ti](rules.best_similarity(self._sim_rows[ti], cls, det_offsets))
+        rows_of = np.empty((n, rows.n_columns), dtype=[("dist", _signed_dtype(dist.max(initial=0))),
+                                                       ("best", rows.best_dtype)])
+        rows_of["dist"], rows_of["best"] = dist, best
+        rows.per_target.add(rows_of)
+        draws = []
+        for t in allowed:  # as drawn before: repeated targets count twice
+            ti = t_index[CLASS_ID[t]]
+            s = g.start_states(dist[:, self._column[k, ti]], self.start_rule) + base
+            if len(s):
+                draws.append((ti, rows.starts.n, len(s)))
+                rows.starts.add(s.astype(self._state_dtype(base + n)))
+        return draws
+
+    def _index_draws(self, draw: list[list[tuple]], targets: dict) -> None:
+        """Episode draws: per scene its targets; per (scene, target) its starts, flat."""
         self._n_targets = np.array([len(d) for d in draw], dtype=np.int64)
         self._drawable = np.flatnonzero(self._n_targets > 0)
         if not len(self._drawable):
@@ -153,13 +186,14 @@ class VectorObjectNavEnv:
         for k, d in enumerate(draw):
             for j, (ti, off, cnt) in enumerate(d):
                 self._targets_of[k, j], self._start_off[k, j], self._start_cnt[k, j] = ti, off, cnt
-        self._starts = starts.array()
         self._target_ids = np.array(self.target_classes, dtype=np.int32)
         self._target_names = np.array([VOCABULARY[c] for c in self.target_classes])
 
+    def _episode_arrays(self) -> None:
+        """Each env's episode: scene, target (an index into `target_classes`), state, steps."""
         n = self.num_envs
         self.scene = np.zeros(n, dtype=np.int64)
-        self.target = np.zeros(n, dtype=np.int64)  # index into target_classes
+        self.target = np.zeros(n, dtype=np.int64)
         self.state = np.zeros(n, dtype=np.int64)
         self.steps = np.zeros(n, dtype=np.int64)
         self.best_sim = np.zeros(n, dtype=np.float32)
