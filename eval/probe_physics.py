@@ -39,7 +39,7 @@ class _Watch:
     """The monitor: the deepest overlaps seen so far, from the contacts after each step."""
 
     def __init__(self):
-        from cirn_mj.robustness.motion import AGENT, FIXED
+        from cirn_mj.robustness.physics import AGENT, FIXED
 
         self.agent, self.fixed = AGENT, FIXED
         self.object_overlap, self.base_overlap, self.worst = 0.0, 0.0, None
@@ -71,7 +71,7 @@ def _starts(cache, rng, count: int) -> list[tuple]:
     the base's swept width of its line (so that moving ahead meets it); random states where the
     room has none."""
     from cirn_mj.render.sim import AGENT_RADIUS
-    from cirn_mj.robustness.motion import is_pushable
+    from cirn_mj.robustness.physics import is_pushable
 
     graph = cache.graph
     states = np.arange(0, graph.n_states, 2)  # horizon 0
@@ -93,7 +93,7 @@ def _room(name: str, actions: int, rng: np.random.Generator) -> dict:
     """Probe one room with `actions` random actions (`EPISODE_ACTIONS` an episode)."""
     from cirn_mj.nav.navcache import load_scene_cache
     from cirn_mj.render.sim import Pose
-    from cirn_mj.robustness.motion import PhysicsMover
+    from cirn_mj.robustness.physics import PhysicsMover
     from cirn_mj.spec.rules import LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
 
     cache = load_scene_cache(name)

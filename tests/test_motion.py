@@ -11,8 +11,8 @@ import pytest
 
 from cirn_mj.envs.env import ObjectNavEnv
 from cirn_mj.core.errors import CirnError
-from cirn_mj.robustness.motion import (CONTACT_MARGIN, LOCOBOT_LINEAR, LOCOBOT_ROTATIONAL, STOP_TOLERANCE, NoisyMover,
-                            PhysicsMover, load_motion)
+from cirn_mj.robustness.motion import LOCOBOT_LINEAR, LOCOBOT_ROTATIONAL, STOP_TOLERANCE, NoisyMover, load_motion
+from cirn_mj.robustness.physics import CONTACT_MARGIN, PhysicsMover
 from cirn_mj.nav.navgraph import CollisionChecker
 from cirn_mj.spec.rules import LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
 from cirn_mj.render.sim import Pose
@@ -254,7 +254,7 @@ def test_grid_motion_gives_todays_records_from_either_engine(kitchen):
 def test_every_pushable_class_stands_on_a_floor_and_the_viewer_asks_motion():
     import json
 
-    from cirn_mj.robustness import motion
+    from cirn_mj.robustness import physics
     from cirn_mj.core.paths import scenes_dir
     from cirn_mj.world.scene import load_scene
     from cirn_mj.viewer.room import pushable_bodies
@@ -263,12 +263,12 @@ def test_every_pushable_class_stands_on_a_floor_and_the_viewer_asks_motion():
     for path in sorted(scenes_dir().glob("*_t*_*.json")):
         manifest = json.loads(path.read_text())
         on_floor |= {i["class"] for i in manifest["instances"] if i["support"] == "floor"}
-    assert set(motion.PUSHABLE) <= on_floor, set(motion.PUSHABLE) - on_floor
+    assert set(physics.PUSHABLE) <= on_floor, set(physics.PUSHABLE) - on_floor
     scene = load_scene(KITCHEN)
-    assert pushable_bodies(scene) == motion.physics_spec(scene)[1] == ("GarbageCan_0",)
-    # One rule: the viewer's answer follows motion's.
+    assert pushable_bodies(scene) == physics.physics_spec(scene)[1] == ("GarbageCan_0",)
+    # One rule: the viewer's answer follows physics'.
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(motion, "is_pushable", lambda instance: False)
+        mp.setattr(physics, "is_pushable", lambda instance: False)
         assert pushable_bodies(scene) == ()
 
 
@@ -286,7 +286,7 @@ def test_every_pushable_class_stands_on_a_floor_and_the_viewer_asks_motion():
     ([(0, 1, 0.9, 0.0), (1, -2, 1.0, -0.001)], False),  # the floor is no obstacle
 ])
 def test_the_bumper_rule(contacts, trips):
-    from cirn_mj.robustness.motion import bumper_trips
+    from cirn_mj.robustness.physics import bumper_trips
 
     assert bumper_trips(contacts) is trips
 
@@ -295,7 +295,7 @@ def _one_wall(mover):
     """Make the mover's room one wall (the longest piece of the shell): every other geom but
     the floor stops colliding. Returns the wall's id, its inner face's inward normal and a
     point of that face, and the unit vector along it."""
-    from cirn_mj.robustness.motion import geom_boxes
+    from cirn_mj.robustness.physics import geom_boxes
 
     m, d = mover.model, mover.data
     walls = [g for g in range(m.ngeom) if m.geom(g).name.startswith("shell_wall")]
@@ -365,7 +365,7 @@ def test_a_pushed_can_is_not_pressed_into_the_wall(kitchen):
     centre = 0.5 * (can.lo + can.hi)[:2]
     mover = PhysicsMover(scene, 16)
     try:
-        from cirn_mj.robustness.motion import FIXED
+        from cirn_mj.robustness.physics import FIXED
 
         overlap = []
         can_owner = 1 + mover.pushed_objects.index("GarbageCan_0")

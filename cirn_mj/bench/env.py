@@ -78,7 +78,7 @@ MOTIONS = ("grid", "noisy", "physics")
 def _motion_rates(scenes: list[str], actions: np.ndarray) -> dict:
     """Online actions per second under each motion model, in alternating blocks, and the
     physics simulation's own milliseconds per action."""
-    from cirn_mj.robustness.motion import PhysicsMover
+    from cirn_mj.robustness.physics import PhysicsMover
 
     envs = {m: ObjectNavEnv(scenes=scenes, mode="online", max_steps=10 ** 9, motion=m) for m in MOTIONS}
     seconds = dict.fromkeys(MOTIONS, 0.0)

@@ -35,7 +35,7 @@ from cirn_mj.envs.env import pack_detections
 from cirn_mj.eval.records import EpisodeRecord
 from cirn_mj.nav.navcache import SceneCache, load_scene_cache
 from cirn_mj.render.sim import IMAGE_SIZE, Pose, SceneRenderer
-from cirn_mj.robustness.motion import body_corners, moved_aabb  # physics' boxing of moved bodies
+from cirn_mj.robustness.physics import body_corners, moved_aabb  # how physics boxes moved bodies
 from cirn_mj.robustness.perception import PerceptionModel, load_perception
 from cirn_mj.spec.rules import view_sees_target
 from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY
@@ -222,7 +222,7 @@ class _Home:
     pos: np.ndarray  # model.body_pos (its world position: a child of the world body)
     quat: np.ndarray  # model.body_quat
     aabb: np.ndarray  # the instance's AABB there
-    corners: np.ndarray  # its corners in the body's frame there (`motion.body_corners`)
+    corners: np.ndarray  # its corners in the body's frame there (`physics.body_corners`)
 
 
 class MovedObjects:
@@ -231,7 +231,7 @@ class MovedObjects:
     The viewer's model has the pushable objects as plain bodies without joints, children of
     the world body, so each one's world pose is its `body_pos` / `body_quat`: `place` writes
     them, runs `mj_kinematics` and `SceneRenderer.sync` with the moved instances' AABBs (boxed
-    as the physics mover boxes them, `motion.moved_aabb`), so detections, their distances
+    as the physics mover boxes them, `physics.moved_aabb`), so detections, their distances
     and `render_rgb` (which rebuilds its scene from the same model and data) show the bodies
     there. Bodies at their home pose are left alone, so a step where nothing moved renders
     exactly as a grid view does; `place({})` puts everything back."""

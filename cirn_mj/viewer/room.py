@@ -11,7 +11,7 @@ step's messages only inside a redraw: merged, a slider step in headless Chromium
 WebGL) took about a fifth less time here (`cirn-mj bench-view`), and the picture is the same.
 Nothing in the viewer picks or highlights single objects, which would need them apart.
 
-The exception is what the agent can push under physics motion (`motion.is_pushable`: garbage
+The exception is what the agent can push under physics motion (`physics.is_pushable`: garbage
 cans and laundry hampers standing on the floor, at most a few a room): each such body is kept
 out of the merged meshes as its own small mesh under a frame node `/room/objects/<body>` at
 the body's pose, and `RoomView.place` moves those frames to where a record's track says the
@@ -132,11 +132,11 @@ def _cut_down(model: mujoco.MjModel, g: int) -> None:
 
 
 def pushable_bodies(scene: Scene) -> tuple[str, ...]:
-    """The bodies that physics motion lets the agent push (`motion.is_pushable`, the test
-    `motion.physics_spec` frees them by)."""
-    from cirn_mj.robustness import motion
+    """The bodies that physics motion lets the agent push (`physics.is_pushable`, the test
+    `physics.physics_spec` frees them by)."""
+    from cirn_mj.robustness import physics
 
-    return tuple(i.body for i in scene.instances if motion.is_pushable(i))
+    return tuple(i.body for i in scene.instances if physics.is_pushable(i))
 
 
 def _shown_geoms(model: mujoco.MjModel) -> dict[str, list[int]]:
