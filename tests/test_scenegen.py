@@ -54,6 +54,8 @@ def test_the_simulator_is_pinned_to_what_made_the_scenes():
         assert f'"{package}=={version}"' in pyproject, f"pyproject.toml must pin {package}=={version}"
     _same_simulator()
     assert installed_version("mujoco") == PINNED["mujoco"]
+    assert installed_version("trimesh") == PINNED["trimesh"]  # the meshes' bytes
+    assert "dm-control" not in pyproject and "dm_control" not in pyproject  # not a scene writer
 
 
 def test_a_simulator_mismatch_is_one_sentence(monkeypatch):

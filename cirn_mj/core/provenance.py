@@ -3,8 +3,10 @@
 The simulator is part of the benchmark. The committed scenes were settled by MuJoCo's
 physics, the caches were rendered by its renderer and the checkpoints were trained on
 those caches, so a different MuJoCo can change the scene bytes and, through them, every
-number downstream. `pyproject.toml` pins `mujoco` to `PINNED`; the canonical scene index and every cache key
-record the MuJoCo version that made them, and `simulator_mismatch` turns a mismatch into one
+number downstream. The meshes (`scenegen.meshes`) are trimesh's tessellations, whose vertices
+are scene bytes too. `pyproject.toml` pins both to `PINNED` (dm-control is no dependency: the
+MJCF text is the project's own, `scenegen.compose`); the canonical scene index and every cache
+key record the MuJoCo version that made them, and `simulator_mismatch` turns a mismatch into one
 sentence naming both versions instead of a diff at some byte of an MJCF file.
 """
 
@@ -16,7 +18,7 @@ from importlib import metadata
 
 # The versions the committed scenes, caches, episodes and checkpoints were made with.
 # Keep in step with pyproject.toml (a test checks the two agree).
-PINNED = {"mujoco": "4.0.1"}
+PINNED = {"mujoco": "4.0.1", "trimesh": "5.2.5"}
 # Versions that bear on results without being pinned exactly: recorded beside results.
 RESULT_PACKAGES = ("mujoco", "numpy", "numba", "torch")
 
