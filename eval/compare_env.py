@@ -120,21 +120,25 @@ def check_digests(vector, cached, rng, steps: int, seed: int) -> dict:
     return {key: h.hexdigest() for key, h in sorted(digests.items())}
 
 
-# Runs in each version's tree (the functions above go along as source, so both use these):
-# builds both envs, reports the check's digests, then times what each input line asks for.
-_WORKER = "\n".join(inspect.getsource(f) for f in (
-    digest_step, vector_actions, cached_actions, step_cached, check_digests)) + r"""
-import json, resource, sys, time
-import numpy as np
+# Both workers import the envs of their own tree, whichever layout it has, asked of the tree's
+# folder: an editable install's finder would hand a tree from before the subpackages (before
+# 2026-12-24) the installed checkout's modules.
+_IMPORT_ENVS = r"""
 import os, cirn_mj
-# Either layout, asked of this tree's own folder: an editable install's finder would hand a
-# tree from before the subpackages (before 2026-12-24) the installed checkout's modules.
 if os.path.isdir(os.path.join(os.path.dirname(cirn_mj.__file__), "envs")):
     from cirn_mj.envs.env import ObjectNavEnv
     from cirn_mj.envs.vector_env import VectorObjectNavEnv
 else:
     from cirn_mj.env import ObjectNavEnv
     from cirn_mj.vector_env import VectorObjectNavEnv
+"""
+
+# Runs in each version's tree (the functions above go along as source, so both use these):
+# builds both envs, reports the check's digests, then times what each input line asks for.
+_WORKER = "\n".join(inspect.getsource(f) for f in (
+    digest_step, vector_actions, cached_actions, step_cached, check_digests)) + _IMPORT_ENVS + r"""
+import json, resource, sys, time
+import numpy as np
 config = json.loads(sys.argv[1])
 start = time.perf_counter()
 cached = ObjectNavEnv(mode="cached", max_steps=config["episode"])
@@ -168,14 +172,9 @@ for line in sys.stdin:
 
 # A fresh process per version: the peak memory of a VectorObjectNavEnv over N room entries
 # (the canonical train rooms, repeated to N: the tables of N rooms of their size).
-_MEMORY_WORKER = r"""
-import json, os, resource, sys, time
+_MEMORY_WORKER = _IMPORT_ENVS + r"""
+import json, resource, sys, time
 import numpy as np
-import cirn_mj
-if os.path.isdir(os.path.join(os.path.dirname(cirn_mj.__file__), "envs")):
-    from cirn_mj.envs.vector_env import VectorObjectNavEnv
-else:
-    from cirn_mj.vector_env import VectorObjectNavEnv
 from pathlib import Path
 n = int(sys.argv[1])
 train = sorted(p.stem for p in Path("scenes_xml").glob("*_train_*.xml"))  # (the tree's own)

@@ -14,14 +14,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from cirn_mj.world.scene_sets import CANONICAL, Room, find_room
+from cirn_mj.world.scene_sets import CANONICAL, Room, find_room, load_scene_set
 
 
 def missing_set_rooms(names) -> dict[str, list[Room]]:
     """The rooms among `names` of non-canonical scene sets whose files are not on disk yet,
     by set (in the order first named; each room once)."""
-    from cirn_mj.world.scene_sets import load_scene_set
-
     by_set: dict[str, list[Room]] = {}
     seen: set[str] = set()
     for name in names:

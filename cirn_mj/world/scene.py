@@ -25,7 +25,7 @@ from cirn_mj.core.errors import CirnError, unknown
 from cirn_mj.core.geometry import point_in_polygon
 from cirn_mj.core.paths import scenes_dir
 from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY, check_room_type
-from cirn_mj.world.scene_sets import CANONICAL, find_room, room_location
+from cirn_mj.world.scene_sets import room_location
 
 MANIFEST_FORMAT = 1
 # The shell's geoms (floor, ceiling, walls, lintels, doors) are named with this prefix, in the
@@ -62,13 +62,13 @@ def resolve_scene(name_or_path: str | os.PathLike) -> Path:
         candidate = scenes_dir() / f"{path.name}.xml"
         if candidate.is_file():
             return candidate
-        room = find_room(path.name)  # a room of a generated scene set?
-        if room is not None and room.scene_set != CANONICAL:
-            in_set = room_location(path.name)
+        in_set = room_location(path.name)  # a room of a generated scene set?
+        if in_set is not None:
             if not in_set.is_file():  # a lookup never generates: the entry points prepare
-                raise CirnError(f"scene {path.name!r} is a room of scene set {room.scene_set!r} "
-                                f"that is not generated yet; run `cirn-mj generate --set "
-                                f"{room.scene_set}` (or `cirn_mj.scenegen.prepare.prepare_scenes`)")
+                set_name = in_set.parent.name  # (a set's folder is named after it)
+                raise CirnError(f"scene {path.name!r} is a room of scene set {set_name!r} that is "
+                                f"not generated yet; run `cirn-mj generate --set {set_name}` (or "
+                                "`cirn_mj.scenegen.prepare.prepare_scenes`)")
             return in_set
     names = available_scenes()
     shown = ", ".join(names[:8]) + (" …" if len(names) > 8 else "") if names else "none"
