@@ -28,6 +28,8 @@ import time
 
 import numpy as np
 
+from cirn_mj.eval.script_output import add_output_arguments, print_result
+
 MAX_OVERLAP = 0.01  # m
 DEFAULT_ROOMS = ("kitchen_test_00", "kitchen_test_07", "bedroom_test_00", "bedroom_test_05",
                  "bedroom_test_09", "bathroom_test_00", "bathroom_test_03", "living_room_test_01")
@@ -152,21 +154,16 @@ def main(argv=None) -> int:
     parser.add_argument("--actions", type=int, default=1200, help="random physics actions in all")
     parser.add_argument("--rooms", nargs="+", default=list(DEFAULT_ROOMS), help="canonical rooms to probe")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--json", action="store_true", help="print the full tallies, per room too")
+    add_output_arguments(parser)
     args = parser.parse_args(argv)
-    from cirn_mj.core.errors import CirnError
+    return print_result(lambda: probe(args.rooms, args.actions, args.seed), args.json, _summary,
+                        status=lambda out: 0 if out["ok"] else 1, save=args.save,
+                        name="probe-physics")
 
-    try:
-        out = probe(args.rooms, args.actions, args.seed)
-    except CirnError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
-    if args.json:
-        print(json.dumps(out, indent=1))
-    else:
-        print(json.dumps({k: v for k, v in out.items() if k != "per_room"}))
-    return 0 if out["ok"] else 1
 
+def _summary(out: dict) -> str:
+    """The tallies without the per-room rows (`--json` prints those too)."""
+    return json.dumps({k: v for k, v in out.items() if k != "per_room"})
 
 if __name__ == "__main__":
     sys.exit(main())
