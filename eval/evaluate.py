@@ -117,6 +117,7 @@ def _run_shard(args) -> list[dict]:
 def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool = True) -> dict:
     """Run (or continue) an evaluation; returns the metrics record."""
     from cirn_mj.agents import is_privileged, load_agent_class, make_agent
+    from cirn_mj.eval.runner import agent_sensors
     from cirn_mj.scenegen.prepare import prepare_scenes
     from cirn_mj.tasks import load_suite
 
@@ -125,6 +126,7 @@ def evaluate(request: EvalRequest, out: str | Path = "results", progress: bool =
     agent_cls = load_agent_class(request.agent)
     # Construct once here: a bad checkpoint or agent fails now, with one sentence.
     agent = make_agent(request.agent, checkpoint=request.checkpoint, suite=suite, seed=suite.seed)
+    agent_sensors(agent, request.mode)  # pixels in cached mode, bad names: one sentence now
     checkpoint = request.checkpoint or getattr(agent, "checkpoint_path", None)
     specs = select_specs(suite, request.groups, request.episodes)
     folder = _run_folder(Path(out), request, suite, perception, motion)

@@ -109,16 +109,11 @@ def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batc
 
     motion = load_motion(motion)
     check_motion_mode(motion.name, mode)
-    if motion.name != "grid":
-        engine = "single"
-    if on_step is not None and engine == "batched":
-        raise ValueError("on_step needs the single engine (episodes stepped one by one)")
-    if engine is None:
-        engine = "batched" if mode == "cached" and is_batched(agent) and not is_privileged(agent) \
-            and on_step is None else "single"
+    sensors = agent_sensors(agent, mode)
+    engine = _engine(agent, engine, mode, motion.name, sensors[0], on_step)
     if not specs:
         return []
-    run = _run_batched if engine == "batched" else _run_single
+    run = {"batched": _run_batched, "single": _run_single, "lockstep": _run_lockstep}[engine]
     results = []
 
     def emit(result: EpisodeRecord) -> None:
@@ -128,9 +123,53 @@ def run_episodes(agent, specs: Sequence[EpisodeSpec], mode: str = "cached", batc
         if progress is not None:
             progress(1)
 
+    kwargs = {} if engine == "batched" else {"sensors": sensors}
     run(agent, list(specs), mode=mode, batch=batch, max_steps=max_steps, emit=emit,
-        cache_directory=cache_directory, on_step=on_step, perception=perception, motion=motion)
+        cache_directory=cache_directory, on_step=on_step, perception=perception, motion=motion,
+        **kwargs)
     return results
+
+
+ENGINES = ("batched", "single", "lockstep")
+
+
+def agent_sensors(agent, mode: str | None = None) -> tuple[tuple[str, ...], int]:
+    """The sensors `agent` (a class or an instance) declares (`observations`, `image_size`:
+    `cirn_mj.envs.sensors`), checked: one sentence for an unknown name, a privileged one
+    without `privileged = True`, a size outside 32..640, or pixels in cached `mode`."""
+    from cirn_mj.envs import sensors
+
+    who = f"agent {getattr(agent, '__name__', type(agent).__name__)}"
+    size = getattr(agent, "image_size", None)
+    size = sensors.IMAGE_SIZE if size is None else size
+    names = sensors.check_observations(getattr(agent, "observations", ()) or (), size,
+                                       privileged=is_privileged(agent), who=who)
+    if mode is not None:
+        sensors.check_mode(names, mode, who=who)
+    return names, int(size)
+
+
+def _engine(agent, engine, mode: str, motion: str, names, on_step) -> str:
+    """The engine asked for, or the fastest that can run `agent` as asked: the vector env
+    (cached, batched agents without sensors), lockstep slots (batched agents with sensors,
+    grid motion), else one by one (continuous motion, privileged agents, the live viewer)."""
+    if engine is not None and engine not in ENGINES:
+        raise ValueError(f"unknown engine {engine!r}; allowed: {', '.join(ENGINES)}")
+    if motion != "grid" or on_step is not None:
+        if engine not in (None, "single"):
+            raise ValueError(f"engine {engine!r} cannot run continuous motion or on_step: "
+                             "those step episodes one by one")
+        return "single"
+    batched = is_batched(agent) and not is_privileged(agent)
+    if engine is None:
+        if not batched:
+            return "single"
+        if names:
+            return "lockstep"
+        return "batched" if mode == "cached" else "single"
+    if engine == "batched" and (names or mode != "cached"):
+        raise ValueError("the batched engine runs cached episodes without sensors")
+    return engine
 
 
 def _room_types(specs) -> dict[str, str]:
@@ -145,63 +184,176 @@ def _task(spec: EpisodeSpec, room_type: str, max_steps: int, privileged: bool, p
                 plan=plan if privileged else None)
 
 
-# --- one by one --------------------------------------------------------------------------------
+# --- one by one, or several in lockstep --------------------------------------------------------
+
+class _Slot:
+    """One `ObjectNavEnv` playing one episode at a time, as the single and lockstep engines
+    do: `start` an episode, `advance` it by an action, `fail` it; `emit` takes its records."""
+
+    def __init__(self, env, rooms, max_steps, emit, privileged: bool, on_step=None):
+        self.env, self.rooms, self.max_steps, self.emit = env, rooms, max_steps, emit
+        self.privileged, self.on_step = privileged, on_step
+        self.models = (env.perception.name, env.motion.label)
+        self.playing: _Playing | None = None
+        self.obs = self.info = None
+
+    def start(self, spec: EpisodeSpec, agent=None) -> bool:
+        """Reset the env to `spec`'s episode (and `agent`, when stepped one by one); False
+        when the agent's reset failed (that episode's record is emitted)."""
+        from cirn_mj.envs.env import episode_length
+
+        env, e = self.env, spec.episode
+        room = self.rooms[e.scene]
+        length = episode_length(self.max_steps, room)
+        self.obs, info = env.reset(options={"scene": e.scene, "target": e.target, "start": e.start,
+                                            "max_steps": length, "episode_seed": spec.seed})
+        self.info = info
+        self.playing = _Playing(spec, room, self.models, info["optimal_length"], states=[info["state"]],
+                                geodesic_m=info["geodesic_m"], poses=info.get("poses"))
+        self.playing.track_objects(0, info.get("objects"))
+        if agent is not None:
+            plan = env.planned_action if env.continuous else None
+            try:
+                agent.reset(_task(spec, room, length, self.privileged, plan))
+            except Exception as error:
+                self.fail("agent_error", _error_message(error))
+                return False
+        if self.on_step is not None:
+            self.on_step(self.playing.record(RUNNING))
+        return True
+
+    def fail(self, end: str, message: str) -> None:
+        self.emit(self.playing.record(end, False, self.info["distance_to_goal"], message))
+        self.playing = None
+
+    def advance(self, raw) -> bool:
+        """Step by the agent's answer `raw`; True when the episode ended (record emitted)."""
+        action = as_action(raw)
+        if action is None:
+            self.fail("invalid_action", _bad_action_message(raw))
+            return True
+        env, playing = self.env, self.playing
+        self.obs, _, terminated, truncated, info = env.step(action)
+        self.info = info
+        playing.actions.append(action)
+        playing.states.append(info["state"])
+        playing.path_m = info["path_m"]
+        if env.continuous:  # Done adds no pose to the env's; a record has one per state
+            playing.poses.append(info["pose"])
+            playing.track_objects(len(playing.actions), info.get("objects"))
+        if self.on_step is not None:
+            self.on_step(playing.record(RUNNING))
+        if terminated or truncated:
+            self.emit(playing.record(end_label(terminated, info["success"]), info["success"],
+                                     info["distance_to_goal"]))
+            self.playing = None
+            return True
+        return False
+
+
+def _slot_env(rooms, mode, cache_directory, perception, motion, sensors, share_with=None):
+    from cirn_mj.envs.env import ObjectNavEnv
+    from cirn_mj.envs.sensors import IMAGE_SIZE
+
+    names, size = sensors
+    size = IMAGE_SIZE if size is None else size
+    return ObjectNavEnv(scenes=sorted(rooms), mode=mode, cache_directory=cache_directory,
+                        max_renderers=2, perception=perception, motion=motion,
+                        observations=names, image_size=size, share_with=share_with)
+
 
 def _run_single(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None,
-                perception="gt", motion="grid"):
-    from cirn_mj.envs.env import ObjectNavEnv, episode_length
-
+                perception="gt", motion="grid", sensors=((), None)):
     rooms = _room_types(specs)
     if mode == "online":  # renderers are built per scene: take each scene's episodes together
         specs = sorted(specs, key=lambda s: s.episode.scene)
-    env = ObjectNavEnv(scenes=sorted(rooms), mode=mode, cache_directory=cache_directory,
-                       max_renderers=2, perception=perception, motion=motion)
-    plan = env.planned_action if env.continuous else None
-    privileged = is_privileged(agent)
-    models = (env.perception.name, env.motion.label)
+    slot = _Slot(_slot_env(rooms, mode, cache_directory, perception, motion, sensors), rooms,
+                 max_steps, emit, is_privileged(agent), on_step)
     try:
         for spec in specs:
-            e = spec.episode
-            length = episode_length(max_steps, rooms[e.scene])
-            obs, info = env.reset(options={"scene": e.scene, "target": e.target, "start": e.start,
-                                           "max_steps": length, "episode_seed": spec.seed})
-            playing = _Playing(spec, rooms[e.scene], models, info["optimal_length"], states=[info["state"]],
-                               geodesic_m=info["geodesic_m"], poses=info.get("poses"))
-            playing.track_objects(0, info.get("objects"))
-            try:
-                agent.reset(_task(spec, rooms[e.scene], length, privileged, plan))
-            except Exception as error:
-                emit(playing.record("agent_error", False, info["distance_to_goal"], _error_message(error)))
+            if not slot.start(spec, agent):
                 continue
-            if on_step is not None:
-                on_step(playing.record(RUNNING))
             while True:
                 try:
-                    raw = agent.act(obs)
+                    raw = agent.act(slot.obs)
                 except Exception as error:
-                    emit(playing.record("agent_error", False, info["distance_to_goal"],
-                                        _error_message(error)))
+                    slot.fail("agent_error", _error_message(error))
                     break
-                action = as_action(raw)
-                if action is None:
-                    emit(playing.record("invalid_action", False, info["distance_to_goal"],
-                                        _bad_action_message(raw)))
-                    break
-                obs, _, terminated, truncated, info = env.step(action)
-                playing.actions.append(action)
-                playing.states.append(info["state"])
-                playing.path_m = info["path_m"]
-                if env.continuous:  # Done adds no pose to the env's; a record has one per state
-                    playing.poses.append(info["pose"])
-                    playing.track_objects(len(playing.actions), info.get("objects"))
-                if on_step is not None:
-                    on_step(playing.record(RUNNING))
-                if terminated or truncated:
-                    emit(playing.record(end_label(terminated, info["success"]), info["success"],
-                                        info["distance_to_goal"]))
+                if slot.advance(raw):
                     break
     finally:
-        env.close()
+        slot.env.close()
+
+
+def _stack(observations: list[dict]) -> dict:
+    """Per-slot observations stacked along a first axis, as `act_batch` takes them."""
+    return {key: np.stack([np.asarray(o[key]) for o in observations])
+            for key in observations[0]}
+
+
+def _run_lockstep(agent, specs, mode, batch, max_steps, emit, cache_directory, on_step=None,
+                  perception="gt", motion="grid", sensors=((), None)):
+    """B = min(batch, LOCKSTEP_SLOTS) `ObjectNavEnv`s sharing scene caches and renderers,
+    stepped together so that `act_batch` sees a batch (agents that ask for pixels or poses,
+    which the vector env cannot give); a slot whose episode ends takes the next pending one,
+    and idle slots repeat their last observation (their actions are ignored)."""
+    rooms = _room_types(specs)
+    specs = sorted(specs, key=lambda s: s.episode.scene)  # slots move through scenes together
+    n = min(batch, LOCKSTEP_SLOTS, len(specs))
+    first_env = _slot_env(rooms, mode, cache_directory, perception, motion, sensors)
+    envs = [first_env] + [_slot_env(rooms, mode, cache_directory, perception, motion, sensors,
+                                    share_with=first_env) for _ in range(n - 1)]
+    slots = [_Slot(env, rooms, max_steps, emit, False) for env in envs]
+    pending = iter(specs)
+    try:
+        first = np.zeros(n, dtype=bool)
+        for i, slot in enumerate(slots):
+            first[i] = _next_episode(slot, pending)
+        last = [slot.obs for slot in slots]
+        while any(slot.playing is not None for slot in slots):
+            active = np.array([slot.playing is not None for slot in slots])
+            actions, failed = _batch_actions(agent, _stack(last), first, active, n)
+            first[:] = False
+            for i in np.flatnonzero(active):
+                slot = slots[i]
+                if i in failed:
+                    slot.fail(*failed[i])
+                    ended = True
+                else:
+                    ended = slot.advance(actions[i])
+                if ended:
+                    first[i] = _next_episode(slot, pending)
+                last[i] = slot.obs
+    finally:
+        for env in envs:
+            env.close()
+
+
+LOCKSTEP_SLOTS = 16  # episodes one worker steps together for agents that ask for pixels
+
+
+def _next_episode(slot: _Slot, pending) -> bool:
+    spec = next(pending, None)
+    return spec is not None and slot.start(spec)
+
+
+def _batch_actions(agent, obs, first, active, n) -> tuple[np.ndarray, dict[int, tuple[str, str]]]:
+    """The agent's batch of actions, and the running episodes it failed (slot -> end and
+    message). A batch of the wrong shape fails every running episode; a slot whose entry
+    is not an action fails that episode alone (the engines' one rule for `act_batch`)."""
+    failed: dict[int, tuple[str, str]] = {}
+    try:
+        actions = check_action_shape(agent.act_batch(obs, first.copy()), n)
+    except BadAction as error:
+        failed = {int(i): ("invalid_action", f"act_batch returned something else: {error}")
+                  for i in np.flatnonzero(active)}
+        actions = np.zeros(n, dtype=np.int64)
+    except Exception as error:
+        failed = {int(i): ("agent_error", _error_message(error)) for i in np.flatnonzero(active)}
+        actions = np.zeros(n, dtype=np.int64)
+    for i in np.flatnonzero(active & invalid_actions(actions)):
+        failed.setdefault(int(i), ("invalid_action", _bad_action_message(int(actions[i]))))
+    return actions, failed
 
 
 # --- many at once ------------------------------------------------------------------------------
@@ -295,29 +447,11 @@ class _BatchedRun:
         playing.path_m = self.graph(int(env.scene[slot])).path_metres(playing.states)
         self.emit(playing.record(end, success, int(env.distance_to_goal([slot])[0]), error))
 
-    def actions(self, agent, obs, active) -> tuple[np.ndarray, dict[int, tuple[str, str]]]:
-        """The agent's batch of actions, and the running episodes it failed (slot -> end and
-        message). A batch of the wrong shape fails every running episode; a slot whose entry
-        is not an action fails that episode alone."""
-        failed: dict[int, tuple[str, str]] = {}
-        try:
-            actions = check_action_shape(agent.act_batch(obs, self.first.copy()), self.n)
-        except BadAction as error:
-            failed = {i: ("invalid_action", f"act_batch returned something else: {error}")
-                      for i in np.flatnonzero(active)}
-            actions = np.zeros(self.n, dtype=np.int64)
-        except Exception as error:
-            failed = {i: ("agent_error", _error_message(error)) for i in np.flatnonzero(active)}
-            actions = np.zeros(self.n, dtype=np.int64)
-        for i in np.flatnonzero(active & invalid_actions(actions)):
-            failed.setdefault(int(i), ("invalid_action", _bad_action_message(int(actions[i]))))
-        return actions, failed
-
     def step(self, agent, obs):
         """One step of every running episode; the observation of the next."""
         env = self.env
         active = np.array([r is not None for r in self.running])
-        actions, failed = self.actions(agent, obs, active)
+        actions, failed = _batch_actions(agent, obs, self.first, active, self.n)
         # Failed episodes end where they stand, before the others step; their slots idle
         # through this step and take new episodes after it.
         for i, (end, message) in failed.items():

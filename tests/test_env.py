@@ -144,7 +144,8 @@ def test_online_and_cached_agree(room_type, scene_cache):
 
 def test_online_images_match_detections(scene_cache):
     scene_cache(BATHROOM)
-    env = ObjectNavEnv([BATHROOM], mode="online", image_obs=True, render_mode="rgb_array")
+    env = ObjectNavEnv([BATHROOM], mode="online", observations=("rgb", "segmentation"),
+                       render_mode="rgb_array")
     try:
         obs, _ = env.reset(seed=0)
         for action in (ROTATE_LEFT, MOVE_AHEAD, LOOK_DOWN, ROTATE_RIGHT):
@@ -159,7 +160,7 @@ def test_online_images_match_detections(scene_cache):
     finally:
         env.close()
     with pytest.raises(CirnError, match="online"):
-        ObjectNavEnv([BATHROOM], mode="cached", image_obs=True)
+        ObjectNavEnv([BATHROOM], mode="cached", observations=("rgb",))
 
 
 # --- episode rules -------------------------------------------------------------------------------

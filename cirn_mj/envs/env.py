@@ -12,6 +12,10 @@ an int or map room types to lengths, and `reset(options={"max_steps": n})` sets 
 detections that the same renderer stored in the scene's cache. Both read moves and the
 goal distances from the cached navigation graph, and give identical observations.
 
+`observations` adds sensors to the detections (`cirn_mj.envs.sensors`: `rgb`, `depth` at
+`image_size`, `pose`, and `segmentation`); pixels need `mode="online"`. The detections
+keep their own view size (`size`, 300) whatever the image size: they are the task's rules.
+
 `motion` (`cirn_mj.robustness.motion`): "grid" (the graph's moves, the default), "noisy[:M]" or
 "physics", the last two from continuous poses and in online mode only. Under them `info`'s
 `state` is the graph state nearest the true pose (the goal distance is read there), `pose`
@@ -31,6 +35,7 @@ from gymnasium import spaces
 from gymnasium.error import ResetNeeded
 
 from cirn_mj.core.errors import CirnError, unknown
+from cirn_mj.envs import sensors
 from cirn_mj.nav.navcache import SceneCache, load_scene_cache
 from cirn_mj.nav.navgraph import (DEFAULT_START_RULE, HEADINGS, HORIZONS, STATES_PER_CELL,
                                   UNREACHABLE, NavGraph, check_start_rule)
@@ -90,10 +95,10 @@ class ObjectNavEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
 
     def __init__(self, scenes=None, mode: str = "cached", max_steps: int | None = None,
-                 image_obs: bool = False, render_mode: str | None = None, embeddings=None,
+                 observations=(), render_mode: str | None = None, embeddings=None,
                  cache_directory=None, size: int = IMAGE_SIZE,
                  start_rule: str = DEFAULT_START_RULE, max_renderers: int = 8, perception="gt",
-                 motion="grid"):
+                 motion="grid", image_size: int = IMAGE_SIZE, share_with: ObjectNavEnv | None = None):
         if mode not in ("online", "cached"):
             raise unknown("mode", mode, ("online", "cached"))
         self.motion = load_motion(motion)
@@ -103,15 +108,16 @@ class ObjectNavEnv(gym.Env):
         # What the agent observes of each view (`cirn_mj.robustness.perception`); the task's rules keep
         # judging the ground truth.
         self.perception = as_perception(perception)
-        if image_obs and mode != "online":
-            raise CirnError("image_obs=True needs mode='online' (caches hold no images)")
+        self.observations = sensors.check_observations(observations, image_size)
+        sensors.check_mode(self.observations, mode)
+        self.image_size = int(image_size)
         if render_mode not in (None, "rgb_array"):
             raise unknown("render mode", render_mode, ("rgb_array",))
         self.scenes = list(scenes) if scenes is not None else \
             sorted(n for n in available_scenes() if "_test_" in n)
         if not self.scenes:
             raise CirnError("no scenes to draw episodes from")
-        self.mode, self.image_obs, self.render_mode, self.size = mode, image_obs, render_mode, size
+        self.mode, self.render_mode, self.size = mode, render_mode, size
         self.start_rule = check_start_rule(start_rule)
         self.max_steps_override = max_steps
         self.embeddings = embeddings or load_embeddings()
@@ -139,13 +145,26 @@ class ObjectNavEnv(gym.Env):
             "target": spaces.Discrete(v),
             "target_name": spaces.Text(max_length=64),
         }
-        if image_obs:
-            obs["rgb"] = spaces.Box(0, 255, (size, size, 3), np.uint8)
-            obs["segmentation"] = spaces.Box(-1, np.iinfo(np.int32).max, (size, size), np.int32)
+        obs.update(sensors.sensor_spaces(self.observations, self.image_size, size))
         self.observation_space = spaces.Dict(obs)
+        if share_with is not None:
+            self._share(share_with)
         self._state: int | None = None
         self._done = True
         self.cache: SceneCache | None = None
+
+    def _share(self, other: ObjectNavEnv) -> None:
+        """Use `other`'s scene caches, goal tables and renderers (the runner's lockstep slots:
+        one renderer per scene, not one per slot). Views are stateless under grid motion;
+        continuous motion keeps a mover per env, so it shares nothing."""
+        same = (other.mode, other.size, other.image_size, other.cache_directory, other.start_rule)
+        if same != (self.mode, self.size, self.image_size, self.cache_directory, self.start_rule) \
+                or self.continuous:
+            raise CirnError("share_with needs an env of the same mode, sizes, cache directory and "
+                            "start rule, under grid motion")
+        for name in ("_caches", "_renderers", "_similarity", "_distances", "_start_states",
+                     "_metres", "_graph_answers", "embeddings"):
+            setattr(self, name, getattr(other, name))
 
     # --- scenes and their tables ----------------------------------------------------------
     def scene_cache(self, name: str) -> SceneCache:
@@ -196,7 +215,8 @@ class ObjectNavEnv(gym.Env):
             # (about 20 MiB each): the least recently used one is closed first.
             while len(self._renderers) >= self.max_renderers:
                 self._renderers.pop(next(iter(self._renderers))).close()
-            renderer = SceneRenderer(self.scene_cache(name).scene, self.size)
+            renderer = SceneRenderer(self.scene_cache(name).scene, self.size,
+                                     image_size=self.image_size)
         self._renderers[name] = renderer
         return renderer
 
@@ -205,7 +225,8 @@ class ObjectNavEnv(gym.Env):
         if mover is None:
             while len(self._movers) >= self.max_renderers:  # a physics mover holds a GL context
                 self._movers.pop(next(iter(self._movers))).close()
-            mover = make_mover(self.motion, self.scene_cache(name).scene, self.size)
+            mover = make_mover(self.motion, self.scene_cache(name).scene, self.size,
+                               self.image_size)
         self._movers[name] = mover
         return mover
 
@@ -269,6 +290,8 @@ class ObjectNavEnv(gym.Env):
             # the trajectory as info reports it, kept as tuples: copying a list each step is
             # cheap where converting every pose of a long episode each step was not
             self._pose_tuples = [self._pose.astuple()]
+        self._start_pose = self._view_pose().astuple()
+        self._odometry = sensors.Odometry(self._start_pose) if self.motion.name == "noisy" else None
         self._geodesic = float(self.goal_metres(name, target_id)[state])
         self._path_m = 0.0
         self._start = state
@@ -291,6 +314,8 @@ class ObjectNavEnv(gym.Env):
             self._path_m += float(np.hypot(self._pose.x - before.x, self._pose.y - before.y))
             if action != rules.DONE:
                 self._pose_tuples.append(self._pose.astuple())
+            if self._odometry is not None:
+                self._odometry.step(action, before.astuple(), self._pose.astuple())
         else:
             before = self._state
             self._state = rules.next_states(self.graph.next_state, self._state, action)
@@ -372,25 +397,42 @@ class ObjectNavEnv(gym.Env):
 
     def _observe(self) -> dict:
         cache, state = self.cache, self._state
-        images = {}
         if self.mode == "cached":
             instance, boxes, pixels, distance = cache.detections(state)
+            extra = {}
         else:
-            renderer, pose = self._view_renderer(), self._view_pose()
-            if self.image_obs:  # one segmentation render serves both
-                det, images["segmentation"] = renderer.detect_and_segment(pose)
-                images["rgb"] = renderer.render_rgb(pose)
-            else:
-                det = renderer.detect(pose)
+            det, extra = self._render_view()
             # Distances as the cache stores them (float32), so both modes decide alike.
             instance, boxes, pixels, distance = (det.instance, det.boxes, det.pixels,
                                                  det.distance.astype(np.float32))
         obs = pack_detections(instance, boxes, pixels, distance, self.graph.instance_class)
         obs["target"] = self.target_id
         obs["target_name"] = self.target
-        obs.update(images)
+        if "pose" in self.observations:
+            obs["pose"] = self._pose_sensor()
+        obs.update(extra)
         self._truth = obs  # what success and the reward are judged on
         return self.perception.apply_one(obs, self._episode_seed, self._steps, state)
+
+    def _render_view(self):
+        """The view's detections, and the pictures asked for, rendered from the true pose."""
+        renderer, pose, wanted, extra = self._view_renderer(), self._view_pose(), self.observations, {}
+        if "segmentation" in wanted:  # one segmentation render serves both
+            det, extra["segmentation"] = renderer.detect_and_segment(pose)
+        else:
+            det = renderer.detect(pose)
+        if "depth" in wanted:
+            rgb, extra["depth"] = renderer.render_rgbd(pose)
+            if "rgb" in wanted:
+                extra["rgb"] = rgb
+        elif "rgb" in wanted:
+            extra["rgb"] = renderer.render_rgb(pose)
+        return det, extra
+
+    def _pose_sensor(self) -> np.ndarray:
+        """GPS+compass (`sensors.relative_pose`): the true pose, or odometry under noisy motion."""
+        now = self._odometry.pose if self._odometry is not None else self._view_pose().astuple()
+        return sensors.relative_pose(self._start_pose, now)
 
     def _view_similarity(self, obs) -> float:
         n = obs["count"]

@@ -349,6 +349,63 @@ class _SegmentTarget:
         self._gl.glDeleteFramebuffers(1, [self._fbo])
 
 
+class _ColourView:
+    """The colour pass: an `MjvScene` with lights and textures, built once (the world only
+    changes on `update`), drawn from a pose by overwriting its cameras and headlight, as the
+    segmentation pass does, so a view costs no `MjData` kinematics or scene rebuild; read
+    back with its depth buffer when asked.
+
+    `mjv_updateScene` puts the eyes at the model camera and the headlight (a directional
+    light, when the model's is active) at their average position, looking along it; writing
+    the same from the pose gives the image `set_pose` + `mjv_updateScene` gives, to float
+    rounding in the camera's axes (tests/test_pixels.py compares the two).
+    """
+
+    def __init__(self, model, data, option, camera, maxgeom: int, size: int, con):
+        self._model, self._option, self._camera, self._con = model, option, camera, con
+        self.scene = mujoco.MjvScene(model, maxgeom)
+        self._rect = mujoco.MjrRect(0, 0, size, size)
+        self._rgb = np.empty((size, size, 3), dtype=np.uint8)  # bottom row first
+        self._depth = np.empty((size, size), dtype=np.float32)
+        extent = float(model.stat.extent)
+        self.near = float(model.vis.map.znear) * extent
+        self.far = float(model.vis.map.zfar) * extent
+        self.update(data)
+
+    def update(self, data) -> None:
+        """The world as `data` holds it now."""
+        mujoco.mjv_updateScene(self._model, data, self._option, None, self._camera,
+                               mujoco.mjtCatBit.mjCAT_ALL, self.scene)
+        self._eyes = tuple((eye.pos, eye.forward, eye.up)
+                           for eye in (self.scene.camera[0], self.scene.camera[1]))
+        head = self.scene.lights[0] if self.scene.nlight and self.scene.lights[0].headlight else None
+        self._headlight = (head.pos, head.dir) if head is not None else None
+
+    def render(self, pose: Pose, depth: bool) -> tuple[np.ndarray, np.ndarray | None]:
+        pos, forward, up = pose.camera_pos, pose.forward, pose.up
+        for eye_pos, eye_forward, eye_up in self._eyes:
+            eye_pos[:] = pos
+            eye_forward[:] = forward
+            eye_up[:] = up
+        if self._headlight is not None:
+            self._headlight[0][:] = pos
+            self._headlight[1][:] = forward
+        mujoco.mjr_render(self._rect, self.scene, self._con)
+        mujoco.mjr_readPixels(self._rgb, self._depth if depth else None, self._rect, self._con)
+        rgb = self._rgb[::-1].copy()
+        return rgb, (self.depth_metres(self._depth[::-1]) if depth else None)
+
+    def depth_metres(self, buffer: np.ndarray) -> np.ndarray:
+        """Depth-buffer values (MuJoCo's default `mjDEPTH_ZERONEAR` map: 0 at the near plane,
+        1 at the far one, hyperbolic between) as metres along the optical axis (the camera's
+        z, not the ray's length); 0 where nothing was drawn closer than the far plane."""
+        e = 1.0 - buffer.astype(np.float64)
+        near, far = self.near, self.far
+        metres = near * far / (near + e * (far - near))
+        metres[buffer >= 1.0] = 0.0
+        return metres.astype(np.float32)
+
+
 class SceneRenderer:
     """Off-screen renderer of a scene's ego views: RGB, instance segmentation, detections.
 
@@ -359,14 +416,20 @@ class SceneRenderer:
 
     def __init__(self, scene: Scene | str | os.PathLike, size: int = IMAGE_SIZE,
                  min_pixels: int = MIN_PIXELS, model: mujoco.MjModel | None = None,
-                 data: mujoco.MjData | None = None, optimise: bool = True):
-        if int(size) < 1:
+                 data: mujoco.MjData | None = None, optimise: bool = True,
+                 image_size: int | None = None):
+        if int(size) < 1 or (image_size is not None and int(image_size) < 1):
             raise CirnError(f"image size {size!r} must be a positive number of pixels")
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
+        # `size`: the segmentation views (detections); `image_size`: the RGB and depth images
+        # (default the same). Detections are the task's rules and stay at their own size
+        # whatever size of picture an agent asks for.
         self.size = int(size)
+        self.image_size = int(image_size) if image_size is not None else self.size
         # `model`/`data`: a world whose objects move (the physics motion model's), shown as
         # they are after each `sync`; by default the scene with the agent, static.
-        self.model = model if model is not None else compile_with_agent(self.scene, self.size)
+        self.model = model if model is not None else \
+            compile_with_agent(self.scene, max(self.size, self.image_size))
         # No scene casts shadows, and MuJoCo's default 4096^2 shadow map costs about 64 MiB of
         # memory per context: one renderer per scene of an online run would add up.
         self.model.vis.quality.shadowsize = 0
@@ -407,7 +470,8 @@ class SceneRenderer:
         # `_SegmentTarget`). False renders as before them; the tests compare the two.
         self.optimise = bool(optimise)
         self._cull = _FrustumCull.of(self.model, self._seg_scene) if self.optimise else None
-        self._rgb_scene = mujoco.MjvScene(self.model, maxgeom)
+        self._colour = _ColourView(self.model, self.data, self._option, self._camera, maxgeom,
+                                   self.image_size, self._con)
 
         n_pixels = self.size * self.size
         self._pixels = np.empty((self.size, self.size, 3), dtype=np.uint8)  # bottom row first
@@ -468,6 +532,7 @@ class SceneRenderer:
             raise CirnError(f"scene {self.scene.name!r} changed its number of visible geoms")
         if self._cull is not None:  # geoms moved (the update wrote every segid as well)
             self._cull.refresh()
+        self._colour.update(self.data)
         for index, box in (aabbs or {}).items():
             self._extract.aabbs[index] = box
 
@@ -533,15 +598,16 @@ class SceneRenderer:
         return (shifted[::-1] - 1).astype(np.int32)
 
     def render_rgb(self, pose: Pose) -> np.ndarray:
-        """(H, W, 3) uint8 colour image, top row first, lit as MuJoCo lights the scene."""
+        """(N, N, 3) uint8 colour image (N = `image_size`), top row first, lit as MuJoCo
+        lights the scene."""
         self._make_current()
-        set_pose(self.model, self.data, pose)
-        mujoco.mjv_updateScene(self.model, self.data, self._option, None, self._camera,
-                               mujoco.mjtCatBit.mjCAT_ALL, self._rgb_scene)
-        mujoco.mjr_render(self._rect, self._rgb_scene, self._con)
-        rgb = np.empty((self.size, self.size, 3), dtype=np.uint8)
-        mujoco.mjr_readPixels(rgb, None, self._rect, self._con)
-        return rgb[::-1].copy()
+        return self._colour.render(pose, depth=False)[0]
+
+    def render_rgbd(self, pose: Pose) -> tuple[np.ndarray, np.ndarray]:
+        """The colour image and its depth from one render: (N, N, 3) uint8 and (N, N) float32
+        metres along the optical axis (`_ColourView.depth_metres`), top row first."""
+        self._make_current()
+        return self._colour.render(pose, depth=True)
 
     # --- lifetime ------------------------------------------------------------------------
 

@@ -219,14 +219,15 @@ class NoisyMover(Mover):
         return a[0] + (b[0] - a[0]) * free_t, a[1] + (b[1] - a[1]) * free_t
 
 
-def make_mover(spec: MotionSpec, scene: Scene, size: int) -> Mover:
-    """The mover of a continuous motion model in `scene`."""
+def make_mover(spec: MotionSpec, scene: Scene, size: int, image_size: int | None = None) -> Mover:
+    """The mover of a continuous motion model in `scene` (`size`: its renderer's detection
+    views, `image_size` its pictures, where it has a renderer of its own)."""
     if spec.name == "noisy":
         return NoisyMover(scene, spec.multiplier)
     if spec.name == "physics":
         from cirn_mj.robustness.physics import PhysicsMover  # MuJoCo's physics, on first use
 
-        return PhysicsMover(scene, size)
+        return PhysicsMover(scene, size, image_size=image_size)
     raise CirnError(f"motion model {spec.name!r} moves on the grid: it has no mover")
 
 

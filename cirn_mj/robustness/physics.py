@@ -156,13 +156,14 @@ class PhysicsMover(Mover):
     when set, is called after every simulation step (holds then run step by step too: the same
     trajectory), for checks such as `cirn_mj.eval.probe_physics`."""
 
-    def __init__(self, scene: Scene, size: int, sleep: bool = True):
+    def __init__(self, scene: Scene, size: int, sleep: bool = True, image_size: int | None = None):
         from cirn_mj.render.sim import SceneRenderer
 
         spec, self.pushed_objects = physics_spec(scene, sleep)
         self.model = m = spec.compile()
-        m.vis.global_.offwidth = max(m.vis.global_.offwidth, size)
-        m.vis.global_.offheight = max(m.vis.global_.offheight, size)
+        largest = max(size, image_size or size)
+        m.vis.global_.offwidth = max(m.vis.global_.offwidth, largest)
+        m.vis.global_.offheight = max(m.vis.global_.offheight, largest)
         self.data = d = mujoco.MjData(m)
         self._q = [m.jnt_qposadr[m.joint(j).id] for j in AGENT_JOINTS]
         self._v = [m.jnt_dofadr[m.joint(j).id] for j in AGENT_JOINTS]
@@ -171,7 +172,7 @@ class PhysicsMover(Mover):
         self._pushed_ids = [m.body(b).id for b in self.pushed_objects]
         self.geom_owner = self._geom_owners()  # per geom: AGENT, object k + 1, FLOOR or FIXED
         self._object_geoms = [np.flatnonzero(self.geom_owner == k + 1) for k in range(len(self._pushed_ids))]
-        self.renderer = SceneRenderer(scene, size, model=m, data=d)
+        self.renderer = SceneRenderer(scene, size, model=m, data=d, image_size=image_size)
         self._instance_of = {inst.body: k for k, inst in enumerate(scene.instances)}
         mujoco.mj_forward(m, d)
         # Each pushable object's box corners in its body's frame, as the scene placed it.

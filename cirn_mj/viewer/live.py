@@ -1,6 +1,7 @@
 """Live mode: an agent runs a suite's episodes while the viewer shows each step as it happens.
 
-The evaluation runner (`run_episodes`, one episode at a time, cached observations) calls back
+The evaluation runner (`run_episodes`, one episode at a time, cached observations, or online
+for agents that ask for pixels) calls back
 after every step with the episode so far; the viewer follows it, paced to the panel's
 "Steps per second" so that a person can watch. Finished episodes join the episode picker and
 stay browsable while the run goes on. Untick "Follow the live episode" (or pick another
@@ -74,11 +75,14 @@ class LiveRun:
         self.viewer.set_live_status(f"live: {len(self.finished)} of {len(self.specs)} episodes done")
 
     def run(self) -> None:
-        from cirn_mj.eval.runner import run_episodes
+        from cirn_mj.envs.sensors import needs_render
+        from cirn_mj.eval.runner import agent_sensors, run_episodes
 
+        # Agents that ask for pixels see them rendered online, as `cirn-mj eval` gives them.
+        mode = "online" if needs_render(agent_sensors(self.agent)[0]) else "cached"
         self.viewer.set_live_status(f"live: running {len(self.specs)} episodes of {self.suite.name}")
         try:
-            run_episodes(self.agent, self.specs, mode="cached", max_steps=self.suite.eval_steps,
+            run_episodes(self.agent, self.specs, mode=mode, max_steps=self.suite.eval_steps,
                          on_result=self.on_result, on_step=self.on_step, engine="single")
         except _Stopped:
             return
@@ -100,6 +104,9 @@ def serve_live(agent_name: str | None, suite_name: str | None, episodes: int, ho
         raise CirnError(f"--episodes must be at least 1, got {episodes}")
     suite = load_suite(suite_name)
     agent = make_agent(agent_name, checkpoint=checkpoint, suite=suite, seed=suite.seed)
+    from cirn_mj.eval.runner import agent_sensors
+
+    agent_sensors(agent)  # a bad observation name or image size fails before the server starts
     specs = live_specs(suite, episodes)
     server = start_server(host, port)
     viewer = EpisodeViewer(server, [], live=True)
