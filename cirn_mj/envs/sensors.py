@@ -27,7 +27,7 @@ import math
 import numpy as np
 from gymnasium import spaces
 
-from cirn_mj.core.errors import CirnError, unknown
+from cirn_mj.core.errors import CirnError
 from cirn_mj.render.sim import IMAGE_SIZE
 
 OBSERVATIONS = ("rgb", "depth", "pose", "segmentation")
@@ -37,7 +37,7 @@ IMAGE_SIZES = (32, 640)  # smallest and largest image size an agent may ask for
 
 
 def check_observations(names, image_size: int, privileged: bool = True,
-                       who: str = "observations") -> tuple[str, ...]:
+                       who: str = "the env") -> tuple[str, ...]:
     """`names` as a tuple in `OBSERVATIONS` order, or one sentence naming the first name or
     size that is not allowed. `privileged=False` refuses `segmentation`."""
     if isinstance(names, str):
@@ -45,7 +45,8 @@ def check_observations(names, image_size: int, privileged: bool = True,
     names = tuple(names or ())
     for name in names:
         if name not in OBSERVATIONS:
-            raise unknown(f"{who} entry", name, OBSERVATIONS)
+            raise CirnError(f"unknown observation {name!r} (asked for by {who}); allowed: "
+                            f"{', '.join(OBSERVATIONS)}")
         if name in PRIVILEGED_OBSERVATIONS and not privileged:
             raise CirnError(f"{who} asks for {name!r}, which only agents with privileged = True "
                             f"may have; allowed: {', '.join(n for n in OBSERVATIONS if n not in PRIVILEGED_OBSERVATIONS)}")
@@ -60,7 +61,7 @@ def needs_render(names) -> bool:
     return any(n in PIXEL_OBSERVATIONS for n in names)
 
 
-def check_mode(names, mode: str, who: str = "observations") -> None:
+def check_mode(names, mode: str, who: str = "the env") -> None:
     """Pixels need online rendering: one sentence where `mode` cannot give them."""
     pixels = [n for n in names if n in PIXEL_OBSERVATIONS]
     if pixels and mode != "online":
