@@ -15,7 +15,9 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import re
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -103,12 +105,12 @@ def _run_shard(args) -> list[dict]:
     from cirn_mj.tasks import load_suite
 
     suite_name, agent_name, checkpoint, specs, mode, batch, threads, perception, motion = args
-    if threads:
+    suite = load_suite(suite_name)
+    agent = make_agent(agent_name, checkpoint=checkpoint, suite=suite, seed=suite.seed)
+    if threads and "torch" in sys.modules:  # an agent that uses torch has imported it by now
         import torch
 
         torch.set_num_threads(threads)
-    suite = load_suite(suite_name)
-    agent = make_agent(agent_name, checkpoint=checkpoint, suite=suite, seed=suite.seed)
     results = run_episodes(agent, specs, mode=mode, batch=batch, max_steps=suite.eval_steps,
                            perception=perception, motion=motion)
     return [r.to_json() for r in results]
@@ -302,7 +304,11 @@ def _dispatch(request: EvalRequest, suite, agent, checkpoint, todo, keep, ray_se
     in this process with `agent`, elsewhere with agents built from the same name."""
     if not todo:
         return
-    shards = [todo[i:i + SHARD] for i in range(0, len(todo), SHARD)]
+    # At most SHARD a task and, on several workers, at least four tasks a worker, so that
+    # every worker has work (records do not depend on the sharding: each episode has its seed).
+    parallel = request.workers > 1 or request.backend == "ray"
+    size = max(1, min(SHARD, math.ceil(len(todo) / (4 * request.workers)))) if parallel else SHARD
+    shards = [todo[i:i + size] for i in range(0, len(todo), size)]
     # One torch thread per worker process or Ray task: they share the cores between them.
     threads = 0 if request.workers == 1 and request.backend == "local" else 1
     # Workers find the suite by its file, so suites outside tasks/ work too.

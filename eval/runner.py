@@ -251,14 +251,15 @@ class _Slot:
         return False
 
 
-def _slot_env(rooms, mode, cache_directory, perception, motion, sensors, share_with=None):
+def _slot_env(rooms, mode, cache_directory, perception, motion, sensors, share_with=None,
+              renderers: int = 2):
     from cirn_mj.envs.env import ObjectNavEnv
     from cirn_mj.envs.sensors import IMAGE_SIZE
 
     names, size = sensors
     size = IMAGE_SIZE if size is None else size
     return ObjectNavEnv(scenes=sorted(rooms), mode=mode, cache_directory=cache_directory,
-                        max_renderers=2, perception=perception, motion=motion,
+                        max_renderers=renderers, perception=perception, motion=motion,
                         observations=names, image_size=size, share_with=share_with)
 
 
@@ -300,9 +301,11 @@ def _run_lockstep(agent, specs, mode, batch, max_steps, emit, cache_directory, o
     rooms = _room_types(specs)
     specs = sorted(specs, key=lambda s: s.episode.scene)  # slots move through scenes together
     n = min(batch, LOCKSTEP_SLOTS, len(specs))
-    first_env = _slot_env(rooms, mode, cache_directory, perception, motion, sensors)
-    envs = [first_env] + [_slot_env(rooms, mode, cache_directory, perception, motion, sensors,
-                                    share_with=first_env) for _ in range(n - 1)]
+    # The slots share one renderer per scene; each plays one scene at a time, so n + 1 kept
+    # renderers never rebuild one that a slot still plays in.
+    envs = [_slot_env(rooms, mode, cache_directory, perception, motion, sensors, renderers=n + 1)]
+    envs += [_slot_env(rooms, mode, cache_directory, perception, motion, sensors,
+                       share_with=envs[0], renderers=n + 1) for _ in range(n - 1)]
     slots = [_Slot(env, rooms, max_steps, emit, False) for env in envs]
     pending = iter(specs)
     try:
@@ -329,7 +332,7 @@ def _run_lockstep(agent, specs, mode, batch, max_steps, emit, cache_directory, o
             env.close()
 
 
-LOCKSTEP_SLOTS = 16  # episodes one worker steps together for agents that ask for pixels
+LOCKSTEP_SLOTS = 8  # episodes one worker steps together for agents that ask for pixels
 
 
 def _next_episode(slot: _Slot, pending) -> bool:

@@ -283,3 +283,18 @@ def test_eval_refuses_pixels_in_cached_mode(tmp_path, capsys, pixel_suite):
     lines = [x for x in result.stderr.splitlines() if x.startswith("cirn-mj: error:")]
     assert len(lines) == 1 and "rendered online" in lines[0] and "use mode 'online'" in lines[0]
     assert not (tmp_path / "r").exists() or not any((tmp_path / "r").rglob("episodes.jsonl"))
+
+
+def test_the_example_pixel_agent_runs_as_its_docstring_says(pixel_suite, tmp_path, capsys):
+    from cirn_mj.agents import example_pixel_agent as example  # the file a user copies
+
+    assert example.DepthWanderer.observations == ("rgb", "depth")
+    result = run_cli(capsys, "eval", "--suite", str(pixel_suite), "--agent",
+                     f"{example.__file__}:DepthWanderer", "--mode", "online", "--episodes", "1",
+                     "--out", str(tmp_path / "r"))
+    assert result.returncode == 0, result.stderr[-2000:]
+    rows = [json.loads(x) for x in (tmp_path / "r" / "pix" / "DepthWanderer" / "episodes.jsonl")
+            .read_text().splitlines()]
+    assert len(rows) >= 4 and all(r["end"] in ("success", "done", "max_steps") for r in rows)
+    # it moves: depth tells it where the floor ahead is clear
+    assert any(r["actions"].count(0) >= 3 for r in rows)

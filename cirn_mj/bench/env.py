@@ -11,6 +11,8 @@ The motion models (issue 14) step the same sequence online under `grid`, `noisy`
 `physics` motion, block by block in turn; `physics_ratio` and `noisy_motion_ratio` are their
 rates over the online grid env's, and `physics_sim_ms_per_action` is the simulation's share
 (the mover alone, no rendering) of a physics action.
+
+Agents that see pixels (issue 32): `rgbd_*`, measured by `cirn_mj.bench.pixels`.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ import time
 import numpy as np
 
 from cirn_mj.bench import gl_machine, median
+from cirn_mj.bench.pixels import rgbd_env_rates, rgbd_eval_rates
 from cirn_mj.bench.render import time_limit
 from cirn_mj.envs.env import ObjectNavEnv
 from cirn_mj.envs.vector_env import VectorObjectNavEnv
@@ -153,6 +156,8 @@ def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int =
             rates[perception].append(_vector_rate(scenes, perception, all_actions, seed))
     vector_rate, noisy_rate = max(rates["gt"]), max(rates[NOISY_PERCEPTION])
     motion = _motion_rates(scenes, np.random.default_rng(seed + 1).integers(0, DONE, size=steps_per_scene))
+    pixel_actions = np.random.default_rng(seed + 2).integers(0, DONE, size=steps_per_scene)
+    pixels = {**rgbd_env_rates(scenes, pixel_actions), **rgbd_eval_rates()}
 
     return {
         "online_steps_per_s": median(per_scene, "online_steps_per_s"),
@@ -168,6 +173,7 @@ def bench_env(scenes: list[str], steps_per_scene: int = 200, vector_steps: int =
         "vector_noisy_perception": NOISY_PERCEPTION,
         "vector_envs": VECTOR_ENVS,
         **motion,
+        **pixels,
         "cache_build_s_per_scene": median(per_scene, "cache_build_s"),
         "states_per_scene": median(per_scene, "states"),
         "scenes": len(per_scene), "steps_per_scene": steps_per_scene,
