@@ -48,14 +48,15 @@ def _same_simulator() -> None:
 
 def test_the_simulator_is_pinned_to_what_made_the_scenes():
     index = json.loads((SCENES / "index.json").read_text())
-    assert index["mujoco"] == PINNED["mujoco"]
+    assert (index["mujoco"], index["dm-control"]) == (PINNED["mujoco"], PINNED["dm-control"])
     pyproject = (SCENES.parent / "pyproject.toml").read_text()
     for package, version in PINNED.items():
         assert f'"{package}=={version}"' in pyproject, f"pyproject.toml must pin {package}=={version}"
     _same_simulator()
     assert installed_version("mujoco") == PINNED["mujoco"]
     assert installed_version("trimesh") == PINNED["trimesh"]  # the meshes' bytes
-    assert "dm-control" not in pyproject and "dm_control" not in pyproject  # not a scene writer
+    # the reference for the MJCF form, the composer of houses and the dm_env interface
+    assert installed_version("dm-control") == PINNED["dm-control"] == "1.0.52"
 
 
 def test_a_simulator_mismatch_is_one_sentence(monkeypatch):

@@ -4,10 +4,13 @@ The simulator is part of the benchmark. The committed scenes were settled by MuJ
 physics, the caches were rendered by its renderer and the checkpoints were trained on
 those caches, so a different MuJoCo can change the scene bytes and, through them, every
 number downstream. The meshes (`scenegen.meshes`) are trimesh's tessellations, whose vertices
-are scene bytes too. `pyproject.toml` pins both to `PINNED` (dm-control is no dependency: the
-MJCF text is the project's own, `scenegen.compose`); the canonical scene index and every cache
-key record the MuJoCo version that made them, and `simulator_mismatch` turns a mismatch into one
-sentence naming both versions instead of a diff at some byte of an MJCF file.
+are scene bytes too. dm-control is the reference for the MJCF text's form: the project writes
+it itself (`scenegen.compose`), and `scenegen.mjcf_model` holds that text byte-identical to
+`dm_control.mjcf`'s, which also composes models from parts and gives `cirn_mj.dm_env` its
+interface. `pyproject.toml` pins all three to `PINNED`; the canonical scene index records the
+MuJoCo and dm-control versions, every cache key the MuJoCo version that made them, and
+`simulator_mismatch` turns a mismatch into one sentence naming both versions instead of a diff
+at some byte of an MJCF file.
 """
 
 from __future__ import annotations
@@ -18,7 +21,8 @@ from importlib import metadata
 
 # The versions the committed scenes, caches, episodes and checkpoints were made with.
 # Keep in step with pyproject.toml (a test checks the two agree).
-PINNED = {"mujoco": "4.0.1", "trimesh": "5.2.5"}
+# dm-control 1.0.52 is the last release that accepts MuJoCo 4.0.1 (1.0.53 needs 4.1.0).
+PINNED = {"mujoco": "4.0.1", "trimesh": "5.2.5", "dm-control": "1.0.52"}
 # Versions that bear on results without being pinned exactly: recorded beside results.
 RESULT_PACKAGES = ("mujoco", "numpy", "numba", "torch")
 

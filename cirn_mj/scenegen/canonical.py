@@ -43,12 +43,14 @@ def generate_canonical(out_dir: str | Path, specs: list[Room] | None = None,
 def write_index(out_dir: str | Path) -> None:
     """`index.json`: the canonical scene names by split and room type, and the generator and
     simulator versions that made them (settling runs MuJoCo's physics, so another MuJoCo
-    gives other bytes)."""
+    gives other bytes), and the dm-control release whose `mjcf` form the MJCF text is in
+    (`scenegen.mjcf_model` holds the two byte-identical)."""
     from cirn_mj.core.files import atomic_write
-    from cirn_mj.core.provenance import mujoco_version
+    from cirn_mj.core.provenance import installed_version, mujoco_version
     from cirn_mj.scenegen.pipeline import GENERATOR_VERSION
 
-    index = {"generator_version": GENERATOR_VERSION, "mujoco": mujoco_version(), "scenes": {}}
+    index = {"generator_version": GENERATOR_VERSION, "mujoco": mujoco_version(),
+             "dm-control": installed_version("dm-control"), "scenes": {}}
     for c in canonical_scenes():
         index["scenes"].setdefault(c.split, {}).setdefault(c.room_type, []).append(c.name)
     atomic_write(Path(out_dir) / "index.json", (json.dumps(index, indent=1) + "\n").encode())
