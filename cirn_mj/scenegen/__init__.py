@@ -1,6 +1,7 @@
 """Procedural MJCF rooms: a pipeline of named stages from a seed to a settled scene
-(`pipeline`), the canonical rooms (`canonical`), scene sets' generation (`set_generation`)
-and the on-demand step the entry points call before they use scene names (`prepare`).
+(`pipeline`), the canonical rooms (`canonical`), scene sets' generation (`set_generation`),
+the on-demand step the entry points call before they use scene names (`prepare`), and the rooms
+as `dm_control.mjcf` models, the reference for their MJCF and attached into houses (`mjcf_model`).
 
 The generator's modules (trimesh among them) are imported on first use of a name below, so
 that `prepare`, which the envs call, costs nothing when every room exists.
