@@ -9,7 +9,8 @@ The library's layers, lowest first (`docs/design.md` pictures them): `core` (plu
 `spec` (classes, rules, embeddings), `world` (scenes and scene sets as files), `render`
 (MuJoCo views and detections), `nav` (graph, caches, episodes), `scenegen` (the generator and
 on-demand preparation), `robustness` (perception and motion models), `envs`, `train`; then
-the jobs: `bench`, `cli`, `viewer`, and the installed `agents`, `eval` and `tasks`.
+the jobs: `bench`, `cli`, `viewer`, `dm_env` (the task as a `dm_env.Environment`:
+`cirn_mj.dm_env.make`), and the installed `agents`, `eval` and `tasks`.
 """
 
 import os as _os

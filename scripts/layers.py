@@ -24,7 +24,7 @@ FOLDERS = {"cirn_mj": "cirn_mj", "agents": "cirn_mj.agents", "eval": "cirn_mj.ev
 # The library's layers, lowest first: a module imports from its own layer or lower ones only.
 # Above them are the jobs, which may use any layer and each other.
 LAYERS = ("core", "spec", "world", "render", "nav", "scenegen", "robustness", "envs")
-JOBS = ("agents", "tasks", "train", "eval", "bench", "viewer", "cli")
+JOBS = ("agents", "tasks", "train", "eval", "dm_env", "bench", "viewer", "cli")
 DESIGN = ROOT / "docs" / "design.md"
 BEGIN, END = "<!-- layers: drawn by scripts/layers.py -->", "<!-- /layers -->"
 

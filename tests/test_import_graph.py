@@ -38,7 +38,7 @@ def test_each_layer_imports_only_from_its_own_or_lower_layers():
 
 def test_ls_cirn_mj_shows_the_layers_and_the_jobs():
     folders = {p.name for p in (layers.ROOT / "cirn_mj").iterdir() if (p / "__init__.py").is_file()}
-    assert folders == set(layers.LAYERS) | {"train", "bench", "viewer", "cli"}
+    assert folders == set(layers.LAYERS) | {"train", "dm_env", "bench", "viewer", "cli"}
     loose = sorted(p.name for p in (layers.ROOT / "cirn_mj").glob("*.py"))
     assert loose == ["__init__.py"]  # every module lives in a layer
 
