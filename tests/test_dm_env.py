@@ -153,7 +153,8 @@ def test_specs_are_derived_from_the_gymnasium_spaces():
                          "depth": spaces.Box(0.0, np.inf, (64, 64), np.float32),
                          "pose": spaces.Box(-np.inf, np.inf, (3,), np.float32),
                          "floor": spaces.Discrete(3, start=-1),
-                         "pair": spaces.Tuple((spaces.MultiBinary(2), spaces.MultiDiscrete([2, 5])))})
+                         "pair": spaces.Tuple((spaces.MultiBinary(2),
+                                               spaces.MultiDiscrete([2, 5])))})
     got = dm_env.spec_of(extra)
     assert got["rgb"] == specs.BoundedArray((64, 64, 3), np.uint8, 0, 255, name="rgb")
     assert got["depth"] == specs.BoundedArray((64, 64), np.float32, 0.0, np.inf, name="depth")
@@ -164,7 +165,7 @@ def test_specs_are_derived_from_the_gymnasium_spaces():
     value = dm_env.as_spec_value(sample, got)
     for key in ("rgb", "depth", "pose", "floor"):
         got[key].validate(value[key])
-    with pytest.raises(CirnError, match="is a Graph, which has no dm_env spec here; supported: Box"):
+    with pytest.raises(CirnError, match="is a Graph, which has no dm_env spec here; supported:"):
         dm_env.spec_of(spaces.Dict({"g": spaces.Graph(spaces.Discrete(2), None)}))
 
 

@@ -85,7 +85,8 @@ def test_two_rooms_attached_compile_namespaced_at_their_placements():
         for body, xyz in _positions(alone).items():
             if body == "world":
                 continue
-            expected = [where.x + c * xyz[0] - s * xyz[1], where.y + s * xyz[0] + c * xyz[1], xyz[2]]
+            expected = [where.x + c * xyz[0] - s * xyz[1], where.y + s * xyz[0] + c * xyz[1],
+                        xyz[2]]
             np.testing.assert_allclose(positions[f"{room}/{body}"], expected, atol=1e-5)
         # static geoms (walls, floor) too, by their namespaced names
         floor = model.geom(f"{room}/shell_floor").id

@@ -1,4 +1,4 @@
-"""The scenes as `dm_control.mjcf` models: the reference for the MJCF form, and composition from parts.
+"""Rooms as `dm_control.mjcf` models: the reference for the MJCF form, and composition from parts.
 
 `compose.compose` builds a room as the project's own `Element` tree and `compose.to_xml`
 writes its text directly (a tenth of PyMJCF's cost). dm_control stays the reference for that
