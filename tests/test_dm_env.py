@@ -190,3 +190,19 @@ def test_the_package_is_a_dm_env_environment_made_by_name():
 
     assert dm_env.make is adapter.make
     assert issubclass(dm_env.ObjectNavDmEnv, deepmind_env.Environment)
+
+
+def test_pixels_reach_a_dm_env_agent_as_their_specs_say(scene_cache):
+    scene_cache("kitchen_test_00")
+    env = dm_env.make(scene="kitchen_test_00", mode="online", observations=("rgb", "depth", "pose"),
+                      image_size=40)
+    spec = env.observation_spec()
+    assert spec["rgb"].shape == (40, 40, 3) and spec["rgb"].dtype == np.uint8
+    assert spec["depth"].shape == (40, 40) and spec["pose"].shape == (3,)
+    timestep = env.reset()
+    for _ in range(4):
+        for key in ("rgb", "depth", "pose"):
+            spec[key].validate(timestep.observation[key])
+        assert timestep.observation["depth"].max() > 0.3
+        timestep = env.step(ROTATE_LEFT)
+    env.close()
