@@ -224,6 +224,42 @@ def test_live_mode_streams_steps_and_keeps_finished_episodes(suite_file):
         assert viewer.record.key == run.finished[0].key and not viewer.following()
 
 
+class _SightedOracle:
+    """The oracle's actions, noting the depth images it is given (the live run renders them)."""
+
+    observations = ("depth", "pose")
+    image_size = 40
+    privileged = True
+
+    def __init__(self):
+        from cirn_mj.agents.oracle import OracleAgent
+
+        self.oracle, self.depths = OracleAgent(), []
+
+    def reset(self, task):
+        self.oracle.reset(task)
+
+    def act(self, obs):
+        self.depths.append(np.asarray(obs["depth"]).copy())
+        return self.oracle.act(obs)
+
+
+def test_live_mode_gives_a_pixel_agent_its_pixels_in_the_run_thread(suite_file):
+    import threading
+
+    suite = load_suite(str(suite_file))
+    specs = live_specs(suite, 2)
+    agent = _SightedOracle()
+    with loopback_viewer([], live=True) as (viewer, _):
+        run = LiveRun(viewer, agent, specs, suite, "sighted", pace=False)
+        thread = threading.Thread(target=run.run)  # as serve_live runs it: GL in that thread
+        thread.start()
+        thread.join(timeout=120)
+        assert [r.end for r in run.finished] == ["success", "success"]
+    assert len(agent.depths) == sum(r.steps for r in run.finished)
+    assert all(d.shape == (40, 40) and d.dtype == np.float32 and d.max() > 0.2 for d in agent.depths)
+
+
 # --- bad input: one sentence, exit 2 --------------------------------------------------------------
 
 def run_main(capsys, *args) -> str:
