@@ -33,15 +33,21 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import copy
+
 import numpy as np
+from gymnasium import spaces
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
 
 from cirn_mj.core.errors import CirnError
-from cirn_mj.nav.navcache import load_scene_cache, visible_instances
+from cirn_mj.envs.spaces import detection_space
+from cirn_mj.nav.navcache import IMAGE_SIZE, load_scene_cache, visible_instances
 from cirn_mj.nav.navgraph import DEFAULT_START_RULE, UNREACHABLE, NavGraph, check_start_rule
 from cirn_mj.robustness.perception import as_perception
 from cirn_mj.spec import rules
 from cirn_mj.spec.embeddings import load_embeddings
-from cirn_mj.spec.rules import MAX_DETECTIONS, episode_length
+from cirn_mj.spec.rules import MAX_DETECTIONS, N_ACTIONS, episode_length
 from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS, VOCABULARY
 
 
@@ -59,13 +65,16 @@ class _SceneRows:
     offsets: list[int] = field(default_factory=lambda: [0])
 
 
-class VectorObjectNavEnv:
-    """`num_envs` cached episodes on `scenes`, stepped together (see the module docstring).
+class VectorObjectNavEnv(VectorEnv):
+    """`num_envs` cached episodes on `scenes`, stepped together (see the module docstring):
+    a `gymnasium.vector.VectorEnv`.
 
-    `reset(seed)` starts new episodes in every slot; `step(actions)` takes one action per
-    slot and returns (observations, rewards, terminated, truncated, info) as arrays over
-    slots; `set_episodes` places given episodes in given slots (evaluation, tests).
-    Observations are dicts of arrays with a leading slot axis, as `ObjectNavEnv`'s stacked."""
+    `reset(seed=, options=)` starts new episodes in every slot (or in
+    `options["reset_mask"]`'s); `step(actions)` takes one action per slot and returns
+    (observations, rewards, terminated, truncated, info) as arrays over slots;
+    `set_episodes` places given episodes in given slots (evaluation, tests). Observations
+    are dicts of arrays with a leading slot axis, as `ObjectNavEnv`'s stacked, cut to
+    `max_detections` slots (`single_observation_space` says so)."""
 
     def __init__(self, scenes, num_envs: int, max_steps: int | None = None, targets=None,
                  seed: int | None = None, embeddings=None, cache_directory=None,
@@ -87,11 +96,50 @@ class VectorObjectNavEnv:
         self.perception = as_perception(perception)
         targets = dict(TARGETS if targets is None else targets)
         self.rng = np.random.default_rng(seed)
+        self._np_random_seed = -1 if seed is None else int(seed)
         self._similarity_tables(targets, embeddings or load_embeddings())
         prepare_scenes(self.scenes, cache_directory, caches=False, progress=False)
         draw = self._build_tables(targets, max_steps, cache_directory)
         self._index_draws(draw, targets)
         self._episode_arrays()
+        self._gym_spaces()
+
+    def _gym_spaces(self) -> None:
+        """gymnasium's attributes: the spaces, one slot's and the batch's, and the autoreset mode."""
+        # Same-step: an ended slot's next episode starts inside the `step` that ended it.
+        # Without autoreset (evaluation) nothing restarts a slot but `set_episodes` or
+        # `reset(options={"reset_mask": ...})`: gymnasium's "disabled".
+        mode = AutoresetMode.SAME_STEP if self.autoreset else AutoresetMode.DISABLED
+        self.metadata = {"autoreset_mode": mode}
+        # ObjectNavEnv's detection space, as wide as this env's observations are: padding
+        # every view to MAX_DETECTIONS (48) would cost a fifth of the step's speed.
+        self.single_observation_space = detection_space(IMAGE_SIZE, self.max_detections)
+        self.single_action_space = spaces.Discrete(N_ACTIONS)
+        self.action_space = batch_space(self.single_action_space, self.num_envs)
+        self._observation_space = None
+
+    @property
+    def observation_space(self) -> spaces.Dict:
+        """The batched `single_observation_space` (`gymnasium.vector.utils.batch_space`),
+        made at the first read: `target_name`'s Text space batches into a Tuple of one Text
+        per slot, 0.3 s at 4,096 slots, which an env that is only stepped need not pay."""
+        if self._observation_space is None:
+            self._observation_space = batch_space(self.single_observation_space, self.num_envs)
+        return self._observation_space
+
+    @property
+    def np_random(self) -> np.random.Generator:
+        """The generator episodes are drawn from (`rng`: gymnasium's name for it)."""
+        return self.rng
+
+    @np_random.setter
+    def np_random(self, value: np.random.Generator) -> None:
+        self.rng, self._np_random_seed = value, -1
+
+    @property
+    def np_random_seed(self) -> int:
+        """The seed `rng` was last made from (constructor or `reset`), -1 if unknown."""
+        return self._np_random_seed
 
     def _similarity_tables(self, targets: dict, embeddings) -> None:
         """The target classes in play, and each vocabulary class's similarity to each."""
@@ -276,13 +324,22 @@ class VectorObjectNavEnv:
         return dist, best
 
     # --- API ----------------------------------------------------------------------------------
-    def reset(self, seed: int | None = None):
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        """New episodes in every slot, or in the slots `options["reset_mask"]` (bool per
+        slot) marks, drawn from `rng`, which a `seed` makes anew first. Returns (observations,
+        info) of every slot (`info` as `step`'s, `success` all False)."""
+        which = self._reset_slots(options)
         if seed is not None:
             self.rng = np.random.default_rng(seed)
-        self._new_episodes(np.ones(self.num_envs, dtype=bool))
+            self._np_random_seed = int(seed)
+        self._new_episodes(np.flatnonzero(which))
         return self._observe(), self._info(np.zeros(self.num_envs, dtype=bool))
 
     def step(self, actions):
+        """One action per slot. `terminated`, `truncated` and `info` describe this step of
+        each slot's episode; under autoreset an ended slot's observation is its new episode's
+        first, and `info` also holds gymnasium's same-step keys for the ended slots:
+        `final_obs` (a `FinalObservations`), `final_info` and their masks."""
         actions = rules.check_actions(actions, self.num_envs)
         self.steps += 1
         self.state[:] = rules.next_states(self.next_state, self.state, actions)
@@ -293,12 +350,38 @@ class VectorObjectNavEnv:
         info = self._info(success, dist)
         ended = terminated | truncated
         if self.autoreset and ended.any():
-            self._new_episodes(ended)
+            idx = np.flatnonzero(ended)
+            info.update(self._final_keys(idx, ended, info))
+            self._new_episodes(idx)
         return self._observe(), reward, terminated, truncated, info
 
+    def _reset_slots(self, options: dict | None) -> np.ndarray:
+        """The slots `reset` starts anew (bool per slot): gymnasium's `reset_mask` option."""
+        options = dict(options or {})
+        mask = options.pop("reset_mask", None)
+        if options:
+            raise CirnError(f"unknown reset option(s) {', '.join(map(str, options))}; allowed: reset_mask")
+        if mask is None:
+            return np.ones(self.num_envs, dtype=bool)
+        mask = np.asarray(mask)
+        if mask.dtype != np.bool_ or mask.shape != (self.num_envs,):
+            raise CirnError(f"reset_mask must be {self.num_envs} bools, got {mask.dtype} of shape {mask.shape}")
+        return mask
+
+    def _final_keys(self, idx: np.ndarray, ended: np.ndarray, info: dict) -> dict:
+        """gymnasium's same-step keys for the slots `idx` that ended (`ended`: their mask):
+        `final_info`, this step's info (the same arrays: it describes the ended step, as
+        `info` itself does here), and `final_obs`, made only when read (`FinalObservations`)
+        from the few values its observations need, copied before the slots restart."""
+        episode = self._episode(idx)
+        final_info = dict(info)
+        final_info.update({f"_{key}": ended for key in info})
+        return {"final_obs": FinalObservations(self.num_envs, idx, lambda: self._observe(episode)),
+                "_final_obs": ended, "final_info": final_info, "_final_info": ended}
+
     # --- pieces -------------------------------------------------------------------------------
-    def _new_episodes(self, which: np.ndarray) -> None:
-        idx = np.flatnonzero(which)
+    def _new_episodes(self, idx: np.ndarray) -> None:
+        """New episodes, drawn from `rng`, in the slots `idx`."""
         n = len(idx)
         scene = self._drawable[self.rng.integers(len(self._drawable), size=n)]
         j = (self.rng.random(n) * self._n_targets[scene]).astype(np.int64)
@@ -346,18 +429,30 @@ class VectorObjectNavEnv:
         slot[self._arange_k >= count[:, None]] = self._pad_row
         return slot, count
 
-    def _observe(self) -> dict:
-        targets = {"target": self._target_ids[self.target],
-                   "target_name": self._target_names[self.target]}
+    def _episode(self, slots=None) -> tuple:
+        """What the observations of `slots` (default: all, the arrays themselves) are made
+        from: global state, target index, and for a noisy perception model the keys of its
+        noise (steps, episode seed, scene; the identity reads none, and gets the state)."""
+        if slots is None:
+            return self.state, self.target, self.steps, self.episode_seed, self.scene
+        state = self.state[slots]
+        if self.perception.identity:
+            return state, self.target[slots], state, state, state
+        return state, self.target[slots], self.steps[slots], self.episode_seed[slots], self.scene[slots]
+
+    def _observe(self, episode: tuple | None = None) -> dict:
+        """The observations of `episode` (`_episode`'s tuple; default: every slot's now)."""
+        state, target, steps, episode_seed, scene = episode or self._episode()
         # The model reads each view's detections where they lie in the table, in one
         # compiled pass: the ground truth is gathered into the observation's arrays directly,
         # a noisy model writes only its noisy observation. The noise is keyed by the scene's
         # own state id, as ObjectNavEnv's; the identity reads no keys.
-        state = self.state if self.perception.identity else self.state - self.state_offsets[self.scene]
+        local = state if self.perception.identity else state - self.state_offsets[scene]
         seen = self.perception.apply_flat(
-            self._table_fields, self.det_offset[self.state], self.det_count[self.state],
-            self._gather_width, self.episode_seed, self.steps, state, width=self.max_detections)
-        return {"count": seen.pop("count"), **seen, **targets}
+            self._table_fields, self.det_offset[state], self.det_count[state],
+            self._gather_width, episode_seed, steps, local, width=self.max_detections)
+        return {"count": seen.pop("count"), **seen, "target": self._target_ids[target],
+                "target_name": self._target_names[target]}
 
     def _info(self, success: np.ndarray, dist: np.ndarray | None = None) -> dict:
         if dist is None:
@@ -403,6 +498,87 @@ class VectorObjectNavEnv:
         """(scene index, the scene's own state id) of a global state id."""
         k = int(np.searchsorted(self.state_offsets, global_state, side="right") - 1)
         return k, int(global_state - self.state_offsets[k])
+
+
+class FinalObservations(np.ndarray):
+    """`info["final_obs"]` of a same-step autoreset: as gymnasium's `SyncVectorEnv` gives it,
+    a (num_envs,) object array holding, for each slot that ended (`info["_final_obs"]`), the
+    last observation of its episode (a dict in `single_observation_space`), None elsewhere.
+
+    The dicts are made at the first read of the array (an index, iteration, a ufunc or numpy
+    function, repr, copy, pickle): a step ends hundreds of episodes, whose dicts would cost
+    more than the step itself. Until then it holds only the function that observes them.
+    `np.asarray` does not read through it (an ndarray subclass is returned as it is): index it
+    or call `filled()` first. `batch()` gives the ended slots and their observations as arrays
+    over those slots, without any dicts."""
+
+    def __new__(cls, n: int, slots: np.ndarray, observe):
+        array = np.empty(n, dtype=object).view(cls)  # None in every slot
+        array._pending = (slots, observe)
+        return array
+
+    def __array_finalize__(self, obj) -> None:
+        # Views and results are taken of a filled array (every read fills first).
+        self._pending = None
+        self._batch = getattr(obj, "_batch", None)
+
+    def batch(self) -> tuple[np.ndarray, dict]:
+        """(the ended slots, their final observations stacked over them), computed once."""
+        if self._batch is None:
+            slots, observe = self._pending
+            self._batch = (slots, observe())
+        return self._batch
+
+    def filled(self) -> "FinalObservations":
+        """The array, its dicts made (once)."""
+        if self._pending is not None:
+            slots, observations = self.batch()
+            self._pending = None
+            keys = list(observations)
+            plain = self.view(np.ndarray)
+            # Each slot's dict holds rows of the stacked arrays (views, no copies).
+            for i, values in zip(slots, zip(*(list(observations[k]) for k in keys))):
+                plain[i] = dict(zip(keys, values))
+        return self
+
+    def __getitem__(self, key):
+        return np.ndarray.__getitem__(self.filled(), key)
+
+    def __setitem__(self, key, value) -> None:
+        np.ndarray.__setitem__(self.filled(), key, value)
+
+    def __iter__(self):
+        return iter(self.filled().view(np.ndarray))
+
+    def __repr__(self) -> str:
+        return repr(self.filled().view(np.ndarray))
+
+    def __str__(self) -> str:
+        return str(self.filled().view(np.ndarray))
+
+    def tolist(self) -> list:
+        return self.filled().view(np.ndarray).tolist()
+
+    def copy(self, order="C") -> np.ndarray:
+        return self.filled().view(np.ndarray).copy(order)
+
+    def __copy__(self) -> np.ndarray:
+        return self.copy()
+
+    def __deepcopy__(self, memo) -> np.ndarray:
+        return copy.deepcopy(self.filled().view(np.ndarray), memo)
+
+    def __reduce__(self):
+        return self.filled().view(np.ndarray).__reduce__()  # unpickles as a plain object array
+
+    def __array_ufunc__(self, ufunc, method, *inputs, **kwargs):
+        inputs = tuple(x.filled().view(np.ndarray) if isinstance(x, FinalObservations) else x
+                       for x in inputs)
+        return getattr(ufunc, method)(*inputs, **kwargs)
+
+    def __array_function__(self, func, types, args, kwargs):
+        self.filled()
+        return super().__array_function__(func, types, args, kwargs)
 
 
 class _Rows:
