@@ -19,14 +19,29 @@ Over thousands of rooms the tables take gigabytes, so they are filled room by ro
 arrays grown in place (no per-room pieces that would be resident beside the whole), and the
 env keeps no `NavGraph`s: `graph(k)` rebuilds one exactly from the tables when asked.
 
-Finished episodes are reset in the same `step` call (gymnasium's "same-step" autoreset):
-`terminated` / `truncated` / `info["success"]` describe the step that ended the old
-episode, while the observation returned is the new episode's first. New episodes are drawn
+It is a `gymnasium.vector.VectorEnv`. `single_action_space` is `Discrete(6)`;
+`single_observation_space` is `ObjectNavEnv`'s detection space (`cirn_mj.envs.spaces`) as
+wide as this env's observations: `max_detections`, the busiest view of its scenes plus the
+false positives its perception model may add, at most `MAX_DETECTIONS` (48). Padding every
+view to 48 would cost a fifth of the step's speed; `count` says how many slots are real in
+both envs. `observation_space` and `action_space` are the batched spaces
+(`gymnasium.vector.utils.batch_space`).
+
+Finished episodes are reset in the same `step` call (gymnasium's `AutoresetMode.SAME_STEP`,
+`metadata["autoreset_mode"]`): `terminated` / `truncated` / `info` describe the step that
+ended the old episode (`info["success"]`, `info["state"]`, ... are the old episode's, as
+training counts them; gymnasium's own `SyncVectorEnv` would put the new episode's reset info
+there instead), while the observation returned is the new episode's first. As gymnasium
+specifies for same-step, `info["final_obs"]` holds each ended slot's last observation (an
+object array of dicts, None elsewhere; `FinalObservations`, whose dicts are made only when
+read) and `info["final_info"]` its info, `info["_final_obs"]` / `info["_final_info"]` marking
+the ended slots; both keys are absent from steps where nothing ended. New episodes are drawn
 as `ObjectNavEnv.reset` draws them: a scene uniformly (among those holding an allowed,
 findable target), a target class uniformly among the allowed ones present in it, a start
 uniformly among the states `NavGraph.start_states` allows under the start rule. With
-`autoreset=False` (evaluation) ended episodes are left as they are until `set_episodes`
-starts new ones in their slots.
+`autoreset=False` (evaluation) the mode is `AutoresetMode.DISABLED`: ended episodes are left
+as they are until `set_episodes` starts given ones in their slots, or
+`reset(options={"reset_mask": mask})` draws new ones in the masked slots.
 """
 
 from __future__ import annotations
