@@ -46,9 +46,8 @@ as they are until `set_episodes` starts given ones in their slots, or
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import copy
+from dataclasses import dataclass, field
 
 import numpy as np
 from gymnasium import spaces
