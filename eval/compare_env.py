@@ -57,19 +57,30 @@ WARM_RESETS = 1000
 
 def digest_step(digests: dict, prefix: str, values: dict) -> None:
     """Fold one step's `values` into `digests` (key -> sha256, one per `prefix.key`): an array
-    or numpy scalar by its dtype, shape and bytes, anything else by its type and repr."""
+    or numpy scalar by its dtype, shape and bytes (an object array by its items, a dict item
+    by its keys and values), anything else by its type and repr."""
     import hashlib
 
     import numpy as np
 
-    for key, value in values.items():
-        h = digests.setdefault(f"{prefix}.{key}", hashlib.sha256())
-        if isinstance(value, (np.ndarray, np.generic)):
+    def update(h, value) -> None:
+        if isinstance(value, np.ndarray) and value.dtype == object:
+            # An object array's bytes are pointers, other in each process (gymnasium's
+            # info["final_obs"]: one observation dict or None a slot): digest its items.
+            h.update(f"object{value.shape};".encode())
+            for item in value.flat:
+                for name, part in (item.items() if isinstance(item, dict) else [("", item)]):
+                    h.update(f"{name}=".encode())
+                    update(h, part)
+        elif isinstance(value, (np.ndarray, np.generic)):
             a = np.ascontiguousarray(value)
             h.update(f"{a.dtype.str}{a.shape};".encode())
             h.update(a.tobytes())
         else:
             h.update(f"{type(value).__name__}:{value!r};".encode())
+
+    for key, value in values.items():
+        update(digests.setdefault(f"{prefix}.{key}", hashlib.sha256()), value)
 
 
 def vector_actions(rng, steps: int, envs: int):
