@@ -68,8 +68,8 @@ def _positions(model: mujoco.MjModel) -> dict[str, np.ndarray]:
 
 
 def test_two_rooms_attached_compile_namespaced_at_their_placements():
-    (root_a, room_a, alone_a), (root_b, room_b, alone_b) = (_room("kitchen_test_03"),
-                                                            _room("bedroom_test_01"))
+    (_, room_a, alone_a), (_, room_b, alone_b) = (_room("kitchen_test_03"),
+                                                _room("bedroom_test_01"))
     placements = {"kitchen_test_03": RoomPlacement(0.0, 0.0),
                   "bedroom_test_01": RoomPlacement(9.0, -2.5, np.pi / 2)}
     house = attach_rooms([(room_a, (0.0, 0.0)), (room_b, (9.0, -2.5, np.pi / 2))], "house_0")

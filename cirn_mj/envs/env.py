@@ -36,6 +36,7 @@ from gymnasium.error import ResetNeeded
 
 from cirn_mj.core.errors import CirnError, unknown
 from cirn_mj.envs import sensors
+from cirn_mj.envs.spaces import detection_spaces
 from cirn_mj.nav.navcache import SceneCache, load_scene_cache
 from cirn_mj.nav.navgraph import (DEFAULT_START_RULE, HEADINGS, HORIZONS, STATES_PER_CELL,
                                   UNREACHABLE, NavGraph, check_start_rule)
@@ -134,17 +135,7 @@ class ObjectNavEnv(gym.Env):
         # at every step; at most one entry per state and per move).
         self._graph_answers: dict[str, tuple[dict, dict]] = {}
         self.action_space = spaces.Discrete(N_ACTIONS)
-        k, v = MAX_DETECTIONS, len(VOCABULARY)
-        obs = {
-            "count": spaces.Discrete(k + 1),
-            "class_id": spaces.Box(-1, v - 1, (k,), np.int32),
-            "instance": spaces.Box(-1, np.iinfo(np.int32).max, (k,), np.int32),
-            "boxes": spaces.Box(0, size, (k, 4), np.int32),
-            "pixels": spaces.Box(0, size * size, (k,), np.int32),
-            "distance": spaces.Box(0.0, 100.0, (k,), np.float32),  # metres; rooms are < 15 m
-            "target": spaces.Discrete(v),
-            "target_name": spaces.Text(max_length=64),
-        }
+        obs = detection_spaces(size)
         obs.update(sensors.sensor_spaces(self.observations, self.image_size, size))
         self.observation_space = spaces.Dict(obs)
         if share_with is not None:
