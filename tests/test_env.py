@@ -387,3 +387,19 @@ def test_start_at_a_goal(env, scene_cache):
     assert info["distance_to_goal"] == 0 and info["optimal_length"] == 1
     _, reward, terminated, _, info = env.step(DONE)
     assert terminated and info["success"] and reward == 5.0
+
+
+def test_noisy_observations_lie_in_the_observation_space(scene_cache):
+    """Noisy perception's false positives carry instance -2: the shared detection space
+    (`cirn_mj.envs.spaces`) holds them, as it holds the vector env's."""
+    scene_cache(BATHROOM)
+    env = ObjectNavEnv([BATHROOM], perception="noisy:5")
+    obs, _ = env.reset(seed=0)
+    seen_false = False
+    for step in range(60):
+        assert env.observation_space.contains(obs)
+        seen_false |= bool((obs["instance"][:obs["count"]] == -2).any())
+        obs, _, terminated, truncated, _ = env.step(step % 4)
+        if terminated or truncated:
+            obs, _ = env.reset()
+    assert seen_false
