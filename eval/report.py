@@ -424,7 +424,7 @@ def per_class_sections(runs: list[Run], suites: dict) -> list[str]:
 # --- the scaling curve -------------------------------------------------------------------------------
 
 SCALING_SUITE = "zs-18-4"
-REFERENCE_AGENTS = ("spin", "approach")  # drawn as flat lines: they are trained on nothing
+REFERENCE_AGENTS = ("spin", "approach", "frontier")  # flat lines: they are trained on nothing
 
 
 def train_rooms_per_type(scene_set: str | None) -> int:

@@ -8,12 +8,13 @@ them into REPORT.md."""
 
 from __future__ import annotations
 
-AGENT_ORDER = ("random", "spin", "approach", "ssnet", "cirn", "oracle")
+AGENT_ORDER = ("random", "spin", "approach", "frontier", "ssnet", "cirn", "oracle")
 DISPLAY = {"random": "random", "spin": "spin (heuristic)", "approach": "approach (heuristic)",
-           "ssnet": "SSNet", "cirn": "CIRN", "oracle": "oracle (privileged)"}
+           "frontier": "frontier (mapping, pixels)", "ssnet": "SSNet", "cirn": "CIRN",
+           "oracle": "oracle (privileged)"}
 GROUP_TITLES = {"test_class": "test class", "train_class": "train class"}
-COLORS = {"random": "#9aa5b1", "spin": "#c9b79c", "approach": "#bf8700", "ssnet": "#e3a008",
-          "cirn": "#1f6feb", "oracle": "#2da44e"}  # one colour per agent in every plot
+COLORS = {"random": "#9aa5b1", "spin": "#c9b79c", "approach": "#bf8700", "frontier": "#8250df",
+          "ssnet": "#e3a008", "cirn": "#1f6feb", "oracle": "#2da44e"}  # one colour per agent in every plot
 BUCKETS = ("L>=1", "L>=5")
 
 
