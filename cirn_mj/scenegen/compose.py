@@ -45,7 +45,7 @@ _ATTRIBUTE_ORDER = {
               "specular"),
     "body": ("name", "pos", "quat"),
     "freejoint": ("name",),
-    "geom": ("name", "type", "condim", "group", "size", "material", "friction", "pos", "euler",
+    "geom": ("name", "type", "contype", "conaffinity", "condim", "group", "size", "material", "friction", "pos", "euler",
              "mesh", "rgba"),
 }
 _ESCAPES = str.maketrans({"&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;"})
@@ -166,9 +166,9 @@ def _shell(asset: Element, worldbody: Element, layout: SceneLayout) -> None:
                   "wall")
 
 
-def compose(layout: SceneLayout, name: str, free_small: bool = False) -> Element:
-    """The scene's MJCF (`to_xml` writes it): shell, lights, meshes and one body per
-    placement, each small object with a free joint when `free_small`."""
+def scene_root(name: str) -> tuple[Element, Element, Element]:
+    """A model's `<mujoco>` root with the scenes' compiler, option and visual settings, and
+    its (empty) `<asset>` and `<worldbody>`: what a room and a house both start from."""
     root = Element("mujoco", {"model": name})
     root.add("compiler", angle="radian")
     root.add("option", timestep=0.002)
@@ -178,7 +178,13 @@ def compose(layout: SceneLayout, name: str, free_small: bool = False) -> Element
     visual.add("headlight", ambient=(0.45, 0.45, 0.45), diffuse=(0.35, 0.35, 0.35),
                specular=(0.05, 0.05, 0.05))
     visual.add("map", znear=0.01)
-    asset, worldbody = root.add("asset"), root.add("worldbody")
+    return root, root.add("asset"), root.add("worldbody")
+
+
+def compose(layout: SceneLayout, name: str, free_small: bool = False) -> Element:
+    """The scene's MJCF (`to_xml` writes it): shell, lights, meshes and one body per
+    placement, each small object with a free joint when `free_small`."""
+    root, asset, worldbody = scene_root(name)
     x0, y0, x1, y1 = layout.footprint.bounds
     for k, (fx, fy) in enumerate(((0.3, 0.3), (0.7, 0.7))):
         worldbody.add("light", name=f"{SHELL_PREFIX}light{k}", directional=False,
@@ -186,9 +192,17 @@ def compose(layout: SceneLayout, name: str, free_small: bool = False) -> Element
                       pos=_f((x0 + fx * (x1 - x0), y0 + fy * (y1 - y0), WALL_HEIGHT - 0.1)),
                       dir=(0.0, 0.0, -1.0), attenuation=(1.0, 0.0, 0.0))
     _shell(asset, worldbody, layout)
-    for m in sorted({g.mesh for p in layout.placements for g in p.model.geoms if g.mesh}):
+    add_placements(asset, worldbody, layout.placements, free_small)
+    return root
+
+
+def add_placements(asset: Element, worldbody: Element, placements, free_small: bool = False
+                   ) -> None:
+    """The meshes `placements` use (sorted, once each) and one body per placement, each
+    small object with a free joint when `free_small`."""
+    for m in sorted({g.mesh for p in placements for g in p.model.geoms if g.mesh}):
         asset.add("mesh", name=m, file=f"{m}.obj")
-    for p in layout.placements:
+    for p in placements:
         body = worldbody.add("body", name=p.name, pos=_f(p.pos), quat=_f(p.quat))
         free = free_small and p.kind == "small"
         if free:
@@ -204,7 +218,6 @@ def compose(layout: SceneLayout, name: str, free_small: bool = False) -> Element
             if any(g.euler):
                 attrs["euler"] = _f(g.euler)
             body.add("geom", name=f"{p.name}_g{j}", **attrs)
-    return root
 
 
 def to_xml(root: Element, meshdir: str | None = "meshes") -> str:

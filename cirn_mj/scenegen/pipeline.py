@@ -135,7 +135,13 @@ def plan_layout(room_type: str, seed: int, split: str = "custom", attempt: int =
 
 
 def _attempt(room_type: str, seed: int, split: str, attempt: int) -> SceneLayout:
-    layout = plan_layout(room_type, seed, split, attempt)
+    return settle_checked(plan_layout(room_type, seed, split, attempt), room_type)
+
+
+def settle_checked(layout: SceneLayout, room_type: str) -> SceneLayout:
+    """A furnished layout settled, with the checks around settling: every target and
+    `MIN_CLASSES` classes before and after, enough free floor before. `PlacementError`
+    when a check fails. (A house's rooms go through it one by one.)"""
     # Settling only removes objects and moves small ones, and adding boxes to the floor plan
     # can only shrink its largest open region. So a layout that already lacks a target or
     # classes, or whose fixed pieces alone leave too little free floor, fails the checks
