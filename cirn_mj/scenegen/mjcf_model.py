@@ -16,6 +16,7 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
+from xml.etree import ElementTree
 
 import mujoco
 import numpy as np
@@ -135,13 +136,16 @@ class RoomPlacement:
         return [float(np.cos(self.yaw / 2)), 0.0, 0.0, float(np.sin(self.yaw / 2))]
 
 
-def attach_rooms(parts: Sequence[tuple[mjcf.RootElement, object]], name: str) -> mjcf.RootElement:
+def attach_rooms(parts: Sequence[tuple[mjcf.RootElement, object]], name: str,
+                 base: mjcf.RootElement | None = None) -> mjcf.RootElement:
     """One model `name` of the rooms in `parts` (pairs of a room model, as `as_mjcf` gives it,
     and its `RoomPlacement` or `(x, y[, yaw])`), each attached through its own frame with
     `mjcf`'s `attach`: a room's names become `<room model name>/<name>` and its bodies and
     static geoms sit at its placement. The rooms' compiler, option and visual settings are
     merged by dm_control (they must agree). Rooms are attached static: a free joint cannot
-    sit under an attachment frame, so small objects are settled room by room first."""
+    sit under an attachment frame, so small objects are settled room by room first.
+    `base`: the model to attach into (a house's shell, whose own names stay as they are),
+    renamed `name`; by default an empty one."""
     if not parts:
         raise CirnError("a house needs at least one room to attach")
     names = [room.model for room, _ in parts]
@@ -149,7 +153,8 @@ def attach_rooms(parts: Sequence[tuple[mjcf.RootElement, object]], name: str) ->
     if repeated:
         raise CirnError(f"room model names must be distinct (they are the namespaces), but "
                         f"{', '.join(map(repr, repeated))} is given more than once")
-    house = mjcf.RootElement(model=name)
+    house = mjcf.RootElement(model=name) if base is None else base
+    house.model = name
     for room, placement in parts:
         where = RoomPlacement.of(placement)
         if room.find_all("joint"):  # free joints included
@@ -160,3 +165,18 @@ def attach_rooms(parts: Sequence[tuple[mjcf.RootElement, object]], name: str) ->
         if where.yaw:
             frame.quat = where.quat()
     return house
+
+
+def frames_xml(model: mjcf.RootElement, meshdir: str | None = "meshes") -> str:
+    """`mjcf_xml(model, meshdir)` with each attachment frame written as a MuJoCo `<frame>`
+    instead of the `<body>` dm_control writes. A `<frame>` places what it holds and is no
+    body, so an attached room's instances stay bodies of the world, as the manifest, the
+    renderer's instance lookup (`body_rootid`) and the scene loader take instances; the
+    compiled model is otherwise the same (the frames' bodies held no geoms or mass)."""
+    root = ElementTree.fromstring(mjcf_xml(model, meshdir))
+    worldbody = root.find("worldbody")
+    for child in [] if worldbody is None else list(worldbody):
+        if child.tag == "body" and child.get("name", "").endswith("/"):
+            child.tag = "frame"
+    ElementTree.indent(root, "  ")
+    return ElementTree.tostring(root, encoding="unicode") + "\n"

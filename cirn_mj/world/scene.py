@@ -28,6 +28,9 @@ from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY, check_room_type
 from cirn_mj.world.scene_sets import room_location
 
 MANIFEST_FORMAT = 1
+# The scene kind of a multi-room house (`cirn_mj.scenegen.house`); rooms have a room type.
+# A house's manifest also lists its rooms and doorways, and each instance's room.
+HOUSE = "house"
 # The shell's geoms (floor, ceiling, walls, lintels, doors) are named with this prefix, in the
 # world body; the generator writes them so, and physics and the viewer find them by it.
 SHELL_PREFIX = "shell_"
@@ -87,6 +90,8 @@ class Instance:
     support: str  # "floor", "wall" or the body name of the instance it rests on
     aabb: np.ndarray = field(repr=False)  # (6,) float: x0, y0, z0, x1, y1, z1
 
+    room: str | None = None  # in a house: the name of the room it is in
+
     @property
     def lo(self) -> np.ndarray:
         return self.aabb[:3]
@@ -94,6 +99,29 @@ class Instance:
     @property
     def hi(self) -> np.ndarray:
         return self.aabb[3:]
+
+
+@dataclass(frozen=True)
+class SceneRoom:
+    """One room of a house: its name, room type, and floor polygon (up to its walls' centre
+    lines and the outer walls' inner faces, so that a house's rooms tile its footprint)."""
+
+    name: str
+    room_type: str
+    polygon: np.ndarray = field(repr=False)  # (k, 2), counter-clockwise
+
+    def contains(self, x: float, y: float) -> bool:
+        return point_in_polygon(x, y, self.polygon)
+
+
+@dataclass(frozen=True)
+class Doorway:
+    """A passage between two rooms of a house: its centre, width, and the rooms it joins."""
+
+    rooms: tuple[str, str]
+    position: tuple[float, float]
+    width: float
+    open_plan: bool = False
 
 
 @dataclass(frozen=True)
@@ -109,6 +137,17 @@ class Scene:
     bounds: tuple[float, float, float, float]  # x0, y0, x1, y1 of the footprint
     instances: tuple[Instance, ...]
     manifest: dict = field(repr=False)
+    rooms: tuple[SceneRoom, ...] = ()  # a house's rooms; () for a room scene
+    doorways: tuple[Doorway, ...] = ()
+
+    @property
+    def is_house(self) -> bool:
+        return self.room_type == HOUSE
+
+    def room_at(self, x: float, y: float) -> str | None:
+        """The name of the house room whose polygon holds (x, y) (None outside them all, and
+        in a room scene)."""
+        return next((r.name for r in self.rooms if r.contains(x, y)), None)
 
     @property
     def class_ids(self) -> np.ndarray:
@@ -217,7 +256,9 @@ def _scene_from_manifest(manifest: dict, manifest_path: Path, xml_path: Path) ->
     if manifest["format"] != MANIFEST_FORMAT:
         raise CirnError(f"{where} has format {manifest['format']!r}; this cirn-mj reads "
                         f"format {MANIFEST_FORMAT} (regenerate the scene)")
-    room_type = check_room_type(manifest["room_type"])
+    room_type = manifest["room_type"]
+    if room_type != HOUSE:
+        check_room_type(room_type)
     footprint = _floats(manifest["footprint"], (None, 2), "footprint", where)
     if len(footprint) < 3:
         raise CirnError(f"{where}: footprint {manifest['footprint']!r} has fewer than 3 corners")
@@ -239,14 +280,49 @@ def _scene_from_manifest(manifest: dict, manifest_path: Path, xml_path: Path) ->
                             f"{cls!r}, whose id in the vocabulary is {CLASS_ID[cls]}")
         aabb = _floats(record["aabb"], (6,), "aabb", iwhere)
         aabb.setflags(write=False)
+        room = record.get("room")
         instances.append(Instance(str(record["body"]), cls, int(record["class_id"]),
-                                  str(record["kind"]), str(record["support"]), aabb))
+                                  str(record["kind"]), str(record["support"]), aabb,
+                                  None if room is None else str(room)))
     bodies = [i.body for i in instances]
     if len(set(bodies)) != len(bodies):
         dup = next(b for b in bodies if bodies.count(b) > 1)
         raise CirnError(f"{where} lists body {dup!r} more than once")
     footprint.setflags(write=False)
+    rooms, doorways = _house_parts(manifest, where) if room_type == HOUSE else ((), ())
     return Scene(name=str(manifest["name"]), xml_path=xml_path, room_type=room_type,
                  seed=int(manifest["seed"]), split=str(manifest["split"]), footprint=footprint,
                  bounds=tuple(float(b) for b in bounds), instances=tuple(instances),
-                 manifest=manifest)
+                 manifest=manifest, rooms=rooms, doorways=doorways)
+
+
+def _house_parts(manifest: dict, where: str) -> tuple[tuple[SceneRoom, ...], tuple[Doorway, ...]]:
+    """A house manifest's rooms and doorways, checked: known room types, polygons, doorways
+    between rooms it lists, and instances in rooms it lists."""
+    _require(manifest, ("rooms", "doorways"), where)
+    rooms = []
+    for k, record in enumerate(manifest["rooms"]):
+        rwhere = f"{where}, room {k}"
+        if not isinstance(record, dict):
+            raise CirnError(f"{rwhere} is a {type(record).__name__}; expected an object")
+        _require(record, ("name", "type", "polygon"), rwhere)
+        polygon = _floats(record["polygon"], (None, 2), "polygon", rwhere)
+        polygon.setflags(write=False)
+        rooms.append(SceneRoom(str(record["name"]), check_room_type(record["type"]), polygon))
+    names = {r.name for r in rooms}
+    doorways = []
+    for k, record in enumerate(manifest["doorways"]):
+        dwhere = f"{where}, doorway {k}"
+        _require(record, ("rooms", "position", "width"), dwhere)
+        joined = tuple(str(r) for r in record["rooms"])
+        if len(joined) != 2 or not set(joined) <= names:
+            raise CirnError(f"{dwhere} joins {list(joined)}, not two of the house's rooms "
+                            f"({', '.join(sorted(names))})")
+        x, y = _floats(record["position"], (2,), "position", dwhere)
+        doorways.append(Doorway(joined, (float(x), float(y)), float(record["width"]),
+                                bool(record.get("open_plan", False))))
+    for k, record in enumerate(manifest["instances"]):
+        if record.get("room") not in names:
+            raise CirnError(f"{where}, instance {k} is in room {record.get('room')!r}, which the "
+                            f"house does not list ({', '.join(sorted(names))})")
+    return tuple(rooms), tuple(doorways)
