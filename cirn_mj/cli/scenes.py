@@ -12,7 +12,9 @@ DEFAULT_SHEET = "contact_sheet.png"
 def add_commands(sub) -> None:
     """Register generate, render and contact-sheet on the `cirn-mj` subparsers `sub`."""
     g = sub.add_parser("generate", help="generate scenes (MJCF + manifest + meshes)")
-    g.add_argument("--room-type", help="kitchen, living_room, bedroom or bathroom")
+    g.add_argument("--room-type", help="kitchen, living_room, bedroom, bathroom, or house (several rooms)")
+    g.add_argument("--house-spec", help="with --room-type house: the rooms to lay out instead of "
+                   "drawn ones, e.g. bedrooms=2,ensuites=1,bathrooms=1,open_plan=1")
     g.add_argument("--seed", type=int, help="non-negative integer; the same seed gives the same bytes")
     g.add_argument("--name", help="scene name (default <room_type>_seed<seed>)")
     g.add_argument("--out", help="output directory (default: . ; scenes_xml with --canonical)")
@@ -63,14 +65,37 @@ def _cmd_generate(args) -> None:
         return
     if args.room_type is None or args.seed is None:
         raise CirnError("generate needs --room-type and --seed (or --canonical)")
-    check_room_type(args.room_type)
     if args.seed < 0:
         raise CirnError(f"seed must be a non-negative integer, got {args.seed}")
+    if args.room_type == "house":
+        _generate_house(args)
+        return
+    if args.house_spec:
+        raise CirnError("--house-spec is for --room-type house")
+    check_room_type(args.room_type)
     scene = generate_scene(args.room_type, args.seed, name=args.name)
     path = write_scene(scene, args.out or ".")
     m = scene.manifest
     print(f"wrote {path} ({len(m['instances'])} instances, {len({i['class'] for i in m['instances']})} "
           f"classes, {m['reachable_fraction']:.0%} of the floor reachable)")
+
+
+def _generate_house(args) -> None:
+    import time
+
+    from cirn_mj.scenegen.house import generate_house
+    from cirn_mj.scenegen.house_plan import parse_house_spec
+    from cirn_mj.scenegen.pipeline import write_scene
+
+    spec = parse_house_spec(args.house_spec) if args.house_spec else None
+    start = time.perf_counter()
+    house = generate_house(args.seed, name=args.name, spec=spec)
+    path = write_scene(house, args.out or ".")
+    m = house.manifest
+    rooms = ", ".join(f"{r['name']} {r['reachable_fraction']:.0%}" for r in m["rooms"])
+    print(f"wrote {path} ({len(m['rooms'])} rooms, {house.plan.area:.1f} m², "
+          f"{len(m['doorways'])} doorways, {len(m['instances'])} instances; floor reachable: "
+          f"{rooms}; {time.perf_counter() - start:.1f} s)")
 
 
 def _generate_set(args) -> None:
