@@ -18,6 +18,7 @@ import pytest
 from cirn_mj.core.errors import CirnError
 from cirn_mj.core.geometry import GRID, point_in_polygon
 from cirn_mj.render.sim import AGENT_RADIUS
+from cirn_mj.scenegen.shell import WALL_THICKNESS
 from cirn_mj.scenegen.house_plan import (DOOR_CLEARANCE, MAX_AREA, MAX_ROOMS, HouseFitError,
                                          check_sizes, outline_of, parse_house_spec, passable,
                                          plan_house, sample_spec, shared_wall)
@@ -184,10 +185,18 @@ def test_the_manifest_rooms_doorways_and_instances_agree(house):
     assert [r.name for r in scene.rooms] == names
     assert abs(sum(_polygon_area(r["polygon"]) for r in manifest["rooms"])
                - _polygon_area(manifest["footprint"])) < 1e-6
+    cells = {r["name"]: r["polygon"] for r in manifest["rooms"]}
     for inst in scene.instances:
         assert inst.body.startswith(f"{inst.room}/")
         x0, y0, _, x1, y1, _ = inst.aabb
-        assert scene.room_at((x0 + x1) / 2, (y0 + y1) / 2) == inst.room, inst.body
+        centre = ((x0 + x1) / 2, (y0 + y1) / 2)
+        if inst.kind != "wall":
+            assert scene.room_at(*centre) == inst.room, inst.body
+        else:  # wall items hang centred on the wall's face: at most a wall's thickness out
+            (a, b), (c, d) = cells[inst.room][0], cells[inst.room][2]
+            assert a - WALL_THICKNESS <= centre[0] <= c + WALL_THICKNESS, inst.body
+            assert b - WALL_THICKNESS <= centre[1] <= d + WALL_THICKNESS, inst.body
+            assert scene.room_at(*centre) in (inst.room, None), inst.body
     bodies = {i.body for i in scene.instances}
     assert all(i.support in ("floor", "wall") or i.support in bodies for i in scene.instances)
     for d in manifest["doorways"]:
