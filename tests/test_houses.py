@@ -225,3 +225,36 @@ def test_the_env_plays_a_house_online_and_cached(house, navcache_dir):
                       obs)
         env.close()
     assert runs["online"][1] == runs["cached"][1]
+
+
+@pytest.mark.scenegen
+def test_generate_a_house_from_the_command_line(capsys, tmp_path):
+    from conftest import run_cli
+
+    result = run_cli(capsys, "generate", "--room-type", "house", "--seed", str(HOUSE_SEED),
+                     "--out", str(tmp_path))
+    assert result.returncode == 0 and "4 rooms" in result.stdout
+    assert (tmp_path / f"house_seed{HOUSE_SEED}.xml").is_file() and (tmp_path / "meshes").is_dir()
+    for args, says in ((("--room-type", "castle"), "unknown room type 'castle'"),
+                       (("--room-type", "house", "--house-spec", "bedrooms=3,ensuites=3,bathrooms=2"),
+                        "10 rooms cannot fit")):
+        result = run_cli(capsys, "generate", *args, "--seed", "1", "--out", str(tmp_path))
+        assert result.returncode == 2 and says in result.stderr
+        assert len(result.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.slow
+def test_every_room_is_reachable_on_a_sample_of_seeds():
+    from cirn_mj.scenegen.house import generate_house_checked, room_reach
+
+    for seed in (0, 1, 2, 5, 8):
+        generated, views = generate_house_checked(seed)
+        try:
+            cells = views.cells.astype(float) * GRID
+            assert _reachable_cells(views.next_state, 0) == set(range(len(cells)))
+            assert min(room_reach(generated.plan, views.cells).values()) >= 0.35
+            for room in generated.plan.rooms:
+                x0, y0, x1, y1 = room.interior
+                assert np.any((cells[:, 0] > x0) & (cells[:, 0] < x1) & (cells[:, 1] > y0) & (cells[:, 1] < y1))
+        finally:
+            views.close()

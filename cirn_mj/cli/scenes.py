@@ -52,8 +52,9 @@ def add_commands(sub) -> None:
 
 
 def _cmd_generate(args) -> None:
+    from cirn_mj.core.errors import unknown
     from cirn_mj.scenegen import generate_canonical, generate_scene, write_scene
-    from cirn_mj.spec.taxonomy import check_room_type
+    from cirn_mj.spec.taxonomy import ROOM_TYPES, check_room_type
 
     if args.scene_set:
         _generate_set(args)
@@ -70,6 +71,8 @@ def _cmd_generate(args) -> None:
     if args.room_type == "house":
         _generate_house(args)
         return
+    if args.room_type not in ROOM_TYPES:
+        raise unknown("room type", args.room_type, (*ROOM_TYPES, "house"))
     if args.house_spec:
         raise CirnError("--house-spec is for --room-type house")
     check_room_type(args.room_type)
