@@ -255,6 +255,7 @@ def test_every_room_is_reachable_on_a_sample_of_seeds():
             assert min(room_reach(generated.plan, views.cells).values()) >= 0.35
             for room in generated.plan.rooms:
                 x0, y0, x1, y1 = room.interior
-                assert np.any((cells[:, 0] > x0) & (cells[:, 0] < x1) & (cells[:, 1] > y0) & (cells[:, 1] < y1))
+                inside = (cells[:, 0] > x0) & (cells[:, 0] < x1) & (cells[:, 1] > y0) & (cells[:, 1] < y1)
+                assert inside.any()
         finally:
             views.close()

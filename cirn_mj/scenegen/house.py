@@ -26,7 +26,7 @@ import numpy as np
 
 from cirn_mj.core.errors import CirnError
 from cirn_mj.core.geometry import GRID
-from cirn_mj.scenegen.compose import Element, add_placements
+from cirn_mj.scenegen.compose import Element, add_placements, with_meshdir
 from cirn_mj.scenegen.furnish import furnish_stage
 from cirn_mj.scenegen.house_plan import (HousePlan, HouseRoom, HouseSpec, plan_house,
                                          room_openings, sample_spec)
@@ -214,8 +214,8 @@ def generate_house_checked(seed: int, split: str = "custom", name: str | None = 
         assets = mjcf_assets(model)
         names = [f"{r}/{p.name}" for r, layout in rooms.items() for p in layout.placements]
         manifest = _manifest(plan, rooms, name, seed, split, attempt, instance_aabbs(bare, assets, names))
-        house = GeneratedHouse(name, plan, rooms, bare.replace("<compiler ", '<compiler meshdir="meshes" ', 1),
-                               manifest)
+        xml = with_meshdir(bare)  # serialised once, for the file and the in-memory compile
+        house = GeneratedHouse(name, plan, rooms, xml, manifest)
         views = _views(house)
         try:
             reason = _validate(plan, views)

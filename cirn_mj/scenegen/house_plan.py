@@ -303,7 +303,8 @@ def _connections(spec: HouseSpec, cells: dict[str, Rect]) -> list[tuple[str, str
         if name.startswith("ensuite"):
             pairs.append((f"bedroom_{name.split('_')[1]}", name))
             continue
-        shared = {p: (shared_wall(cells[p], cells[name]) or ("", 0, 0, 0)) for p in ("living_room", "kitchen")}
+        shared = {p: (shared_wall(cells[p], cells[name]) or ("", 0, 0, 0))
+                  for p in ("living_room", "kitchen")}
         length = {p: w[3] - w[2] for p, w in shared.items()}
         best = "living_room" if length["living_room"] >= MIN_SHARED else max(length, key=length.get)
         if length[best] < MIN_SHARED:
