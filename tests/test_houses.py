@@ -225,6 +225,12 @@ def test_the_env_plays_a_house_online_and_cached(house, navcache_dir):
                       obs)
         env.close()
     assert runs["online"][1] == runs["cached"][1]
+    # a drawn episode asks for a target of any of the house's room types
+    env = ObjectNavEnv([str(scene.xml_path)], mode="cached")
+    drawn = {env.reset(seed=k)[1]["target"] for k in range(12)}
+    env.close()
+    assert drawn <= set(scene.targets) and len(drawn) >= 3
+    assert len({r.room_type for r in scene.rooms}) >= 3 and len(scene.targets) > 6
 
 
 @pytest.mark.scenegen

@@ -47,7 +47,7 @@ from cirn_mj.spec import rules
 from cirn_mj.spec.embeddings import load_embeddings
 from cirn_mj.spec.rules import (ACTIONS, MAX_DETECTIONS, N_ACTIONS, BadAction, episode_length,
                                 eval_steps)
-from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS, VOCABULARY
+from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY
 from cirn_mj.world.scene import available_scenes
 
 RESET_OPTIONS = ("scene", "target", "start", "max_steps", "episode_seed")
@@ -243,7 +243,7 @@ class ObjectNavEnv(gym.Env):
         present = sorted({c for c in graph.instance_class.tolist()})
         target = options.get("target")
         if target is None:  # as the vector env and the sampler draw: reachable targets only
-            choices = [c for c in TARGETS[cache.scene.room_type] if CLASS_ID[c] in present
+            choices = [c for c in cache.scene.targets if CLASS_ID[c] in present
                        and len(self._starts(name, CLASS_ID[c]))]
             if not choices:
                 raise CirnError(f"scene {name!r} has no target reachable from any start")

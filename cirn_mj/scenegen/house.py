@@ -38,7 +38,7 @@ from cirn_mj.scenegen.pipeline import (MANIFEST_FORMAT, MIN_REACHABLE, instance_
 from cirn_mj.scenegen.planner import PlacementError, RoomPlanner
 from cirn_mj.scenegen.shell import style_stage
 from cirn_mj.scenegen.spec import Footprint, SceneLayout, WallEdge
-from cirn_mj.spec.taxonomy import CLASS_ID, TARGETS
+from cirn_mj.spec.taxonomy import CLASS_ID, targets_of
 from cirn_mj.world.scene import HOUSE
 
 HOUSE_VERSION = "0.1.0"
@@ -130,8 +130,7 @@ def _manifest(plan, rooms, name, seed, split, attempt, aabbs) -> dict:
 
 def house_targets(plan: HousePlan) -> tuple[str, ...]:
     """The target classes of a house: those of its room types, in the taxonomy's order."""
-    types = {r.room_type for r in plan.rooms}
-    return tuple(c for t in TARGETS if t in types for c in TARGETS[t])
+    return targets_of(r.room_type for r in plan.rooms)
 
 
 def room_reach(plan: HousePlan, cells: np.ndarray) -> dict[str, float]:

@@ -83,6 +83,13 @@ def class_id(name: str) -> int:
         raise unknown("object class", name, VOCABULARY) from None
 
 
+def targets_of(room_types) -> tuple[str, ...]:
+    """The target classes of a scene whose rooms have `room_types` (one room's, or a house's
+    several), in the taxonomy's order."""
+    types = set(room_types)
+    return tuple(c for t in TARGETS if t in types for c in TARGETS[t])
+
+
 def check_room_type(room_type: str) -> str:
     if room_type not in ROOM_TYPES:
         raise unknown("room type", room_type, ROOM_TYPES)

@@ -24,7 +24,7 @@ import numpy as np
 from cirn_mj.core.errors import CirnError, unknown
 from cirn_mj.core.geometry import point_in_polygon
 from cirn_mj.core.paths import scenes_dir
-from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY, check_room_type
+from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY, check_room_type, targets_of
 from cirn_mj.world.scene_sets import room_location
 
 MANIFEST_FORMAT = 1
@@ -143,6 +143,12 @@ class Scene:
     @property
     def is_house(self) -> bool:
         return self.room_type == HOUSE
+
+    @property
+    def targets(self) -> tuple[str, ...]:
+        """The target classes an episode here may ask for: its room type's, or in a house
+        those of its rooms' types."""
+        return targets_of([r.room_type for r in self.rooms] if self.is_house else [self.room_type])
 
     def room_at(self, x: float, y: float) -> str | None:
         """The name of the house room whose polygon holds (x, y) (None outside them all, and
