@@ -1,0 +1,602 @@
+"""`frontier`: a classical modular agent that sees pixels (depth and the pose sensor), learns nothing.
+
+DOCSTRING-RESULTS
+
+The algorithm, per step and per episode (each slot of a batch keeps its own):
+
+1. **Map.** A 2-D occupancy grid of `CELL` (5 cm) cells in the episode-start frame (x along
+   the start heading, y to its left), `MAP_CELLS` on a side around the start. Every depth
+   pixel is back-projected with the pinhole model (square image, 90-degree field of view, so
+   f = (N/2)/tan 45 = N/2 pixels), pitched by the horizon the agent tracks from its own looks
+   (0 or 30 degrees down), turned by the pose's heading and moved to the camera (1.5 m above
+   the floor at the pose's x, y). Points between `OBSTACLE_LOW` and `OBSTACLE_HIGH` above the
+   floor are obstacles (the agent's cylinder spans 0.05..1.55 m), points lower are floor and
+   mark their cell free. Free space between the camera and what it sees is marked along
+   rays: per 1.5-degree bearing bin the nearest obstacle point bounds it (the floor right in
+   front of the camera is out of view at horizon 0, but nothing standing there would be: it
+   would be the nearest thing its column sees). An obstacle cell stays one (the depth and,
+   on the grid, the pose are exact), except under the agent itself, which stood there.
+   A MoveAhead after which the pose is unchanged was blocked: that lattice edge is cut and
+   an obstacle cell is put just past the agent's radius ahead.
+2. **Plan on the action lattice.** Under grid motion the agent stands on the 0.25 m grid of
+   the room; in the start frame that lattice is axis-aligned, or turned 45 degrees when the
+   start heading is diagonal (told by the first move's length: 0.25 m along the room's axes,
+   0.354 m across them). Nodes are lattice points whose cell is clear of obstacles grown by
+   `INFLATE` (the agent's radius, a little less for the cells' rounding); an edge (one
+   MoveAhead, axis or diagonal, both one action) is kept when three points along it are
+   clear too. Breadth-first search from the agent (scipy.sparse.csgraph) gives action
+   counts to every node; the first step of the path to the cheapest goal becomes a turn
+   toward its direction (the shorter way round) or a MoveAhead.
+3. **Explore (Yamauchi 1997).** Frontier cells are known-free cells beside unknown ones,
+   grouped 8-connected; groups under `MIN_FRONTIER` cells are noise. Lattice nodes within
+   one step of a frontier cell are goals; the agent heads for the nearest by path length
+   (plus a small turn penalty). Standing on one, it turns toward the bearing sector (of 8)
+   holding the most frontier cells near it. A frontier cell that stays one through
+   `LOOK_LIMIT` views that had it in the field of view and close (occluded, or under
+   furniture) is dropped. With no frontier left, the agent walks to the nearest node far from
+   everywhere it has been, so the step budget keeps buying new views.
+4. **Go to the target.** Detections are read only for the target's class: its box and
+   distance, as `approach` reads them. The nearest instance's box is projected with the
+   depth (the nearest third of the depth pixels inside it) to a 3-D point, remembered in the
+   start frame. Goals are then the lattice nodes within horizontal reach of that point
+   (1.5 m less a margin, less its height below the camera); the agent paths there around
+   the obstacles it has mapped (unknown cells allowed), then turns to face the point and
+   looks down when the point is more than `LOOK_DOWN_BELOW` degrees below the horizon. Done
+   exactly when `rules.within_reach` holds for a detection of the target class, as
+   `approach` does; a reached goal node from which that does not hold is dropped.
+
+`act` (one episode, after `reset`) and `act_batch` (many slots; `first` marks the new
+episodes) run the same per-slot code, so they act identically; nothing is random.
+"""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from cirn_mj.agents.heuristics import _target_in_reach
+from cirn_mj.render.sim import AGENT_RADIUS, CAMERA_HEIGHT, IMAGE_SIZE
+from cirn_mj.spec.rules import (DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT,
+                                SUCCESS_DISTANCE)
+
+CELL = 0.05  # metres per map cell
+MAP_CELLS = 336  # cells on a side: +-8.4 m around the start covers any room's diagonal (< 7.7 m)
+HALF = MAP_CELLS // 2
+STEP = 0.25  # metres between lattice nodes (the navigation grid)
+OBSTACLE_LOW = 0.08  # metres above the floor: lower points are floor
+OBSTACLE_HIGH = 1.6  # higher points are above the agent (its top is at 1.55 m)
+INFLATE = 0.17  # metres obstacles grow by for the lattice's clearance test
+MIN_FRONTIER = 4  # cells: smaller frontier groups are gaps between rays, not openings
+LOOK_LIMIT = 3  # views that saw a frontier cell without resolving it, before it is dropped
+LOOK_RANGE = 3.0  # metres: a frontier cell closer than this and in view counts as looked at
+BEARING_BINS = 120  # free-space rays per image: 1.5-degree bins over +-90 degrees
+REACH_MARGIN = 0.15  # metres kept inside the success distance when choosing target goals
+LOOK_DOWN_BELOW = 38.0  # degrees below the horizon beyond which the target needs LookDown
+LOOK_UP_ABOVE = -10.0  # degrees (negative: above) beyond which LookDown's view misses it
+TURN_PENALTY = 0.3  # actions per 45-degree turn added when ranking goals of equal path length
+FAR_FROM_VISITED = 1.5  # metres: the no-frontier fallback's goals are this far from any pose
+
+# Lattice directions 0..7 (counter-clockwise, 45 degrees apart) as steps in lattice indices.
+DIRS = np.array([[1, 0], [1, 1], [0, 1], [-1, 1], [-1, 0], [-1, -1], [0, -1], [1, -1]])
+
+
+# --- camera geometry ---------------------------------------------------------------------
+
+_RAYS: dict = {}
+
+
+def camera_rays(n: int, horizon_deg: float) -> dict:
+    """Per pixel of an n x n depth image at `horizon_deg` (down), per metre of depth: the
+    forward (`ahead`), leftward (`left`) and upward (`up`) offsets from the camera in the
+    agent's level frame; the bearing bin and the horizontal range factor (kept)."""
+    key = (n, float(horizon_deg))
+    if key not in _RAYS:
+        f = (n / 2) / math.tan(math.radians(45.0))
+        c = (np.arange(n) + 0.5 - n / 2) / f  # pixel centres, in units of depth
+        xn, yn = np.meshgrid(c, c)  # right, down (rows top first)
+        p = math.radians(horizon_deg)
+        ahead = math.cos(p) - yn * math.sin(p)
+        up = -math.sin(p) - yn * math.cos(p)
+        left = -xn
+        bearing = np.arctan2(left, ahead)
+        bins = np.clip(((bearing + math.pi / 2) / math.pi * BEARING_BINS).astype(np.int64),
+                       0, BEARING_BINS - 1)
+        _RAYS[key] = {"ahead": ahead.ravel(), "left": left.ravel(), "up": up.ravel(),
+                      "bin": bins.ravel(), "range": np.hypot(ahead, left).ravel()}
+    return _RAYS[key]
+
+
+def back_project(depth: np.ndarray, pose, horizon_deg: float, rows=None):
+    """Start-frame x, y and height above the floor of depth pixels (all, or the flat indices
+    `rows`), and whether each had a hit; with the bearing bins and horizontal ranges."""
+    rays = camera_rays(depth.shape[0], horizon_deg)
+    z = depth.ravel().astype(np.float64)
+    pick = (lambda a: a) if rows is None else (lambda a: a[rows])
+    z = pick(z)
+    a, left = z * pick(rays["ahead"]), z * pick(rays["left"])
+    cos_h, sin_h = math.cos(pose[2]), math.sin(pose[2])
+    x = pose[0] + a * cos_h - left * sin_h
+    y = pose[1] + a * sin_h + left * cos_h
+    height = CAMERA_HEIGHT + z * pick(rays["up"])
+    return x, y, height, z > 0, pick(rays["bin"]), z * pick(rays["range"])
+
+
+def to_cells(x, y) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Map cell indices of start-frame points, and which fall inside the map."""
+    ix = np.rint(np.asarray(x) / CELL).astype(np.int64) + HALF
+    iy = np.rint(np.asarray(y) / CELL).astype(np.int64) + HALF
+    inside = (ix >= 0) & (ix < MAP_CELLS) & (iy >= 0) & (iy < MAP_CELLS)
+    return ix, iy, inside
+
+
+def _disk(radius_cells: float) -> np.ndarray:
+    r = int(math.ceil(radius_cells))
+    yy, xx = np.mgrid[-r:r + 1, -r:r + 1]
+    return (xx * xx + yy * yy <= radius_cells * radius_cells).astype(np.uint8)
+
+
+_RAY_STEPS = np.arange(0.0, 9.0, 0.8 * CELL)  # radii sampled along each free-space ray
+_BIN_ANGLES = (np.arange(BEARING_BINS) + 0.5) / BEARING_BINS * math.pi - math.pi / 2
+_INFLATE_KERNEL = _disk(INFLATE / CELL)
+_AGENT_KERNEL = _disk(0.15 / CELL)
+
+
+class OccupancyMap:
+    """Obstacle and free cells in the start frame (see the module docstring, step 1)."""
+
+    def __init__(self):
+        self.occupied = np.zeros((MAP_CELLS, MAP_CELLS), dtype=bool)
+        self.free = np.zeros((MAP_CELLS, MAP_CELLS), dtype=bool)
+        self.looked = np.zeros((MAP_CELLS, MAP_CELLS), dtype=np.uint8)  # views of a frontier cell
+        self.lo = np.array([HALF, HALF])  # bounding box of the known cells (inclusive)
+        self.hi = np.array([HALF, HALF])
+
+    def integrate(self, depth: np.ndarray, pose, horizon_deg: float) -> None:
+        """Add one view: obstacles, floor, and the free space along the rays."""
+        x, y, height, hit, bins, reach = back_project(depth, pose, horizon_deg)
+        obstacle = hit & (height > OBSTACLE_LOW) & (height < OBSTACLE_HIGH)
+        floor = hit & (height <= OBSTACLE_LOW)
+        # Per bearing bin, free space reaches the nearest obstacle, or the farthest floor seen.
+        limit = np.full(BEARING_BINS, np.inf)
+        np.minimum.at(limit, bins[obstacle], reach[obstacle])
+        farthest = np.zeros(BEARING_BINS)
+        np.maximum.at(farthest, bins[floor], reach[floor])
+        limit = np.where(np.isinf(limit), farthest, limit) - CELL
+        radii, angles = np.meshgrid(_RAY_STEPS, _BIN_ANGLES + pose[2])
+        along = radii < limit[:, None]
+        fx = pose[0] + (radii * np.cos(angles))[along]
+        fy = pose[1] + (radii * np.sin(angles))[along]
+        self._mark(self.free, fx, fy)
+        self._mark(self.free, x[floor], y[floor])
+        self._mark(self.occupied, x[obstacle], y[obstacle])
+        self.clear_under(pose)
+
+    def _mark(self, grid: np.ndarray, x, y) -> None:
+        ix, iy, inside = to_cells(x, y)
+        ix, iy = ix[inside], iy[inside]
+        if len(ix):
+            grid[ix, iy] = True
+            self.lo = np.minimum(self.lo, [ix.min(), iy.min()])
+            self.hi = np.maximum(self.hi, [ix.max(), iy.max()])
+
+    def clear_under(self, pose) -> None:
+        """The agent's own footprint is free: it stands there."""
+        ix, iy, _ = to_cells(pose[0], pose[1])
+        r = _AGENT_KERNEL.shape[0] // 2
+        window = (slice(ix - r, ix + r + 1), slice(iy - r, iy + r + 1))
+        self.occupied[window] &= ~_AGENT_KERNEL.astype(bool)
+        self.free[window] |= _AGENT_KERNEL.astype(bool)
+
+    def mark_obstacle(self, x: float, y: float) -> None:
+        self._mark(self.occupied, np.array([x]), np.array([y]))
+
+    def window(self, margin: int = 6) -> tuple[slice, slice]:
+        """The part of the map worth computing on: the known cells and a margin."""
+        lo = np.maximum(self.lo - margin, 0)
+        hi = np.minimum(self.hi + margin + 1, MAP_CELLS)
+        return slice(int(lo[0]), int(hi[0])), slice(int(lo[1]), int(hi[1]))
+
+    def layers(self) -> dict:
+        """Over `window()`: obstacles grown by the agent's clearance, free and unknown cells."""
+        win = self.window()
+        occupied, free = self.occupied[win], self.free[win]
+        grown = cv2.dilate(occupied.view(np.uint8), _INFLATE_KERNEL).astype(bool)
+        return {"window": win, "origin": (win[0].start, win[1].start), "occupied": occupied,
+                "grown": grown, "free": free & ~occupied, "unknown": ~(free | occupied)}
+
+    def frontiers(self, layers: dict) -> np.ndarray:
+        """Frontier cells over the window: known free beside unknown, in groups big enough,
+        and not yet looked at too often without being resolved."""
+        unknown = layers["unknown"].view(np.uint8)
+        beside = cv2.dilate(unknown, np.ones((3, 3), np.uint8)).astype(bool)
+        frontier = layers["free"] & beside & (self.looked[layers["window"]] < LOOK_LIMIT)
+        count, labels, stats, _ = cv2.connectedComponentsWithStats(frontier.view(np.uint8),
+                                                                    connectivity=8)
+        small = np.flatnonzero(stats[:, cv2.CC_STAT_AREA] < MIN_FRONTIER)
+        if count > 1 and len(small):
+            frontier &= ~np.isin(labels, small)
+        return frontier
+
+    def count_looks(self, frontier: np.ndarray, origin, pose, horizon_deg: float) -> None:
+        """Frontier cells in this view's field and close count one more look."""
+        fx, fy = np.nonzero(frontier)
+        if not len(fx):
+            return
+        dx = (fx + origin[0] - HALF) * CELL - pose[0]
+        dy = (fy + origin[1] - HALF) * CELL - pose[1]
+        bearing = np.angle(np.exp(1j * (np.arctan2(dy, dx) - pose[2])))
+        near = np.hypot(dx, dy)
+        seen = (np.abs(bearing) < math.radians(40)) & (near < LOOK_RANGE) & (near > 0.3)
+        cells = (fx[seen] + origin[0], fy[seen] + origin[1])
+        self.looked[cells] = np.minimum(self.looked[cells], 254) + 1
+
+
+# --- the action lattice ------------------------------------------------------------------
+
+def heading_index(heading: float) -> int:
+    """The pose's heading as a multiple of 45 degrees (0..7, counter-clockwise)."""
+    return int(round(heading / (math.pi / 4))) % 8
+
+
+def turn_toward(k_now: int, k_want: int) -> int:
+    """The turn that brings heading index `k_now` to `k_want` the shorter way (left on a tie)."""
+    diff = (k_want - k_now) % 8
+    return ROTATE_LEFT if diff <= 4 else ROTATE_RIGHT
+
+
+def turns_between(k_now: int, k_want: int) -> int:
+    diff = (k_want - k_now) % 8
+    return min(diff, 8 - diff)
+
+
+class Lattice:
+    """The nodes and moves of the 0.25 m grid over a map window (module docstring, step 2).
+    `parity` 1 turns the lattice by 45 degrees in the start frame (a diagonal start)."""
+
+    def __init__(self, layers: dict, parity: int, blocked, pose, known_only: bool):
+        phi = parity * math.pi / 4
+        self.parity = parity
+        self.basis = STEP * np.array([[math.cos(phi), math.sin(phi)], [-math.sin(phi), math.cos(phi)]])
+        self.layers = layers
+        win = layers["window"]
+        corners = np.array([[(a - HALF) * CELL, (b - HALF) * CELL]
+                            for a in (win[0].start, win[0].stop) for b in (win[1].start, win[1].stop)])
+        ij = corners @ np.linalg.inv(self.basis)
+        self.lo = np.floor(ij.min(axis=0)).astype(int)
+        hi = np.ceil(ij.max(axis=0)).astype(int)
+        shape = tuple(hi - self.lo + 1)
+        self.shape = shape
+        ii, jj = np.meshgrid(np.arange(shape[0]) + self.lo[0], np.arange(shape[1]) + self.lo[1],
+                             indexing="ij")
+        self.xy = np.stack([ii, jj], axis=-1) @ self.basis  # node positions, start frame
+        blocked_cell, _ = self._sample(self.xy, layers["grown"], True)
+        known = self._sample(self.xy, layers["free"], False)[0]
+        self.valid = ~blocked_cell & (known if known_only else True)
+        self.agent = self.node_of(pose[0], pose[1])
+        self.valid[self.agent] = True  # it stands there
+        self.edges = self._edges(blocked)
+
+    def _sample(self, xy: np.ndarray, grid: np.ndarray, outside: bool):
+        """`grid` (over the window) at start-frame points; `outside` where they leave it."""
+        win = self.layers["window"]
+        ix, iy, _ = to_cells(xy[..., 0], xy[..., 1])
+        ax, ay = ix - win[0].start, iy - win[1].start
+        inside = (ax >= 0) & (ax < grid.shape[0]) & (ay >= 0) & (ay < grid.shape[1])
+        values = np.full(ix.shape, outside)
+        values[inside] = grid[ax[inside], ay[inside]]
+        return values, inside
+
+    def node_of(self, x: float, y: float) -> tuple[int, int]:
+        i, j = np.rint(np.array([x, y]) @ np.linalg.inv(self.basis)).astype(int) - self.lo
+        return (int(np.clip(i, 0, self.shape[0] - 1)), int(np.clip(j, 0, self.shape[1] - 1)))
+
+    def direction(self, k: int) -> int:
+        """The lattice direction a relative heading index `k` moves along."""
+        return (k - self.parity) % 8
+
+    def _edges(self, blocked) -> np.ndarray:
+        """(8, *shape) bool: the move from a node along each direction is clear."""
+        h, w = self.shape
+        grown = self.layers["grown"]
+        ok = np.zeros((8, h, w), dtype=bool)
+        for d, (di, dj) in enumerate(DIRS):
+            src = (slice(max(0, -di), h - max(0, di)), slice(max(0, -dj), w - max(0, dj)))
+            dst = (slice(max(0, di), h - max(0, -di)), slice(max(0, dj), w - max(0, -dj)))
+            clear = self.valid[src] & self.valid[dst]
+            step = DIRS[d] @ self.basis
+            for t in (0.25, 0.5, 0.75):
+                clear &= ~self._sample(self.xy[src] + t * step, grown, False)[0]
+            ok[d][src] = clear
+        for x, y, k in blocked:  # moves found blocked: cut both ways
+            i, j = self.node_of(x, y)
+            d = self.direction(k)
+            ok[d, i, j] = False
+            ni, nj = i + DIRS[d][0], j + DIRS[d][1]
+            if 0 <= ni < h and 0 <= nj < w:
+                ok[(d + 4) % 8, ni, nj] = False
+        return ok
+
+    def search(self):
+        """Breadth-first from the agent (unweighted: an axis move and a diagonal one are one
+        action each): moves to every node (inf: unreachable) and each node's predecessor."""
+        h, w = self.shape
+        flat = np.arange(h * w).reshape(h, w)
+        src, dst = [], []
+        for d, (di, dj) in enumerate(DIRS):
+            a, b = np.nonzero(self.edges[d])
+            src.append(flat[a, b])
+            dst.append(flat[a + di, b + dj])
+        src, dst = np.concatenate(src), np.concatenate(dst)
+        graph = csr_matrix((np.ones(len(src)), (src, dst)), shape=(h * w, h * w))
+        dist, pred = dijkstra(graph, indices=flat[self.agent], unweighted=True,
+                              return_predecessors=True)
+        return dist.reshape(h, w), pred
+
+    def first_direction(self, pred: np.ndarray, goal: tuple[int, int]) -> int | None:
+        """The lattice direction of the first move on the path to `goal` (None: at it)."""
+        w = self.shape[1]
+        node, start = goal[0] * w + goal[1], self.agent[0] * w + self.agent[1]
+        if node == start:
+            return None
+        while pred[node] != start:
+            node = pred[node]
+        di, dj = node // w - self.agent[0], node % w - self.agent[1]
+        return int(np.flatnonzero((DIRS[:, 0] == di) & (DIRS[:, 1] == dj))[0])
+
+
+# --- one episode's policy ----------------------------------------------------------------
+
+def target_point(depth: np.ndarray, box, pose, horizon_deg: float):
+    """Start-frame (x, y, height) of a detection's box (pixels of the detection view),
+    from the nearest third of the depth pixels inside it (the box holds background too);
+    None when no pixel in it has depth."""
+    n = depth.shape[0]
+    s = n / IMAGE_SIZE
+    x1, y1, x2, y2 = (float(v) for v in box)
+    u0, v0 = min(int(x1 * s), n - 1), min(int(y1 * s), n - 1)
+    u1, v1 = max(u0 + 1, min(int(math.ceil(x2 * s)), n)), max(v0 + 1, min(int(math.ceil(y2 * s)), n))
+    rows = (np.arange(v0, v1)[:, None] * n + np.arange(u0, u1)[None, :]).ravel()
+    x, y, height, hit, _, _ = back_project(depth, pose, horizon_deg, rows)
+    if not hit.any():
+        return None
+    z = depth.ravel()[rows][hit]
+    near = z <= np.quantile(z, 1 / 3)
+    return (float(x[hit][near].mean()), float(y[hit][near].mean()), float(height[hit][near].mean()))
+
+
+def _wrap(angle: float) -> float:
+    return (angle + math.pi) % (2 * math.pi) - math.pi
+
+
+class _Explorer:
+    """One episode of `frontier`: its map and what it remembers between steps."""
+
+    def __init__(self):
+        self.map = OccupancyMap()
+        self.horizon = 0.0  # episodes start level; the agent tracks its own looks
+        self.parity: int | None = None  # 1: the start heading is diagonal to the room
+        self.blocked: list[tuple[float, float, int]] = []  # (x, y, heading index) of blocked moves
+        self.visited: list[tuple[float, float]] = []
+        self.target: tuple[float, float, float] | None = None  # last seen target point
+        self.failed: set[tuple[int, int]] = set()  # target goal nodes that did not give success
+        self.last_action: int | None = None
+        self.last_pose: np.ndarray | None = None
+
+    def act(self, obs: dict, row: int) -> int:
+        pose = np.asarray(obs["pose"][row], dtype=np.float64)
+        self._note_move(pose)
+        self.map.integrate(np.asarray(obs["depth"][row]), pose, self.horizon)
+        n = int(obs["count"][row])
+        is_target = np.asarray(obs["class_id"][row, :n]) == int(obs["target"][row])
+        if is_target.any():
+            distance = np.asarray(obs["distance"][row, :n])
+            nearest = np.flatnonzero(is_target)[np.argmin(distance[is_target])]
+            point = target_point(np.asarray(obs["depth"][row]), obs["boxes"][row, nearest], pose,
+                                 self.horizon)
+            self.target = point if point is not None else self.target
+        in_reach = _target_in_reach(obs["class_id"][row:row + 1], obs["distance"][row:row + 1],
+                                    obs["count"][row:row + 1], obs["target"][row:row + 1])[0]
+        action = DONE if in_reach else self._choose(pose)
+        if action == LOOK_DOWN:
+            self.horizon = 30.0
+        elif action == LOOK_UP:
+            self.horizon = 0.0
+        self.last_action, self.last_pose = action, pose
+        return action
+
+    def _note_move(self, pose: np.ndarray) -> None:
+        """After a MoveAhead: blocked (the pose did not change), or the first move's length
+        tells whether the start heading is along the room's axes."""
+        self.visited.append((float(pose[0]), float(pose[1])))
+        if self.last_action != MOVE_AHEAD:
+            return
+        last = self.last_pose
+        k = heading_index(last[2])
+        moved = math.hypot(pose[0] - last[0], pose[1] - last[1])
+        if moved < 0.01:
+            self.blocked.append((float(last[0]), float(last[1]), k))
+            ahead = AGENT_RADIUS + CELL
+            self.map.mark_obstacle(last[0] + ahead * math.cos(last[2]),
+                                   last[1] + ahead * math.sin(last[2]))
+        elif self.parity is None:
+            self.parity = k % 2 if moved < 0.3 else (k + 1) % 2
+
+    def _choose(self, pose: np.ndarray) -> int:
+        layers = self.map.layers()
+        k = heading_index(pose[2])
+        if self.target is not None:
+            action = self._go_to_target(layers, pose, k)
+            if action is not None:
+                return action
+        if self.horizon > 0:  # exploring looks level: it sees farther
+            return LOOK_UP
+        return self._explore(layers, pose, k)
+
+    def _lattice(self, layers, pose, known_only: bool) -> Lattice:
+        return Lattice(layers, self.parity or 0, self.blocked, pose, known_only)
+
+    def _best_goal(self, lat: Lattice, dist: np.ndarray, goals: np.ndarray, pose, k: int):
+        """The goal node of fewest moves, plus a small penalty per turn toward it."""
+        reachable = goals & np.isfinite(dist)
+        if not reachable.any():
+            return None
+        gi, gj = np.nonzero(reachable)
+        dx = lat.xy[gi, gj, 0] - pose[0]
+        dy = lat.xy[gi, gj, 1] - pose[1]
+        sector = np.rint(np.arctan2(dy, dx) / (math.pi / 4)).astype(int) % 8
+        diff = (sector - k) % 8
+        cost = dist[gi, gj] + TURN_PENALTY * np.minimum(diff, 8 - diff) * (dist[gi, gj] > 0)
+        best = int(np.argmin(cost))
+        return int(gi[best]), int(gj[best])
+
+    def _step_to(self, lat: Lattice, pred, goal, k: int) -> int | None:
+        """MoveAhead or a turn along the path to `goal`; None when the agent is at it."""
+        direction = lat.first_direction(pred, goal)
+        if direction is None:
+            return None
+        want = (direction + lat.parity) % 8
+        return MOVE_AHEAD if want == k else turn_toward(k, want)
+
+    def _go_to_target(self, layers, pose, k: int) -> int | None:
+        """Path to a node within reach of the remembered target point, then face it (module
+        docstring, step 4); None when no such node is reachable on the map."""
+        tx, ty, tz = self.target
+        lat = self._lattice(layers, pose, known_only=False)
+        dist, pred = lat.search()
+        reach = math.sqrt(max(0.0, (SUCCESS_DISTANCE - REACH_MARGIN) ** 2 - (CAMERA_HEIGHT - tz) ** 2))
+        near = np.hypot(lat.xy[..., 0] - tx, lat.xy[..., 1] - ty) <= reach
+        goals = lat.valid & near & ~self._failed_mask(lat)
+        while True:
+            goal = self._best_goal(lat, dist, goals, pose, k)
+            if goal is None:
+                return self._aim(pose, k)
+            action = self._step_to(lat, pred, goal, k)
+            if action is not None:
+                return action
+            action = self._face(pose, k)
+            if action is not None:
+                return action
+            # At the node, facing the point, and no success: try the next one.
+            x, y = lat.xy[goal]
+            self.failed.add((int(round(x * 100)), int(round(y * 100))))
+            goals[goal] = False
+
+    def _failed_mask(self, lat: Lattice) -> np.ndarray:
+        mask = np.zeros(lat.shape, dtype=bool)
+        for x, y in self.failed:
+            mask[lat.node_of(x / 100, y / 100)] = True
+        return mask
+
+    def _face(self, pose, k: int) -> int | None:
+        """A turn or a look that brings the target point into the middle of the view."""
+        tx, ty, tz = self.target
+        bearing = _wrap(math.atan2(ty - pose[1], tx - pose[0]) - pose[2])
+        if abs(bearing) > math.pi / 8:
+            return ROTATE_LEFT if bearing > 0 else ROTATE_RIGHT
+        below = math.degrees(math.atan2(CAMERA_HEIGHT - tz, math.hypot(tx - pose[0], ty - pose[1])))
+        if self.horizon == 0 and below > LOOK_DOWN_BELOW:
+            return LOOK_DOWN
+        if self.horizon > 0 and below < LOOK_UP_ABOVE:
+            return LOOK_UP
+        return None
+
+    def _aim(self, pose, k: int) -> int:
+        """No path on the map: turn toward the target point and walk at it."""
+        tx, ty, _ = self.target
+        bearing = _wrap(math.atan2(ty - pose[1], tx - pose[0]) - pose[2])
+        if abs(bearing) > math.pi / 8:
+            return ROTATE_LEFT if bearing > 0 else ROTATE_RIGHT
+        return MOVE_AHEAD
+
+    def _explore(self, layers, pose, k: int) -> int:
+        """Toward the nearest frontier; standing at one, turn toward it (step 3)."""
+        frontier = self.map.frontiers(layers)
+        self.map.count_looks(frontier, layers["origin"], pose, self.horizon)
+        lat = self._lattice(layers, pose, known_only=True)
+        dist, pred = lat.search()
+        goals = self._frontier_goals(lat, frontier, layers["origin"])
+        goal = self._best_goal(lat, dist, goals, pose, k)
+        if goal == lat.agent:
+            turn = self._look_around(frontier, layers["origin"], pose)
+            if turn is not None:
+                return turn
+            goals &= dist > 1  # what is left near here is not to be seen from here
+            goal = self._best_goal(lat, dist, goals, pose, k)
+        if goal is None:
+            goal = self._best_goal(lat, dist, self._unvisited(lat), pose, k)
+        if goal is None or goal == lat.agent:
+            return ROTATE_LEFT
+        return self._step_to(lat, pred, goal, k)
+
+    def _frontier_goals(self, lat: Lattice, frontier: np.ndarray, origin) -> np.ndarray:
+        """Lattice nodes within one move of a frontier cell."""
+        fx, fy = np.nonzero(frontier)
+        mask = np.zeros(lat.shape, dtype=bool)
+        if len(fx):
+            xy = np.stack([(fx + origin[0] - HALF) * CELL, (fy + origin[1] - HALF) * CELL], axis=1)
+            ij = np.rint(xy @ np.linalg.inv(lat.basis)).astype(int) - lat.lo
+            inside = (ij[:, 0] >= 0) & (ij[:, 0] < lat.shape[0]) & (ij[:, 1] >= 0) & (ij[:, 1] < lat.shape[1])
+            mask[ij[inside, 0], ij[inside, 1]] = True
+            mask = cv2.dilate(mask.view(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+        return mask & lat.valid
+
+    def _look_around(self, frontier: np.ndarray, origin, pose) -> int | None:
+        """The turn toward the 45-degree sector (outside the current view) holding the most
+        frontier cells within 2 m; None when none holds a group's worth."""
+        fx, fy = np.nonzero(frontier)
+        dx = (fx + origin[0] - HALF) * CELL - pose[0]
+        dy = (fy + origin[1] - HALF) * CELL - pose[1]
+        close = np.hypot(dx, dy) < 2.0
+        bearing = np.arctan2(dy[close], dx[close]) - pose[2]
+        sector = np.rint(bearing / (math.pi / 4)).astype(int) % 8
+        counts = np.bincount(sector, minlength=8)
+        counts[0] = 0
+        best = int(np.argmax(counts))
+        if counts[best] < MIN_FRONTIER:
+            return None
+        return ROTATE_LEFT if best <= 4 else ROTATE_RIGHT
+
+    def _unvisited(self, lat: Lattice) -> np.ndarray:
+        """No frontier left: nodes far from every pose the agent has stood at."""
+        from scipy.ndimage import distance_transform_edt
+
+        been = np.ones(lat.shape, dtype=bool)
+        for x, y in self.visited:
+            been[lat.node_of(x, y)] = False
+        return lat.valid & (distance_transform_edt(been) * STEP > FAR_FROM_VISITED)
+
+
+class FrontierAgent:
+    """`frontier`: map from depth and pose, explore the nearest frontier, walk to the target
+    once seen, Done within reach (see the module docstring)."""
+
+    observations = ("depth", "pose")
+    image_size = 64
+
+    def __init__(self):
+        self._slots: list[_Explorer] = [_Explorer()]
+
+    def reset(self, task) -> None:
+        self._slots = [_Explorer()]
+
+    def act(self, observation: dict) -> int:
+        batch = {k: np.asarray(observation[k])[None] for k in _KEYS}
+        return self._slots[0].act(batch, 0)
+
+    def act_batch(self, observations: dict, first: np.ndarray) -> np.ndarray:
+        first = np.asarray(first, dtype=bool)
+        if len(self._slots) != len(first):
+            self._slots = [_Explorer() for _ in first]
+        for i in np.flatnonzero(first):
+            self._slots[i] = _Explorer()
+        obs = {k: np.asarray(observations[k]) for k in _KEYS}
+        return np.array([slot.act(obs, i) for i, slot in enumerate(self._slots)], dtype=np.int64)
+
+
+_KEYS = ("count", "target", "class_id", "boxes", "distance", "depth", "pose")
+
+__all__ = ["FrontierAgent", "Lattice", "OccupancyMap", "back_project", "target_point"]
