@@ -139,7 +139,6 @@ def _disk(radius_cells: float) -> np.ndarray:
     return (xx * xx + yy * yy <= radius_cells * radius_cells).astype(np.uint8)
 
 
-_RAY_STEPS = np.arange(0.0, 9.0, 0.8 * CELL)  # radii sampled along each free-space ray
 _BIN_ANGLES = (np.arange(BEARING_BINS) + 0.5) / BEARING_BINS * math.pi - math.pi / 2
 _INFLATE_KERNEL = _disk(INFLATE / CELL)
 _AGENT_KERNEL = _disk(0.15 / CELL)
@@ -165,15 +164,23 @@ class OccupancyMap:
         np.minimum.at(limit, bins[obstacle], reach[obstacle])
         farthest = np.zeros(BEARING_BINS)
         np.maximum.at(farthest, bins[floor], reach[floor])
-        limit = np.where(np.isinf(limit), farthest, limit) - CELL
-        radii, angles = np.meshgrid(_RAY_STEPS, _BIN_ANGLES + pose[2])
-        along = radii < limit[:, None]
-        fx = pose[0] + (radii * np.cos(angles))[along]
-        fy = pose[1] + (radii * np.sin(angles))[along]
-        self._mark(self.free, fx, fy)
+        limit = np.maximum(np.where(np.isinf(limit), farthest, limit) - CELL, 0.0)
+        self._fill_free(pose, limit)
         self._mark(self.free, x[floor], y[floor])
         self._mark(self.occupied, x[obstacle], y[obstacle])
         self.clear_under(pose)
+
+    def _fill_free(self, pose, limit: np.ndarray) -> None:
+        """What the camera saw past is star-shaped around it: one polygon through each
+        bearing bin's free reach, filled into the free cells (cv2 draws in (column, row)
+        order, and 1/4-cell fixed point)."""
+        angles = _BIN_ANGLES + pose[2]
+        x = np.concatenate([[pose[0]], pose[0] + limit * np.cos(angles)])
+        y = np.concatenate([[pose[1]], pose[1] + limit * np.sin(angles)])
+        rows, cols = x / CELL + HALF, y / CELL + HALF
+        polygon = np.rint(np.stack([cols, rows], axis=1) * 4).astype(np.int32)
+        cv2.fillPoly(self.free.view(np.uint8), [polygon], 1, lineType=cv2.LINE_8, shift=2)
+        self._mark(self.free, x[1:][limit > 0], y[1:][limit > 0])  # grows the known box
 
     def _mark(self, grid: np.ndarray, x, y) -> None:
         ix, iy, inside = to_cells(x, y)
@@ -555,6 +562,11 @@ class _Explorer:
         sector = np.rint(bearing / (math.pi / 4)).astype(int) % 8
         counts = np.bincount(sector, minlength=8)
         counts[0] = 0
+        # A turn begun goes on while its side holds frontier: choosing afresh each view
+        # would swing back toward the edge of the view just left.
+        side = {ROTATE_LEFT: counts[1:5].sum(), ROTATE_RIGHT: counts[4:].sum()}
+        if side.get(self.last_action, 0) >= MIN_FRONTIER:
+            return self.last_action
         best = int(np.argmax(counts))
         if counts[best] < MIN_FRONTIER:
             return None
@@ -594,7 +606,10 @@ class FrontierAgent:
         for i in np.flatnonzero(first):
             self._slots[i] = _Explorer()
         obs = {k: np.asarray(observations[k]) for k in _KEYS}
-        return np.array([slot.act(obs, i) for i, slot in enumerate(self._slots)], dtype=np.int64)
+        # A slot whose last action was Done has no episode (Done always ends one) until
+        # `first` says so: its row repeats a stale view, not worth mapping.
+        return np.array([DONE if slot.last_action == DONE else slot.act(obs, i)
+                         for i, slot in enumerate(self._slots)], dtype=np.int64)
 
 
 _KEYS = ("count", "target", "class_id", "boxes", "distance", "depth", "pose")
