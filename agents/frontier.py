@@ -78,6 +78,8 @@ REACH_MARGIN = 0.15  # metres kept inside the success distance when choosing tar
 LOOK_DOWN_BELOW = 38.0  # degrees below the horizon beyond which the target needs LookDown
 LOOK_UP_ABOVE = -10.0  # degrees (negative: above) beyond which LookDown's view misses it
 TURN_PENALTY = 0.3  # actions per 45-degree turn added when ranking goals of equal path length
+GOAL_HYSTERESIS = 1.0  # actions: a new goal must be this much cheaper than the kept one
+SAME_TARGET = 0.6  # metres: sightings of the target this close are of one instance
 FAR_FROM_VISITED = 1.5  # metres: the no-frontier fallback's goals are this far from any pose
 
 # Lattice directions 0..7 (counter-clockwise, 45 degrees apart) as steps in lattice indices.
@@ -392,6 +394,9 @@ class _Explorer:
         self.failed: set[tuple[int, int]] = set()  # target goal nodes that did not give success
         self.last_action: int | None = None
         self.last_pose: np.ndarray | None = None
+        self.goal_xy: tuple[float, float] | None = None  # the goal node chosen last
+        self.goal: tuple[int, int] | None = None
+        self.sightings = np.zeros(4)  # sum of x, y, height, and count of the target's points
 
     def act(self, obs: dict, row: int) -> int:
         pose = np.asarray(obs["pose"][row], dtype=np.float64)
@@ -404,7 +409,8 @@ class _Explorer:
             nearest = np.flatnonzero(is_target)[np.argmin(distance[is_target])]
             point = target_point(np.asarray(obs["depth"][row]), obs["boxes"][row, nearest], pose,
                                  self.horizon)
-            self.target = point if point is not None else self.target
+            if point is not None:
+                self._fuse(point)
         in_reach = _target_in_reach(obs["class_id"][row:row + 1], obs["distance"][row:row + 1],
                                     obs["count"][row:row + 1], obs["target"][row:row + 1])[0]
         action = DONE if in_reach else self._choose(pose)
@@ -414,6 +420,14 @@ class _Explorer:
             self.horizon = 0.0
         self.last_action, self.last_pose = action, pose
         return action
+
+    def _fuse(self, point) -> None:
+        """The target point as the mean of its sightings (each view's box gives a slightly
+        different one); a sighting far from them is another instance, nearer: start anew."""
+        if self.target is not None and math.dist(point[:2], self.target[:2]) > SAME_TARGET:
+            self.sightings[:] = 0
+        self.sightings += (*point, 1.0)
+        self.target = tuple(float(v) for v in self.sightings[:3] / self.sightings[3])
 
     def _note_move(self, pose: np.ndarray) -> None:
         """After a MoveAhead: blocked (the pose did not change), or the first move's length
@@ -458,6 +472,14 @@ class _Explorer:
         diff = (sector - k) % 8
         cost = dist[gi, gj] + TURN_PENALTY * np.minimum(diff, 8 - diff) * (dist[gi, gj] > 0)
         best = int(np.argmin(cost))
+        if self.goal_xy is not None:
+            self.goal = lat.node_of(*self.goal_xy)
+            # Keep the goal chosen before unless another is clearly cheaper: views move
+            # frontiers and target points a little, and choosing afresh each step swings.
+            kept = np.flatnonzero((gi == self.goal[0]) & (gj == self.goal[1]))
+            if len(kept) and cost[kept[0]] <= cost[best] + GOAL_HYSTERESIS:
+                best = int(kept[0])
+        self.goal_xy = tuple(lat.xy[gi[best], gj[best]])
         return int(gi[best]), int(gj[best])
 
     def _step_to(self, lat: Lattice, pred, goal, k: int) -> int | None:
