@@ -80,7 +80,7 @@ LOOK_UP_ABOVE = -10.0  # degrees (negative: above) beyond which LookDown's view 
 TURN_PENALTY = 0.3  # actions per 45-degree turn added when ranking goals of equal path length
 GOAL_HYSTERESIS = 1.0  # actions: a new goal must be this much cheaper than the kept one
 SAME_TARGET = 0.6  # metres: sightings of the target this close are of one instance
-FAR_FROM_VISITED = 1.5  # metres: the no-frontier fallback's goals are this far from any pose
+MIN_NEW_VIEW = 0.5  # metres: the no-frontier fallback's goal is at least this far from any pose
 
 # Lattice directions 0..7 (counter-clockwise, 45 degrees apart) as steps in lattice indices.
 DIRS = np.array([[1, 0], [1, 1], [0, 1], [-1, 1], [-1, 0], [-1, -1], [0, -1], [1, -1]])
@@ -396,6 +396,8 @@ class _Explorer:
         self.last_pose: np.ndarray | None = None
         self.goal_xy: tuple[float, float] | None = None  # the goal node chosen last
         self.goal: tuple[int, int] | None = None
+        self.far_goal: tuple[float, float] | None = None  # the no-frontier fallback's goal
+        self.in_view = False  # the target class is detected in this view
         self.sightings = np.zeros(4)  # sum of x, y, height, and count of the target's points
 
     def act(self, obs: dict, row: int) -> int:
@@ -404,7 +406,8 @@ class _Explorer:
         self.map.integrate(np.asarray(obs["depth"][row]), pose, self.horizon)
         n = int(obs["count"][row])
         is_target = np.asarray(obs["class_id"][row, :n]) == int(obs["target"][row])
-        if is_target.any():
+        self.in_view = bool(is_target.any())
+        if self.in_view:
             distance = np.asarray(obs["distance"][row, :n])
             nearest = np.flatnonzero(is_target)[np.argmin(distance[is_target])]
             point = target_point(np.asarray(obs["depth"][row]), obs["boxes"][row, nearest], pose,
@@ -521,11 +524,17 @@ class _Explorer:
         return mask
 
     def _face(self, pose, k: int) -> int | None:
-        """A turn or a look that brings the target point into the middle of the view."""
+        """At a goal node: a turn or a look that brings the target point into view; None
+        when that cannot help (it is in view and out of reach, or the turn would undo the
+        last one: the point sits on the edge between two headings)."""
+        if self.in_view:  # in view and not in reach (else Done): the distance will not change here
+            return None
         tx, ty, tz = self.target
         bearing = _wrap(math.atan2(ty - pose[1], tx - pose[0]) - pose[2])
         if abs(bearing) > math.pi / 8:
-            return ROTATE_LEFT if bearing > 0 else ROTATE_RIGHT
+            turn = ROTATE_LEFT if bearing > 0 else ROTATE_RIGHT
+            undo = {ROTATE_LEFT: ROTATE_RIGHT, ROTATE_RIGHT: ROTATE_LEFT}[turn]
+            return None if self.last_action == undo else turn
         below = math.degrees(math.atan2(CAMERA_HEIGHT - tz, math.hypot(tx - pose[0], ty - pose[1])))
         if self.horizon == 0 and below > LOOK_DOWN_BELOW:
             return LOOK_DOWN
@@ -539,7 +548,13 @@ class _Explorer:
         bearing = _wrap(math.atan2(ty - pose[1], tx - pose[0]) - pose[2])
         if abs(bearing) > math.pi / 8:
             return ROTATE_LEFT if bearing > 0 else ROTATE_RIGHT
+        if self._was_blocked(pose, k):  # straight at it is blocked: turn off as approach does
+            return ROTATE_RIGHT
         return MOVE_AHEAD
+
+    def _was_blocked(self, pose, k: int) -> bool:
+        return any(abs(x - pose[0]) < 0.05 and abs(y - pose[1]) < 0.05 and kb == k
+                   for x, y, kb in self.blocked)
 
     def _explore(self, layers, pose, k: int) -> int:
         """Toward the nearest frontier; standing at one, turn toward it (step 3)."""
@@ -556,7 +571,7 @@ class _Explorer:
             goals &= dist > 1  # what is left near here is not to be seen from here
             goal = self._best_goal(lat, dist, goals, pose, k)
         if goal is None:
-            goal = self._best_goal(lat, dist, self._unvisited(lat), pose, k)
+            goal = self._farthest_from_visited(lat, dist)
         if goal is None or goal == lat.agent:
             return ROTATE_LEFT
         return self._step_to(lat, pred, goal, k)
@@ -594,14 +609,25 @@ class _Explorer:
             return None
         return ROTATE_LEFT if best <= 4 else ROTATE_RIGHT
 
-    def _unvisited(self, lat: Lattice) -> np.ndarray:
-        """No frontier left: nodes far from every pose the agent has stood at."""
+    def _farthest_from_visited(self, lat: Lattice, dist: np.ndarray):
+        """No frontier left, and the target not found: the reachable node farthest from
+        every pose the agent has stood at (new viewpoints for small or hidden targets),
+        kept until reached."""
         from scipy.ndimage import distance_transform_edt
 
         been = np.ones(lat.shape, dtype=bool)
         for x, y in self.visited:
             been[lat.node_of(x, y)] = False
-        return lat.valid & (distance_transform_edt(been) * STEP > FAR_FROM_VISITED)
+        away = np.where(lat.valid & np.isfinite(dist), distance_transform_edt(been), 0.0)
+        if self.far_goal is not None:
+            node = lat.node_of(*self.far_goal)
+            if away[node] > 0:
+                return node
+        best = np.unravel_index(int(np.argmax(away)), away.shape)
+        if away[best] * STEP < MIN_NEW_VIEW:
+            return None
+        self.far_goal = tuple(lat.xy[best])
+        return int(best[0]), int(best[1])
 
 
 class FrontierAgent:
