@@ -75,6 +75,7 @@ LOOK_LIMIT = 3  # views that saw a frontier cell without resolving it, before it
 LOOK_RANGE = 3.0  # metres: a frontier cell closer than this and in view counts as looked at
 BEARING_BINS = 120  # free-space rays per image: 1.5-degree bins over +-90 degrees
 REACH_MARGIN = 0.15  # metres kept inside the success distance when choosing target goals
+REACH_GROWTH = (0.0, 0.4, 0.8)  # metres added to the target ring when no node in it is reachable
 LOOK_DOWN_BELOW = 38.0  # degrees below the horizon beyond which the target needs LookDown
 LOOK_UP_ABOVE = -10.0  # degrees (negative: above) beyond which LookDown's view misses it
 TURN_PENALTY = 0.3  # actions per 45-degree turn added when ranking goals of equal path length
@@ -397,6 +398,7 @@ class _Explorer:
         self.goal_xy: tuple[float, float] | None = None  # the goal node chosen last
         self.goal: tuple[int, int] | None = None
         self.far_goal: tuple[float, float] | None = None  # the no-frontier fallback's goal
+        self.sidestep: list[int] = []  # moves left of a side-step around an obstacle
         self.in_view = False  # the target class is detected in this view
         self.sightings = np.zeros(4)  # sum of x, y, height, and count of the target's points
 
@@ -500,8 +502,14 @@ class _Explorer:
         lat = self._lattice(layers, pose, known_only=False)
         dist, pred = lat.search()
         reach = math.sqrt(max(0.0, (SUCCESS_DISTANCE - REACH_MARGIN) ** 2 - (CAMERA_HEIGHT - tz) ** 2))
-        near = np.hypot(lat.xy[..., 0] - tx, lat.xy[..., 1] - ty) <= reach
-        goals = lat.valid & near & ~self._failed_mask(lat)
+        away = np.hypot(lat.xy[..., 0] - tx, lat.xy[..., 1] - ty)
+        open_nodes = lat.valid & ~self._failed_mask(lat)
+        # The point is the middle of the target's near side; a wide target (blinds over a
+        # bed) is in reach from farther than it, so the ring grows when nothing nearer is.
+        for extra in REACH_GROWTH:
+            goals = open_nodes & (away <= reach + extra)
+            if (goals & np.isfinite(dist)).any():
+                break
         while True:
             goal = self._best_goal(lat, dist, goals, pose, k)
             if goal is None:
@@ -544,11 +552,15 @@ class _Explorer:
 
     def _aim(self, pose, k: int) -> int:
         """No path on the map: turn toward the target point and walk at it."""
+        if self.sidestep and not (self.last_action == MOVE_AHEAD and self._was_blocked(pose, k)):
+            return self.sidestep.pop(0)
+        self.sidestep = []
         tx, ty, _ = self.target
         bearing = _wrap(math.atan2(ty - pose[1], tx - pose[0]) - pose[2])
         if abs(bearing) > math.pi / 8:
             return ROTATE_LEFT if bearing > 0 else ROTATE_RIGHT
-        if self._was_blocked(pose, k):  # straight at it is blocked: turn off as approach does
+        if self._was_blocked(pose, k):  # straight at it is blocked: side-step as approach does
+            self.sidestep = [MOVE_AHEAD, MOVE_AHEAD]
             return ROTATE_RIGHT
         return MOVE_AHEAD
 
