@@ -1,6 +1,14 @@
 """`frontier`: a classical modular agent that sees pixels (depth and the pose sensor), learns nothing.
 
-DOCSTRING-RESULTS
+It reads `depth` at `image_size` = 64 (enough for 5 cm cells at room range, and cheaper to
+render and map than 128) and `pose`. On the zs-18-4 val episodes (1000, the only ones it
+was tuned on), online under grid motion: SR 99.9% / SPL 72.1 (L >= 5: 99.8 / 68.1), mean
+10.4 actions, where `approach` scores 84.7 / 64.2 (73.6 / 51.2) on the same episodes
+(`run_episodes(agent, specs_for(suite.episodes("val"), "val", suite.seed), mode="online",
+max_steps=suite.eval_steps)` and `eval.metrics.compute_metrics`; 2-core dev VM,
+2026-12-24). Its own cost is about 0.8 ms a step there (mapping, planning; rendering aside).
+`cirn-mj eval --suite zs-18-4 --agent frontier --mode online --workers 2`: test classes
+99.2 / 69.5, train classes 99.8 / 73.0 (approach: 84.8 / 62.5 and 89.0 / 67.6).
 
 The algorithm, per step and per episode (each slot of a batch keeps its own):
 
@@ -33,17 +41,23 @@ The algorithm, per step and per episode (each slot of a batch keeps its own):
    (plus a small turn penalty). Standing on one, it turns toward the bearing sector (of 8)
    holding the most frontier cells near it. A frontier cell that stays one through
    `LOOK_LIMIT` views that had it in the field of view and close (occluded, or under
-   furniture) is dropped. With no frontier left, the agent walks to the nearest node far from
-   everywhere it has been, so the step budget keeps buying new views.
+   furniture) is dropped. A chosen goal is kept until another is `GOAL_HYSTERESIS` actions
+   cheaper (views shift frontiers a little; choosing afresh each step swings the agent).
+   With no frontier left and the target not seen, the agent walks to the reachable node
+   farthest from every pose it has stood at, so the step budget keeps buying new views.
 4. **Go to the target.** Detections are read only for the target's class: its box and
    distance, as `approach` reads them. The nearest instance's box is projected with the
-   depth (the nearest third of the depth pixels inside it) to a 3-D point, remembered in the
-   start frame. Goals are then the lattice nodes within horizontal reach of that point
-   (1.5 m less a margin, less its height below the camera); the agent paths there around
-   the obstacles it has mapped (unknown cells allowed), then turns to face the point and
-   looks down when the point is more than `LOOK_DOWN_BELOW` degrees below the horizon. Done
-   exactly when `rules.within_reach` holds for a detection of the target class, as
-   `approach` does; a reached goal node from which that does not hold is dropped.
+   depth (the nearest third of the depth pixels inside it) to a 3-D point in the start
+   frame, averaged over its sightings (a sighting over `SAME_TARGET` away is another
+   instance: it starts anew). Goals are the lattice nodes within horizontal reach of that
+   point (1.5 m less a margin, less its height below the camera; the ring grows by
+   `REACH_GROWTH` when no node in it is reachable, for wide targets); the agent paths
+   there around the obstacles it has mapped (unknown cells allowed), then turns to face the
+   point and looks down when it is more than `LOOK_DOWN_BELOW` degrees below the horizon.
+   Done exactly when `rules.within_reach` holds for a detection of the target class, as
+   `approach` does; a goal node where the target is in view but out of reach, or cannot be
+   brought into view, is dropped. With no path on the map it aims at the point and walks,
+   side-stepping a blocked move as `approach` does.
 
 `act` (one episode, after `reset`) and `act_batch` (many slots; `first` marks the new
 episodes) run the same per-slot code, so they act identically; nothing is random.
