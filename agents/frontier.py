@@ -297,22 +297,24 @@ class Lattice:
         ii, jj = np.meshgrid(np.arange(shape[0]) + self.lo[0], np.arange(shape[1]) + self.lo[1],
                              indexing="ij")
         self.xy = np.stack([ii, jj], axis=-1) @ self.basis  # node positions, start frame
-        blocked_cell, _ = self._sample(self.xy, layers["grown"], True)
-        known = self._sample(self.xy, layers["free"], False)[0]
-        self.valid = ~blocked_cell & (known if known_only else True)
+        # Node positions in the window's cell units, for lookups by rounding.
+        self.cells = self.xy / CELL + HALF - np.array(layers["origin"])
+        at = np.rint(self.cells).astype(np.int64)
+        inside = ((at >= 0) & (at < np.array(layers["grown"].shape))).all(axis=-1)
+        self.valid = inside & ~self._sample(self.cells, layers["grown"])
+        if known_only:
+            self.valid &= self._sample(self.cells, layers["free"])
         self.agent = self.node_of(pose[0], pose[1])
         self.valid[self.agent] = True  # it stands there
         self.edges = self._edges(blocked)
 
-    def _sample(self, xy: np.ndarray, grid: np.ndarray, outside: bool):
-        """`grid` (over the window) at start-frame points; `outside` where they leave it."""
-        win = self.layers["window"]
-        ix, iy, _ = to_cells(xy[..., 0], xy[..., 1])
-        ax, ay = ix - win[0].start, iy - win[1].start
-        inside = (ax >= 0) & (ax < grid.shape[0]) & (ay >= 0) & (ay < grid.shape[1])
-        values = np.full(ix.shape, outside)
-        values[inside] = grid[ax[inside], ay[inside]]
-        return values, inside
+    @staticmethod
+    def _sample(cells: np.ndarray, grid: np.ndarray) -> np.ndarray:
+        """`grid` at points given in window cell units (clipped to the window: callers
+        look only at points inside it, or mask the others out)."""
+        ix = np.clip(np.rint(cells[..., 0]).astype(np.int64), 0, grid.shape[0] - 1)
+        iy = np.clip(np.rint(cells[..., 1]).astype(np.int64), 0, grid.shape[1] - 1)
+        return grid[ix, iy]
 
     def node_of(self, x: float, y: float) -> tuple[int, int]:
         i, j = np.rint(np.array([x, y]) @ np.linalg.inv(self.basis)).astype(int) - self.lo
@@ -323,18 +325,20 @@ class Lattice:
         return (k - self.parity) % 8
 
     def _edges(self, blocked) -> np.ndarray:
-        """(8, *shape) bool: the move from a node along each direction is clear."""
+        """(8, *shape) bool: the move from a node along each direction is clear. A move and
+        its reverse sweep the same points, so four directions are sampled."""
         h, w = self.shape
         grown = self.layers["grown"]
         ok = np.zeros((8, h, w), dtype=bool)
-        for d, (di, dj) in enumerate(DIRS):
+        for d, (di, dj) in enumerate(DIRS[:4]):
             src = (slice(max(0, -di), h - max(0, di)), slice(max(0, -dj), w - max(0, dj)))
             dst = (slice(max(0, di), h - max(0, -di)), slice(max(0, dj), w - max(0, -dj)))
             clear = self.valid[src] & self.valid[dst]
-            step = DIRS[d] @ self.basis
-            for t in (0.25, 0.5, 0.75):
-                clear &= ~self._sample(self.xy[src] + t * step, grown, False)[0]
+            step = (DIRS[d] @ self.basis) / CELL
+            for t in (0.25, 0.5, 0.75):  # both ends are valid nodes: these lie in the window
+                clear &= ~self._sample(self.cells[src] + t * step, grown)
             ok[d][src] = clear
+            ok[d + 4][dst] = clear
         for x, y, k in blocked:  # moves found blocked: cut both ways
             i, j = self.node_of(x, y)
             d = self.direction(k)
@@ -348,16 +352,15 @@ class Lattice:
         """Breadth-first from the agent (unweighted: an axis move and a diagonal one are one
         action each): moves to every node (inf: unreachable) and each node's predecessor."""
         h, w = self.shape
-        flat = np.arange(h * w).reshape(h, w)
-        src, dst = [], []
-        for d, (di, dj) in enumerate(DIRS):
-            a, b = np.nonzero(self.edges[d])
-            src.append(flat[a, b])
-            dst.append(flat[a + di, b + dj])
-        src, dst = np.concatenate(src), np.concatenate(dst)
-        graph = csr_matrix((np.ones(len(src)), (src, dst)), shape=(h * w, h * w))
-        dist, pred = dijkstra(graph, indices=flat[self.agent], unweighted=True,
-                              return_predecessors=True)
+        n = h * w
+        # The graph in CSR form straight from the edge table, node by node (no COO sort).
+        present = self.edges.reshape(8, n).T  # (node, direction)
+        targets = np.arange(n)[:, None] + (DIRS[:, 0] * w + DIRS[:, 1])[None, :]
+        indptr = np.concatenate([[0], np.cumsum(present.sum(axis=1))])
+        indices = targets[present]
+        graph = csr_matrix((np.ones(len(indices)), indices, indptr), shape=(n, n))
+        start = self.agent[0] * w + self.agent[1]
+        dist, pred = dijkstra(graph, indices=start, unweighted=True, return_predecessors=True)
         return dist.reshape(h, w), pred
 
     def first_direction(self, pred: np.ndarray, goal: tuple[int, int]) -> int | None:
