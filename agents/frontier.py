@@ -211,11 +211,14 @@ class OccupancyMap:
         """The agent's own footprint is free: it stands there."""
         ix, iy, _ = to_cells(pose[0], pose[1])
         r = _AGENT_KERNEL.shape[0] // 2
+        if not (r <= ix < MAP_CELLS - r and r <= iy < MAP_CELLS - r):
+            return  # off the map (only drifting odometry could take it there)
         window = (slice(ix - r, ix + r + 1), slice(iy - r, iy + r + 1))
         self.occupied[window] &= ~_AGENT_KERNEL.astype(bool)
         self.free[window] |= _AGENT_KERNEL.astype(bool)
 
     def mark_obstacle(self, x: float, y: float) -> None:
+        """An obstacle where no depth showed one (a blocked move's)."""
         self._mark(self.occupied, np.array([x]), np.array([y]))
 
     def window(self, margin: int = 6) -> tuple[slice, slice]:
@@ -245,7 +248,7 @@ class OccupancyMap:
             frontier &= ~np.isin(labels, small)
         return frontier
 
-    def count_looks(self, frontier: np.ndarray, origin, pose, horizon_deg: float) -> None:
+    def count_looks(self, frontier: np.ndarray, origin, pose) -> None:
         """Frontier cells in this view's field and close count one more look."""
         fx, fy = np.nonzero(frontier)
         if not len(fx):
@@ -270,11 +273,6 @@ def turn_toward(k_now: int, k_want: int) -> int:
     """The turn that brings heading index `k_now` to `k_want` the shorter way (left on a tie)."""
     diff = (k_want - k_now) % 8
     return ROTATE_LEFT if diff <= 4 else ROTATE_RIGHT
-
-
-def turns_between(k_now: int, k_want: int) -> int:
-    diff = (k_want - k_now) % 8
-    return min(diff, 8 - diff)
 
 
 class Lattice:
@@ -588,7 +586,7 @@ class _Explorer:
     def _explore(self, layers, pose, k: int) -> int:
         """Toward the nearest frontier; standing at one, turn toward it (step 3)."""
         frontier = self.map.frontiers(layers)
-        self.map.count_looks(frontier, layers["origin"], pose, self.horizon)
+        self.map.count_looks(frontier, layers["origin"], pose)
         lat = self._lattice(layers, pose, known_only=True)
         dist, pred = lat.search()
         goals = self._frontier_goals(lat, frontier, layers["origin"])
