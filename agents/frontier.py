@@ -2,13 +2,14 @@
 
 It reads `depth` at `image_size` = 64 (enough for 5 cm cells at room range, and cheaper to
 render and map than 128) and `pose`. On the zs-18-4 val episodes (1000, the only ones it
-was tuned on), online under grid motion: SR 99.9% / SPL 72.1 (L >= 5: 99.8 / 68.1), mean
-10.4 actions, where `approach` scores 84.7 / 64.2 (73.6 / 51.2) on the same episodes
+was tuned on), online under grid motion: SR 99.9% / SPL 72.0 (L >= 5: 99.8 / 67.9), mean
+10.5 actions, where `approach` scores 84.7 / 64.2 (73.6 / 51.2) on the same episodes
 (`run_episodes(agent, specs_for(suite.episodes("val"), "val", suite.seed), mode="online",
 max_steps=suite.eval_steps)` and `eval.metrics.compute_metrics`; 2-core dev VM,
-2026-12-24). Its own cost is about 0.8 ms a step there (mapping, planning; rendering aside).
-`cirn-mj eval --suite zs-18-4 --agent frontier --mode online --workers 2`: test classes
-99.2 / 69.5, train classes 99.8 / 73.0 (approach: 84.8 / 62.5 and 89.0 / 67.6).
+2026-12-24). Its own cost is about 1.0 ms a step there (mapping and planning, rendering
+aside; 1.1 ms with 128-pixel depth). `cirn-mj eval --suite zs-18-4 --agent frontier --mode
+online --workers 2`: test classes 99.1 / 69.2, train classes 99.8 / 73.0 (approach: 84.8 /
+62.5 and 89.0 / 67.6); SR 99-100% on the other five suites' test classes too.
 
 The algorithm, per step and per episode (each slot of a batch keeps its own):
 
