@@ -26,8 +26,9 @@ motion model (`cirn_mj.robustness.motion`) a privileged agent also gets `task.pl
 returns the first action of a shortest path from the graph state nearest its true pose now
 (Done there when the true view would succeed): the replanning oracle's ceiling.
 
-Names (`load_agent_class`): a registered name (`random`, `oracle`, `ssnet`, `cirn`, and the
-heuristic references `spin` and `approach` of `heuristics.py`: entry points in the group
+Names (`load_agent_class`): a registered name (`random`, `oracle`, `ssnet`, `cirn`, the
+heuristic references `spin` and `approach` of `heuristics.py`, and `frontier`, the mapping
+reference that sees pixels, of `frontier.py`: entry points in the group
 `cirn_mj.agents`, where third-party packages register theirs the same way), `module:Class`,
 or `path/to/file.py:Class`.
 """
@@ -94,6 +95,11 @@ def check_agent_class(cls: type, kind: str) -> None:
 
 def registered_agents() -> dict[str, importlib.metadata.EntryPoint]:
     return {ep.name: ep for ep in importlib.metadata.entry_points(group=ENTRY_POINT_GROUP)}
+
+
+def agent_names() -> str:
+    """The forms an agent name takes, for help texts: the registered names, then the rest."""
+    return f"{', '.join(sorted(registered_agents()))}, module:Class or path/to/file.py:Class"
 
 
 def load_agent_class(name: str) -> type:
@@ -185,5 +191,5 @@ def _import_file(path: str):
     return module
 
 
-__all__ = ["Agent", "ENTRY_POINT_GROUP", "Task", "check_agent_class", "is_batched", "is_privileged",
+__all__ = ["Agent", "ENTRY_POINT_GROUP", "Task", "agent_names", "check_agent_class", "is_batched", "is_privileged",
            "load_agent_class", "make_agent", "registered_agents"]

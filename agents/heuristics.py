@@ -49,7 +49,7 @@ from cirn_mj.spec.rules import (DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEF
                                 within_reach)
 
 
-def _target_in_reach(class_id, distance, count, target) -> np.ndarray:
+def target_in_reach(class_id, distance, count, target) -> np.ndarray:
     """Per slot of a batch: a detection of the target class within reach (`rules.within_reach`)."""
     class_id = np.asarray(class_id)
     real = np.arange(class_id.shape[1]) < np.asarray(count).reshape(-1, 1)
@@ -88,7 +88,7 @@ class SpinAgent:
         return self._act(observations, self._steps)
 
     def _act(self, obs: dict, steps: np.ndarray) -> np.ndarray:
-        done = _target_in_reach(obs["class_id"], obs["distance"], obs["count"], obs["target"])
+        done = target_in_reach(obs["class_id"], obs["distance"], obs["count"], obs["target"])
         ahead = steps % self.PERIOD == self.PERIOD - 1
         actions = np.where(done, DONE, np.where(ahead, MOVE_AHEAD, ROTATE_RIGHT))
         steps += 1
@@ -188,4 +188,4 @@ class ApproachAgent:
         return np.array([slot.act(obs, i) for i, slot in enumerate(self._slots)], dtype=np.int64)
 
 
-__all__ = ["ApproachAgent", "SpinAgent"]
+__all__ = ["ApproachAgent", "SpinAgent", "target_in_reach"]

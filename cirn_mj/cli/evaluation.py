@@ -26,8 +26,9 @@ def _add_eval(sub) -> None:
     """`cirn-mj eval`: one agent on one suite's committed episodes."""
     v = sub.add_parser("eval", help="evaluate an agent on a suite's committed episodes")
     v.add_argument("--suite", required=True, help="a suite name (see `cirn-mj suites`)")
-    v.add_argument("--agent", required=True,
-                   help="random, spin, approach, oracle, ssnet, cirn, module:Class or path/to/file.py:Class")
+    from cirn_mj.agents import agent_names
+
+    v.add_argument("--agent", required=True, help=agent_names())
     v.add_argument("--checkpoint", help="weights for cirn/ssnet (default: the suite's shipped checkpoint)")
     v.add_argument("--group", default="both", help="test (unseen classes), train (seen) or both")
     v.add_argument("--episodes", type=int, help="episodes per room type and group (default: all 250)")
