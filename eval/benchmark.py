@@ -21,7 +21,9 @@ def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"
     set's test rooms, generated and cached first if they are not yet."""
     from cirn_mj.agents import load_agent_class
     from cirn_mj.agents.learned import shipped_checkpoint
+    from cirn_mj.envs.sensors import needs_render
     from cirn_mj.eval.evaluate import EvalRequest, evaluate
+    from cirn_mj.eval.runner import agent_sensors
     from cirn_mj.eval.report import load_results, summary_of, write_report
     from cirn_mj.eval.tables import suite_table
     from cirn_mj.tasks import all_suites, load_suite
@@ -30,8 +32,10 @@ def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"
     # A suite is named as the user named it (a registered name or a suite file's path).
     names = [str(s) for s in suites] if suites else [s.name for s in all_suites()]
     chosen = [load_suite(s).for_test_set(test_set) for s in names]
-    for agent in agents:  # bad agent names fail before any work
-        load_agent_class(agent)
+    # Bad agent names fail before any work; agents that see pixels run online (they are
+    # rendered: caches hold no images), the rest cached.
+    modes = {agent: "online" if needs_render(agent_sensors(load_agent_class(agent))[0]) else "cached"
+             for agent in agents}
     # The caches of the scenes the episodes lie on (loading them also checks their hashes).
     scenes = sorted({e.scene for s in chosen for g in ("test_class", "train_class") for e in s.episodes(g)})
     where = f" on test set {test_set}" if test_set else ""
@@ -45,7 +49,7 @@ def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"
                 skipped.append(f"{agent} on {suite.name}")
                 continue
             metrics = evaluate(EvalRequest(suite=given, agent=agent, episodes=episodes,
-                                           test_set=test_set), out=out)
+                                           test_set=test_set, mode=modes[agent]), out=out)
             results[(suite.name, agent)] = metrics
         print(f"\n## {suite.name}: {suite.title}{where}\n")
         print(suite_table(suite, load_results(out, suite.test_set)[suite.name]))

@@ -221,10 +221,13 @@ def test_report_puts_ours_beside_the_paper(mini, tmp_path):
 def test_benchmark_runs_every_agent_and_skips_missing_checkpoints(mini, tmp_path, capsys):
     from cirn_mj.eval.benchmark import run_benchmark
 
-    results = run_benchmark(out=tmp_path / "res", agents=("random", "oracle", "cirn"),
+    results = run_benchmark(out=tmp_path / "res", agents=("random", "oracle", "frontier", "cirn"),
                             suites=[str(mini)], episodes=2, report=tmp_path / "REPORT.md")
     printed = capsys.readouterr().out
-    assert set(results) == {("mini", "random"), ("mini", "oracle")}
+    assert set(results) == {("mini", "random"), ("mini", "oracle"), ("mini", "frontier")}
+    # frontier sees pixels: it ran online, the others cached
+    assert results[("mini", "frontier")]["mode"] == "online" and results[("mini", "random")]["mode"] == "cached"
+    assert results[("mini", "frontier")]["test_class"]["L>=1"]["SR"] > results[("mini", "random")]["test_class"]["L>=1"]["SR"]
     assert results[("mini", "oracle")]["test_class"]["L>=1"]["SR"] == 100.0
     assert "not run, no shipped checkpoint yet" in printed and "cirn on mini" in printed
     assert "| oracle (privileged) | ours |" in printed and (tmp_path / "REPORT.md").is_file()
