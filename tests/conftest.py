@@ -1,8 +1,10 @@
 """Shared fixtures: a session-wide temporary navigation-cache directory, and the caches of
-one small canonical scene per room type, built once per session (about 17 s in all)."""
+one small canonical scene per room type, built once per session (about 17 s in all); and
+helpers several test files use."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import pytest
@@ -84,3 +86,17 @@ def write_small_suite(directory, name: str, per_group: int, seed: int = 0):
         lines.append(f'{group} = {{ file = "{path.name}", sha256 = "{sha256_of(path)}" }}')
     (directory / f"{name}.toml").write_text(text + "\n".join(lines) + "\n")
     return directory / f"{name}.toml"
+
+
+def states_facing(graph, point, near: float = 0.35, far: float = 0.9, across: float = 0.3) -> list[int]:
+    """Every other state of `graph` with `point` (x, y) ahead, `near`..`far` metres along the
+    heading and within `across` of its line, nearest first (the physics tests' pushes)."""
+    found = []
+    for s in range(0, graph.n_states, 2):
+        x, y, h, _ = graph.pose_of(s)
+        dx, dy = point[0] - x, point[1] - y
+        along = dx * math.cos(math.radians(h)) + dy * math.sin(math.radians(h))
+        side = -dx * math.sin(math.radians(h)) + dy * math.cos(math.radians(h))
+        if near < along < far and abs(side) < across:
+            found.append((along, s))
+    return [s for _, s in sorted(found)]

@@ -17,7 +17,7 @@ from cirn_mj.nav.navgraph import CollisionChecker
 from cirn_mj.spec.rules import LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATE_LEFT, ROTATE_RIGHT
 from cirn_mj.render.sim import Pose
 
-from conftest import SCENES, run_cli
+from conftest import SCENES, run_cli, states_facing
 
 KITCHEN = SCENES["kitchen"]  # holds a garbage can standing on the floor: pushable
 
@@ -168,17 +168,10 @@ def test_physics_pushes_a_garbage_can_and_the_views_show_it_moved(kitchen):
     try:
         # The can stands by a wall, and the bumper refuses to press it into one: approaches
         # with the can in the base's way, 0.35-0.9 m ahead, nearest first, until one pushes it.
-        candidates = []
-        for s in range(0, graph.n_states, 2):
-            x, y, h, _ = graph.pose_of(s)
-            dx, dy = centre[0] - x, centre[1] - y
-            along = dx * math.cos(math.radians(h)) + dy * math.sin(math.radians(h))
-            across = -dx * math.sin(math.radians(h)) + dy * math.cos(math.radians(h))
-            if 0.35 < along < 0.9 and abs(across) < 0.3:
-                candidates.append((along, s))
+        candidates = states_facing(graph, centre)
         assert candidates
         pushed = False
-        for _, s in sorted(candidates)[:12]:
+        for s in candidates[:12]:
             mover.reset(Pose(*graph.pose_of(s)), 0)
             look = Pose(*graph.pose_of(s))
             before = mover.renderer.detect(look)

@@ -28,7 +28,7 @@ from cirn_mj.viewer.observed import (FALSE_POSITIVE, episode_seed, object_poses_
 from cirn_mj.viewer.room import OBJECTS, body_meshes, pushable_bodies, room_meshes, room_model
 from cirn_mj.viewer.topdown import RoomMap
 
-from conftest import SCENES, write_small_suite
+from conftest import SCENES, states_facing, write_small_suite
 
 SCENE_LIST = sorted(SCENES.values())
 NOISY = "noisy:5"
@@ -243,16 +243,9 @@ def pushed(scene_cache):
     centre = 0.5 * (can.lo + can.hi)
     # The can stands by a wall and the bumper refuses to press it into one: starts with the
     # can in the base's way 0.35-0.9 m ahead (pushing it along the wall), nearest first.
-    candidates = []
-    for s in range(0, graph.n_states, 2):
-        x, y, h, _ = graph.pose_of(s)
-        dx, dy = centre[0] - x, centre[1] - y
-        along = dx * math.cos(math.radians(h)) + dy * math.sin(math.radians(h))
-        across = -dx * math.sin(math.radians(h)) + dy * math.cos(math.radians(h))
-        if 0.35 < along < 0.9 and abs(across) < 0.3:
-            candidates.append((along, s))
+    candidates = states_facing(graph, centre)
     target = next(i.cls for i in scene.instances if i.cls in ("Toaster", "Apple", "Microwave", "Fridge"))
-    for _, s in sorted(candidates)[:12]:
+    for s in candidates[:12]:
         x, y, h, _ = graph.pose_of(s)
         specs = specs_for([Episode(KITCHEN, target, (x, y, h, 30.0), 2)], "push")
         record = run_episodes(Pusher(), specs, mode="online", motion="physics", max_steps=PUSH_STEPS)[0]
