@@ -86,7 +86,7 @@ def rgbd_env_rates(scenes: list[str], actions: np.ndarray) -> dict:
             "rgbd_ratio": median(rows, "env", over="floor"), "rgbd_image_size": SIZE}
 
 
-def rgbd_eval_rates(episodes_per_room: int = 12, suite: str = "zs-18-4") -> dict:
+def rgbd_eval_rates(episodes_per_room: int = 30, suite: str = "zs-18-4") -> dict:
     """`evaluate` of `RandomSightedAgent` online with one worker, then two: steps a second."""
     from cirn_mj.eval.evaluate import EvalRequest, evaluate
 
