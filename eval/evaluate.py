@@ -308,6 +308,8 @@ def _dispatch(request: EvalRequest, suite, agent, checkpoint, todo, keep, ray_se
     # every worker has work (records do not depend on the sharding: each episode has its seed).
     parallel = request.workers > 1 or request.backend == "ray"
     size = max(1, min(SHARD, math.ceil(len(todo) / (4 * request.workers)))) if parallel else SHARD
+    if parallel:  # a shard's scenes together: each worker loads a scene's cache (and renderer) once
+        todo = sorted(todo, key=lambda spec: spec.episode.scene)
     shards = [todo[i:i + size] for i in range(0, len(todo), size)]
     # One torch thread per worker process or Ray task: they share the cores between them.
     threads = 0 if request.workers == 1 and request.backend == "local" else 1
