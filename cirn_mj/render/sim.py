@@ -173,7 +173,7 @@ class _FrustumCull:
     PAD_RELATIVE, PAD_METRES = 1e-3, 1e-2
 
     def __init__(self, segid: np.ndarray, pos: np.ndarray, radii: np.ndarray,
-                 tangents: np.ndarray):
+                 tangents: np.ndarray, near: float = 0.0):
         from cirn_mj.render.cull_kernel import hide_outside  # numba, with the first renderer
 
         self._hide_outside = hide_outside
@@ -181,12 +181,31 @@ class _FrustumCull:
         self._radii = radii
         # tan of the right, left, top and bottom half-angles
         self._tangents = np.asarray(tangents, dtype=np.float64)
+        self.near = float(near)
+        # In a house, `rooms` (`_HouseRooms`) also leaves out the geoms the view cannot see
+        # past the walls; `_geom_rooms` holds each geom's rooms (a bit mask; -1: never left
+        # out) and `_reached` the plan directions along which the view reaches into each
+        # room, written per view.
+        self.rooms: _HouseRooms | None = None
+        self._geom_rooms = np.full(len(segid), -1, dtype=np.int64)
+        self._reached = np.ones((1, 1), dtype=np.bool_)  # read only for geoms in rooms
         self.refresh()
 
     def refresh(self) -> None:
-        """Read the geoms' positions and segids again (after mjv_updateScene)."""
+        """Read the geoms' positions and segids again (after mjv_updateScene), and the rooms
+        they lie in (an object the agent pushed may have changed rooms)."""
         self._shown = self._segid.copy()
         self._centers = self._pos.astype(np.float64)
+        if self.rooms is not None:
+            self._geom_rooms = self.rooms.geom_rooms()
+            self._reached = self.rooms.directions()
+
+    def cull_rooms(self, rooms: _HouseRooms | None) -> None:
+        """Leave out the geoms of the rooms a view cannot see into (None: no longer)."""
+        self.rooms = rooms
+        self._geom_rooms = np.full(len(self._shown), -1, dtype=np.int64)
+        self._reached = np.ones((1, 1), dtype=np.bool_)  # read only for geoms in rooms
+        self.refresh()
 
     @classmethod
     def of(cls, model: mujoco.MjModel, scn: mujoco.MjvScene) -> _FrustumCull | None:
@@ -220,7 +239,7 @@ class _FrustumCull:
         half = cam.frustum_width or 0.5 * (cam.frustum_top - cam.frustum_bottom)
         tangents = np.array([cam.frustum_center + half, half - cam.frustum_center,
                              cam.frustum_top, -cam.frustum_bottom]) / cam.frustum_near
-        return cls(segid, pos, radii, tangents)
+        return cls(segid, pos, radii, tangents, cam.frustum_near)
 
     @staticmethod
     def _radius(model: mujoco.MjModel, geom) -> float:
@@ -245,13 +264,166 @@ class _FrustumCull:
         return max(r, float(geom.modelrbound))
 
     def hide_outside(self, pos: np.ndarray, forward: np.ndarray, up: np.ndarray) -> None:
-        """Set segid -1 on the geoms outside the view from `pos` (the rest as they were)."""
+        """Set segid -1 on the geoms outside the view from `pos`, and on those of the rooms
+        it cannot see into (the rest as they were)."""
+        if self.rooms is not None:
+            self.rooms.see(pos, forward, up, self._tangents, self.near, self._reached)
         self._hide_outside(self._segid, self._shown, self._centers, self._radii,
-                           self._tangents, pos, forward, up)
+                           self._tangents, pos, forward, up, self._geom_rooms, self._reached)
 
     def restore(self) -> None:
         """Every segid as mjv_updateScene set it (for anyone reading the scene later)."""
         self._segid[:] = self._shown
+
+
+class _HouseRooms:
+    """Visibility through a house's walls (portal culling): from a view, the geoms that no
+    line of sight can reach past the walls are left out of the segmentation pass, as those
+    outside the frustum are.
+
+    A house's rooms are rectangles (cells up to the walls' centre lines) that tile its
+    outline; walls run from floor to ceiling and meet without gaps, the outer walls are closed
+    (the front door fills its opening, windows are not cut), so a line of sight passes from a
+    room into another only through a doorway (an open-plan side is one as long as the side),
+    or through a wall whose near face the near plane clips (MuJoCo draws front faces only).
+    `cull_kernel.visible_rooms` follows the frustum's plan directions from the eye's room
+    through those passages into each room and the outside; a geom is left out when no
+    direction toward its bounding sphere reaches any of the rooms (or the outside) that its
+    bounding box overlaps. Any doubt (a room that is no rectangle, a doorway between rooms
+    that share no side) means no room culling at all: `of` returns None.
+    """
+
+    # Interior walls are 0.08 m thick (`house_plan.INTERIOR_WALL`): the near plane can clip
+    # one once it comes within half of that of the wall's centre line. Twice that here.
+    WALL_REACH = 0.08
+    PASS_DISTANCE = 0.1  # an eye this close to a passage sees through it in every direction
+    PORTAL_PAD = 0.02  # metres added to a doorway at both ends
+    BOX_PAD = 0.01  # metres added to a geom's bounding box
+    _BOXED = {int(t) for t in (mujoco.mjtGeom.mjGEOM_BOX, mujoco.mjtGeom.mjGEOM_SPHERE,
+                               mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_CYLINDER,
+                               mujoco.mjtGeom.mjGEOM_ELLIPSOID, mujoco.mjtGeom.mjGEOM_MESH)}
+
+    def __init__(self, cells: np.ndarray, portals: list[tuple], model: mujoco.MjModel,
+                 data: mujoco.MjData, objids: np.ndarray):
+        from cirn_mj.render.cull_kernel import N_BINS, visible_rooms  # numba, with a renderer
+
+        self._visible_rooms, self._n_bins = visible_rooms, N_BINS
+        self.cells, self.n_rooms = cells, len(cells)
+        # (segment, room a, room b, always): doorways, then every room's sides (passages only
+        # where the near plane may clip them), to each room sharing them and to the outside.
+        portals = portals + [(seg, a, b, False) for seg, a, b in _sides(cells)]
+        self.portals = np.array([p[0] for p in portals], dtype=np.float64).reshape(-1, 4)
+        self.portal_rooms = np.array([p[1:3] for p in portals], dtype=np.int64).reshape(-1, 2)
+        self.portal_always = np.array([p[3] for p in portals], dtype=np.bool_)
+        self._model, self._data = model, data
+        # scene geom -> model geom id, or -1 (not a geom, or of a kind without a tight box)
+        self._objids = np.array([i if i >= 0 and int(model.geom_type[i]) in self._BOXED else -1
+                                 for i in objids], dtype=np.intp)
+
+    @classmethod
+    def of(cls, scene: Scene, model: mujoco.MjModel, data: mujoco.MjData,
+           scn: mujoco.MjvScene) -> _HouseRooms | None:
+        if not scene.is_house or not scene.rooms or len(scene.rooms) > 60:
+            return None
+        cells = []
+        for room in scene.rooms:
+            poly = np.asarray(room.polygon, dtype=np.float64)
+            x0, y0 = poly.min(axis=0)
+            x1, y1 = poly.max(axis=0)
+            corners = {(x0, y0), (x1, y0), (x1, y1), (x0, y1)}
+            if len(poly) != 4 or {tuple(p) for p in poly} != corners:
+                return None
+            cells.append((x0, y0, x1, y1))
+        cells = np.array(cells, dtype=np.float64)
+        index = {room.name: k for k, room in enumerate(scene.rooms)}
+        portals = []
+        for door in scene.doorways:
+            a, b = index[door.rooms[0]], index[door.rooms[1]]
+            segment = _doorway_segment(cells[a], cells[b], door, cls.PORTAL_PAD)
+            if segment is None:
+                return None
+            portals.append((segment, a, b, True))
+        objids = np.array([scn.geoms[i].objid if scn.geoms[i].objtype == mujoco.mjtObj.mjOBJ_GEOM
+                           else -1 for i in range(scn.ngeom)], dtype=np.intp)
+        return cls(cells, portals, model, data, objids)
+
+    def geom_rooms(self) -> np.ndarray:
+        """(scene geoms,) int64 bit masks: the rooms whose cells each geom's world bounding
+        box (from `MjData` as it is now) overlaps, and bit `n_rooms`, the outside, where it
+        is not wholly inside the cells; -1 for geoms without a box (never left out)."""
+        out = np.full(len(self._objids), -1, dtype=np.int64)
+        drawn = np.flatnonzero(self._objids >= 0)
+        ids = self._objids[drawn]
+        mat = self._data.geom_xmat[ids].reshape(-1, 3, 3)
+        box = self._model.geom_aabb[ids]  # centre and half sizes in the geom's frame
+        centre = self._data.geom_xpos[ids] + np.einsum("nij,nj->ni", mat, box[:, :3])
+        half = np.einsum("nij,nj->ni", np.abs(mat), box[:, 3:]) + self.BOX_PAD
+        lo, hi = (centre - half)[:, None, :2], (centre + half)[:, None, :2]
+        common = np.clip(np.minimum(hi, self.cells[None, :, 2:]) -
+                         np.maximum(lo, self.cells[None, :, :2]), 0.0, None)  # (n, R, 2)
+        overlap = np.all(common > 0, axis=2)
+        # The cells tile the house without overlapping: the box is inside them when its
+        # overlaps add up to its own area.
+        covered = common.prod(axis=2).sum(axis=1) >= (2 * half[:, :2]).prod(axis=1) * (1 - 1e-9)
+        masks = (overlap.astype(np.int64) << np.arange(self.n_rooms, dtype=np.int64)).sum(axis=1)
+        out[drawn] = masks | (~covered).astype(np.int64) << self.n_rooms
+        return out
+
+    def directions(self) -> np.ndarray:
+        """A (rooms + the outside, `cull_kernel.N_BINS`) array for `see` to write."""
+        return np.ones((self.n_rooms + 1, self._n_bins), dtype=np.bool_)
+
+    def see(self, pos, forward, up, tangents, near: float, reached: np.ndarray) -> None:
+        """Write into `reached` the plan directions along which the view might reach into
+        each room and the outside (`cull_kernel.visible_rooms`)."""
+        self._visible_rooms(pos, forward, up, tangents, near, self.cells, self.portals,
+                            self.portal_rooms, self.portal_always, self.WALL_REACH,
+                            self.PASS_DISTANCE, reached)
+
+
+def _sides(cells: np.ndarray) -> list[tuple]:
+    """(segment, room, other) for every side of every cell (R, 4: x0, y0, x1, y1): to the
+    outside (index R) whole, and to each other cell along the part of it they share."""
+    out = []
+    n = len(cells)
+    for r, (x0, y0, x1, y1) in enumerate(cells):
+        for seg in ((x0, y0, x1, y0), (x1, y0, x1, y1), (x0, y1, x1, y1), (x0, y0, x0, y1)):
+            out.append((seg, r, n))
+        for s in range(r + 1, n):
+            shared = _shared_side(cells[r], cells[s])
+            if shared is not None:
+                out.append((shared, r, s))
+    return out
+
+
+def _shared_side(a: np.ndarray, b: np.ndarray) -> tuple | None:
+    """The segment (x0, y0, x1, y1) along which cells `a` and `b` touch, or None."""
+    for k in (0, 1):  # k = 0: on a line x = const, running along y; 1: y = const, along x
+        if abs(a[2 + k] - b[k]) < 1e-6 or abs(b[2 + k] - a[k]) < 1e-6:
+            line = a[2 + k] if abs(a[2 + k] - b[k]) < 1e-6 else a[k]
+            lo, hi = max(a[1 - k], b[1 - k]), min(a[3 - k], b[3 - k])
+            if hi - lo <= 1e-6:
+                return None
+            return (line, lo, line, hi) if k == 0 else (lo, line, hi, line)
+    return None
+
+
+def _doorway_segment(a: np.ndarray, b: np.ndarray, door, pad: float) -> tuple | None:
+    """A doorway as a segment on the side rooms `a` and `b` (cells) share, `pad` longer at
+    both ends (an open-plan one: the whole shared part), or None when they share no side or
+    the doorway is not on it."""
+    shared = _shared_side(a, b)
+    if shared is None:
+        return None
+    k = 0 if shared[0] == shared[2] else 1  # as in `_shared_side`
+    line, lo, hi = shared[k], shared[1 - k], shared[3 - k]
+    if abs(door.position[k] - line) > 1e-3:
+        return None
+    if not door.open_plan:
+        centre = door.position[1 - k]
+        lo, hi = centre - door.width / 2, centre + door.width / 2
+    lo, hi = lo - pad, hi + pad
+    return (line, lo, line, hi) if k == 0 else (lo, line, hi, line)
 
 
 class _SegmentTarget:
@@ -417,7 +589,7 @@ class SceneRenderer:
     def __init__(self, scene: Scene | str | os.PathLike, size: int = IMAGE_SIZE,
                  min_pixels: int = MIN_PIXELS, model: mujoco.MjModel | None = None,
                  data: mujoco.MjData | None = None, optimise: bool = True,
-                 image_size: int | None = None):
+                 image_size: int | None = None, cull_rooms: bool = True):
         if int(size) < 1 or (image_size is not None and int(image_size) < 1):
             raise CirnError(f"image size {size!r} must be a positive number of pixels")
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
@@ -466,10 +638,14 @@ class SceneRenderer:
                            for eye in (self._seg_scene.camera[0], self._seg_scene.camera[1]))
         self._segid_to_shifted = self._segment_lookup()
         # `optimise` (the default) turns on the speed-ups that leave every id as it was:
-        # frustum culling and a framebuffer of the segmentation pass's own (`_FrustumCull`,
+        # frustum culling, in a house room culling as well (`cull_rooms`, `_HouseRooms`),
+        # and a framebuffer of the segmentation pass's own (`_FrustumCull`,
         # `_SegmentTarget`). False renders as before them; the tests compare the two.
         self.optimise = bool(optimise)
         self._cull = _FrustumCull.of(self.model, self._seg_scene) if self.optimise else None
+        if self._cull is not None and cull_rooms:  # a house: rooms behind walls too
+            self._cull.cull_rooms(_HouseRooms.of(self.scene, self.model, self.data,
+                                                 self._seg_scene))
         self._colour = _ColourView(self.model, self.data, self._option, self._camera, maxgeom,
                                    self.image_size, self._con)
 
