@@ -32,14 +32,16 @@ def _camera_frame(forward, up):
 
 
 @numba.njit(cache=True, nogil=True)
-def hide_outside(segid, shown, centers, radii, tangents, pos, forward, up, geom_rooms, reached):
+def hide_outside(segid, shown, centers, radii, tangents, pos, forward, up, geom_rooms, reached,
+                 faces):
     """Write each geom's segid for the view from `pos` looking along `forward` (`up`): -1
     where its bounding sphere (`centers`, `radii`) lies wholly outside one of the frustum's
     four side planes (`tangents`: tan of the right, left, top and bottom half-angles), or,
     in a house, where no plan direction toward the sphere from the eye is one along which
     the view reaches into a room the geom lies in (`geom_rooms`: a bit mask of rows of
-    `reached`, see `visible_rooms`; -1: never left out), else its segid as `mjv_updateScene`
-    set it (`shown`)."""
+    `reached`, see `visible_rooms`; -1: never left out) and no face of it is edge-on
+    (`_edge_on`, `faces`), else its segid as `mjv_updateScene` set it (`shown`)."""
+    frames, kinds, halves, plane_start, plane_count, face_planes = faces
     (fx, fy, fz), (sx, sy, sz), (vx, vy, vz) = _camera_frame(forward, up)
     # Inward unit normals of the right, left, top and bottom planes (tan * forward -+ side
     # or up), with the offsets that make n.x + d a signed distance.
@@ -64,7 +66,34 @@ def hide_outside(segid, shown, centers, radii, tangents, pos, forward, up, geom_
                 if (rooms >> k) & 1 and _any_toward(cx - pos[0], cy - pos[1], r, reached[k]):
                     outside = False
                     break
+            if outside and _edge_on(pos, frames[g], kinds[g], halves[g],
+                                    face_planes[plane_start[g]:plane_start[g] + plane_count[g]]):
+                outside = False
         segid[g] = -1 if outside else shown[g]
+
+
+# How close (metres) the eye may come to the plane of a face of a geom left out by room:
+# llvmpipe gives a triangle seen exactly edge-on a fragment of arbitrary depth, which can
+# show in front of a wall (seen once in a few thousand views, within 1e-5 m of the plane).
+EDGE_ON = 1e-3
+
+
+@numba.njit(cache=True, nogil=True)
+def _edge_on(pos, frame, kind, half, planes):
+    """Whether the eye lies within `EDGE_ON` of the plane of a face of a geom: a box (kind
+    0, half sizes `half`) or a mesh (kind 1, its faces' `planes`: unit normal and offset in
+    the geom's frame); `frame` is (12,): the geom's origin, then its rotation, row-major."""
+    dx, dy, dz = pos[0] - frame[0], pos[1] - frame[1], pos[2] - frame[2]
+    ex = frame[3] * dx + frame[6] * dy + frame[9] * dz  # the eye in the geom's frame
+    ey = frame[4] * dx + frame[7] * dy + frame[10] * dz
+    ez = frame[5] * dx + frame[8] * dy + frame[11] * dz
+    if kind == 0:
+        return (abs(abs(ex) - half[0]) < EDGE_ON or abs(abs(ey) - half[1]) < EDGE_ON
+                or abs(abs(ez) - half[2]) < EDGE_ON)
+    for f in range(len(planes)):
+        if abs(planes[f, 0] * ex + planes[f, 1] * ey + planes[f, 2] * ez - planes[f, 3]) < EDGE_ON:
+            return True
+    return False
 
 
 @numba.njit(cache=True, nogil=True)

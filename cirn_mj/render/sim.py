@@ -189,6 +189,7 @@ class _FrustumCull:
         self.rooms: _HouseRooms | None = None
         self._geom_rooms = np.full(len(segid), -1, dtype=np.int64)
         self._reached = np.ones((1, 1), dtype=np.bool_)  # read only for geoms in rooms
+        self._faces = _no_faces()
         self.refresh()
 
     def refresh(self) -> None:
@@ -199,12 +200,14 @@ class _FrustumCull:
         if self.rooms is not None:
             self._geom_rooms = self.rooms.geom_rooms()
             self._reached = self.rooms.directions()
+            self._faces = self.rooms.faces()
 
     def cull_rooms(self, rooms: _HouseRooms | None) -> None:
         """Leave out the geoms of the rooms a view cannot see into (None: no longer)."""
         self.rooms = rooms
         self._geom_rooms = np.full(len(self._shown), -1, dtype=np.int64)
         self._reached = np.ones((1, 1), dtype=np.bool_)  # read only for geoms in rooms
+        self._faces = _no_faces()
         self.refresh()
 
     @classmethod
@@ -269,7 +272,8 @@ class _FrustumCull:
         if self.rooms is not None:
             self.rooms.see(pos, forward, up, self._tangents, self.near, self._reached)
         self._hide_outside(self._segid, self._shown, self._centers, self._radii,
-                           self._tangents, pos, forward, up, self._geom_rooms, self._reached)
+                           self._tangents, pos, forward, up, self._geom_rooms, self._reached,
+                           self._faces)
 
     def restore(self) -> None:
         """Every segid as mjv_updateScene set it (for anyone reading the scene later)."""
@@ -289,7 +293,8 @@ class _HouseRooms:
     `cull_kernel.visible_rooms` follows the frustum's plan directions from the eye's room
     through those passages into each room and the outside; a geom is left out when no
     direction toward its bounding sphere reaches any of the rooms (or the outside) that its
-    bounding box overlaps. Any doubt (a room that is no rectangle, a doorway between rooms
+    bounding box overlaps (or, for a box reaching out of the rooms, into the outer walls,
+    comes within `OUTER_PAD` of). Any doubt (a room that is no rectangle, a doorway between rooms
     that share no side) means no room culling at all: `of` returns None.
     """
 
@@ -299,9 +304,11 @@ class _HouseRooms:
     PASS_DISTANCE = 0.1  # an eye this close to a passage sees through it in every direction
     PORTAL_PAD = 0.02  # metres added to a doorway at both ends
     BOX_PAD = 0.01  # metres added to a geom's bounding box
-    _BOXED = {int(t) for t in (mujoco.mjtGeom.mjGEOM_BOX, mujoco.mjtGeom.mjGEOM_SPHERE,
-                               mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_CYLINDER,
-                               mujoco.mjtGeom.mjGEOM_ELLIPSOID, mujoco.mjtGeom.mjGEOM_MESH)}
+    OUTER_PAD = 0.15  # a geom in the outer walls (0.1 m) belongs to the rooms this close
+    # The kinds whose drawn faces are known here (`cull_kernel._edge_on` must see them all):
+    # a box's six, a mesh's own. MuJoCo's tessellation of the round kinds is its own, so
+    # those are left to the frustum.
+    _KINDS = {int(mujoco.mjtGeom.mjGEOM_BOX): 0, int(mujoco.mjtGeom.mjGEOM_MESH): 1}
 
     def __init__(self, cells: np.ndarray, portals: list[tuple], model: mujoco.MjModel,
                  data: mujoco.MjData, objids: np.ndarray):
@@ -316,9 +323,13 @@ class _HouseRooms:
         self.portal_rooms = np.array([p[1:3] for p in portals], dtype=np.int64).reshape(-1, 2)
         self.portal_always = np.array([p[3] for p in portals], dtype=np.bool_)
         self._model, self._data = model, data
-        # scene geom -> model geom id, or -1 (not a geom, or of a kind without a tight box)
-        self._objids = np.array([i if i >= 0 and int(model.geom_type[i]) in self._BOXED else -1
+        # scene geom -> model geom id, or -1 (not a geom, or of a kind never left out here)
+        self._objids = np.array([i if i >= 0 and int(model.geom_type[i]) in self._KINDS else -1
                                  for i in objids], dtype=np.intp)
+        self._kinds = np.array([self._KINDS[int(model.geom_type[i])] if i >= 0 else -1
+                                for i in self._objids], dtype=np.int64)
+        self._planes = _face_planes(model, self._objids)
+        self._objids[self._planes[0] < 0] = -1  # a mesh with a face of no area: never left out
 
     @classmethod
     def of(cls, scene: Scene, model: mujoco.MjModel, data: mujoco.MjData,
@@ -358,16 +369,33 @@ class _HouseRooms:
         box = self._model.geom_aabb[ids]  # centre and half sizes in the geom's frame
         centre = self._data.geom_xpos[ids] + np.einsum("nij,nj->ni", mat, box[:, :3])
         half = np.einsum("nij,nj->ni", np.abs(mat), box[:, 3:]) + self.BOX_PAD
-        lo, hi = (centre - half)[:, None, :2], (centre + half)[:, None, :2]
-        common = np.clip(np.minimum(hi, self.cells[None, :, 2:]) -
-                         np.maximum(lo, self.cells[None, :, :2]), 0.0, None)  # (n, R, 2)
-        overlap = np.all(common > 0, axis=2)
+        common = self._overlaps(centre[:, :2], half[:, :2])  # (n, R, 2)
         # The cells tile the house without overlapping: the box is inside them when its
         # overlaps add up to its own area.
         covered = common.prod(axis=2).sum(axis=1) >= (2 * half[:, :2]).prod(axis=1) * (1 - 1e-9)
+        # What is not inside lies in the outer walls (the front door, set back in its
+        # opening): a line of sight reaches it from the rooms beside them, or from outside.
+        near = np.all(self._overlaps(centre[:, :2], half[:, :2] + self.OUTER_PAD) > 0, axis=2)
+        overlap = np.all(common > 0, axis=2) | (near & ~covered[:, None])
         masks = (overlap.astype(np.int64) << np.arange(self.n_rooms, dtype=np.int64)).sum(axis=1)
         out[drawn] = masks | (~covered).astype(np.int64) << self.n_rooms
         return out
+
+    def _overlaps(self, centre: np.ndarray, half: np.ndarray) -> np.ndarray:
+        """(n, R, 2): how far each box (plan centre and half sizes) and each cell overlap
+        along x and y (0 where they do not)."""
+        lo, hi = (centre - half)[:, None], (centre + half)[:, None]
+        return np.clip(np.minimum(hi, self.cells[None, :, 2:]) -
+                       np.maximum(lo, self.cells[None, :, :2]), 0.0, None)
+
+    def faces(self) -> tuple:
+        """`cull_kernel.hide_outside`'s `faces`: each scene geom's frame (origin, rotation;
+        from `MjData` as it is now), kind, box half sizes and its mesh's face planes."""
+        ids = np.maximum(self._objids, 0)
+        frames = np.concatenate([self._data.geom_xpos[ids], self._data.geom_xmat[ids]], axis=1)
+        start, count, planes = self._planes
+        return (np.ascontiguousarray(frames), self._kinds, self._model.geom_size[ids].copy(),
+                np.maximum(start, 0), count, planes)
 
     def directions(self) -> np.ndarray:
         """A (rooms + the outside, `cull_kernel.N_BINS`) array for `see` to write."""
@@ -379,6 +407,41 @@ class _HouseRooms:
         self._visible_rooms(pos, forward, up, tangents, near, self.cells, self.portals,
                             self.portal_rooms, self.portal_always, self.WALL_REACH,
                             self.PASS_DISTANCE, reached)
+
+
+def _no_faces() -> tuple:
+    """`cull_kernel.hide_outside`'s `faces` where no geom is left out by room (never read)."""
+    return (np.zeros((1, 12)), np.full(1, -1, dtype=np.int64), np.zeros((1, 3)),
+            np.zeros(1, dtype=np.int64), np.zeros(1, dtype=np.int64), np.zeros((1, 4)))
+
+
+def _face_planes(model: mujoco.MjModel, objids: np.ndarray) -> tuple:
+    """(start, count, planes): per scene geom, the rows of `planes` ((F, 4): unit normal and
+    offset in the geom's frame) holding its mesh's faces (count 0 for other geoms; start -1
+    for a mesh with a face of no area, which is edge-on from everywhere)."""
+    start = np.zeros(len(objids), dtype=np.int64)
+    count = np.zeros(len(objids), dtype=np.int64)
+    rows, by_mesh = [], {}
+    for g, i in enumerate(objids):
+        if i < 0 or model.geom_type[i] != mujoco.mjtGeom.mjGEOM_MESH:
+            continue
+        mesh = int(model.geom_dataid[i])
+        if mesh not in by_mesh:
+            adr, num = model.mesh_faceadr[mesh], model.mesh_facenum[mesh]
+            vert = model.mesh_vert[model.mesh_vertadr[mesh]:][model.mesh_face[adr:adr + num]]
+            normal = np.cross(vert[:, 1] - vert[:, 0], vert[:, 2] - vert[:, 0]).astype(np.float64)
+            length = np.linalg.norm(normal, axis=1)
+            if np.any(length < 1e-12):
+                by_mesh[mesh] = None
+            else:
+                normal /= length[:, None]
+                offset = np.einsum("fi,fi->f", normal, vert[:, 0])
+                by_mesh[mesh] = (sum(len(r) for r in rows), num)
+                rows.append(np.concatenate([normal, offset[:, None]], axis=1))
+        found = by_mesh[mesh]
+        start[g], count[g] = (-1, 0) if found is None else found
+    planes = np.concatenate(rows) if rows else np.zeros((1, 4))
+    return start, count, np.ascontiguousarray(planes, dtype=np.float64)
 
 
 def _sides(cells: np.ndarray) -> list[tuple]:
