@@ -33,7 +33,7 @@ from cirn_mj.core.errors import CirnError
 from cirn_mj.core.files import atomic_write
 from cirn_mj.core.locks import file_lock
 from cirn_mj.core.paths import cache_dir
-from cirn_mj.world.scene_sets import Room, SceneSet, load_scene_set
+from cirn_mj.world.scene_sets import HOUSE, Room, SceneSet, load_scene_set
 
 RECORD = "rooms.jsonl"
 
@@ -68,7 +68,12 @@ def make_room(job) -> RoomFiles:
     room, files, build_cache, size = job
     start = time.perf_counter()
     views = None
-    if files is None:
+    if files is None and room.room_type == HOUSE:
+        from cirn_mj.scenegen.house import generate_house_checked
+
+        scene, views = generate_house_checked(room.seed, split=room.split, name=room.name)
+        xml, manifest = scene.xml.encode(), manifest_bytes(scene.manifest)
+    elif files is None:
         scene, views = generate_checked(room.room_type, room.seed, split=room.split, name=room.name)
         xml, manifest = scene.xml.encode(), manifest_bytes(scene.manifest)
     else:
@@ -165,12 +170,17 @@ def write_digest(scene_set: SceneSet) -> Path:
 
 
 def check_generator(scene_set: SceneSet) -> None:
+    """The set was declared for this cirn-mj's generator (the house generator's version for
+    a set of houses), else its rooms would differ from the set's."""
+    from cirn_mj.scenegen.house import HOUSE_VERSION
     from cirn_mj.scenegen.pipeline import GENERATOR_VERSION
 
-    if scene_set.generator_version != GENERATOR_VERSION:
-        raise CirnError(f"scene set {scene_set.name!r} was declared for generator version "
-                        f"{scene_set.generator_version}, but this cirn-mj's generator is "
-                        f"{GENERATOR_VERSION}; its rooms would differ from the set's")
+    ours, what = (HOUSE_VERSION, "house generator") if scene_set.is_houses else \
+        (GENERATOR_VERSION, "generator")
+    if scene_set.generator_version != ours:
+        raise CirnError(f"scene set {scene_set.name!r} was declared for {what} version "
+                        f"{scene_set.generator_version}, but this cirn-mj's {what} is "
+                        f"{ours}; its rooms would differ from the set's")
 
 
 def lock_path(scene_set: SceneSet) -> Path:

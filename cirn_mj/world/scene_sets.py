@@ -7,6 +7,10 @@ the generator version it was declared for and a short `tag` that its room names 
 function of its seed, so a set's file decides every byte of its rooms. No seed is shared
 between two sets, so no room appears under two names.
 
+A set of houses (`cirn_mj.scenegen.house`) declares them as `[rooms.house]`: its rooms are
+houses, named `house_<tag>_<split>_<index>`, and its `generator_version` is the house
+generator's. A set holds rooms or houses, not both (one generator version each).
+
 `canonical` is the set of the 140 committed scenes in `scenes_xml/` (its names carry no tag:
 `kitchen_test_03`). Every other set is generated into the data folder
 (`$CIRN_MJ_CACHE/scene_sets/<name>/`, see `cirn_mj.scenegen.set_generation`) by `cirn-mj
@@ -29,6 +33,10 @@ from cirn_mj.spec.taxonomy import ROOM_TYPES
 
 SPLITS = ("train", "val", "test")
 CANONICAL = "canonical"
+# The scene kind of a multi-room house (`cirn_mj.world.scene.HOUSE`; that module imports
+# this one, so the name is spelled here too). A set's "room type" may be it.
+HOUSE = "house"
+SCENE_KINDS = (*ROOM_TYPES, HOUSE)
 _KEYS = {"name", "title", "tag", "generator_version", "rooms"}
 _OPTIONAL = {"test_episodes_per_room"}
 _TAG = re.compile(r"[a-z0-9]+")
@@ -41,7 +49,8 @@ def scene_sets_dir() -> Path:
 
 @dataclass(frozen=True)
 class Room:
-    """One room of a set: its name, room type, split and generator seed."""
+    """One room of a set: its name, room type (`HOUSE` for a house), split and generator
+    seed."""
 
     name: str
     room_type: str
@@ -84,6 +93,11 @@ class SceneSet:
     @property
     def is_canonical(self) -> bool:
         return self.name == CANONICAL
+
+    @property
+    def is_houses(self) -> bool:
+        """Whether the set's rooms are houses (a set holds rooms or houses, never both)."""
+        return any(r.room_type == HOUSE for r in self.ranges)
 
     @property
     def folder(self) -> Path:
@@ -160,10 +174,14 @@ def parse_scene_set(text: str, source: str) -> SceneSet:
         raise CirnError(f"scene set file {source} lists no rooms; give [rooms.<room_type>] tables")
     ranges = []
     for room_type in rooms:
-        if room_type not in ROOM_TYPES:
+        if room_type not in SCENE_KINDS:
             raise CirnError(f"scene set file {source} names unknown room type {room_type!r}; "
-                            f"allowed: {', '.join(ROOM_TYPES)}")
-    for room_type in ROOM_TYPES:  # a fixed order: the rooms' order never depends on the file's
+                            f"allowed: {', '.join(SCENE_KINDS)}")
+    if HOUSE in rooms and len(rooms) > 1:
+        raise CirnError(f"scene set file {source} declares houses and rooms "
+                        f"({', '.join(rooms)}); a set holds one or the other (each has its "
+                        "generator version)")
+    for room_type in SCENE_KINDS:  # a fixed order: the rooms' order never depends on the file's
         splits = rooms.get(room_type, {})
         for split in splits:
             if split not in SPLITS:
