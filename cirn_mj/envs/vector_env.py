@@ -94,7 +94,8 @@ class VectorObjectNavEnv(VectorEnv):
                  seed: int | None = None, embeddings=None, cache_directory=None,
                  start_rule: str = DEFAULT_START_RULE, autoreset: bool = True, perception="gt"):
         """`targets`: allowed target classes per room type (a dict, e.g. a class split's
-        `train`), or None for every target class (taxonomy.TARGETS); a scene lacking some of them plays
+        `train`), or None for every target class (taxonomy.TARGETS); a house allows those of
+        its rooms' types (`_scene_targets`); a scene lacking some of them plays
         the others (one lacking all is never drawn, but `set_episodes` may still use it).
         `max_steps`: episode length (None: the evaluation lengths, 100 or 200 by room type;
         or a dict from room type to length). `perception`: what the agents observe
@@ -171,8 +172,11 @@ class VectorObjectNavEnv(VectorEnv):
     def _build_tables(self, targets: dict, max_steps, cache_directory) -> list[list[tuple]]:
         """Every scene's rows of the flat tables, one cache at a time (kept only as the compact
         rows: thousands of rooms fit); each scene's episode draws (target, first start, starts)."""
-        # A room's columns are its room type's distinct targets: as wide as the widest type.
+        # A room's columns are its room type's distinct targets: as wide as the widest type;
+        # a house's, those of its rooms' types: as wide as all of them, where there is one.
         n_columns = max(len({CLASS_ID[c] for c in cs}) for cs in targets.values())
+        if _any_house(self.scenes):
+            n_columns = max(n_columns, len({CLASS_ID[c] for cs in targets.values() for c in cs}))
         self._column = np.full((len(self.scenes), len(self.target_classes)), -1, dtype=np.int8)
         best_dtype = _index_dtype(len(VOCABULARY))
         self._cells, self._instance_class, self._n_instances = [], [], []
@@ -210,7 +214,7 @@ class VectorObjectNavEnv(VectorEnv):
         cls = g.instance_class[inst]
         rows.records.add(self._detection_rows(cls, inst, boxes, pixels, distance))
         rows.counts.add(counts.astype(np.uint8))  # at most MAX_DETECTIONS (48) a view
-        allowed = [t for t in targets.get(cache.scene.room_type, ()) if CLASS_ID[t] in g.instance_class]
+        allowed = [t for t in _scene_targets(cache.scene, targets) if CLASS_ID[t] in g.instance_class]
         dist = np.full((n, rows.n_columns), UNREACHABLE, dtype=np.int32)
         best = np.full((n, rows.n_columns), len(VOCABULARY), dtype=rows.best_dtype)
         state_of = np.repeat(np.arange(n), counts)  # the state of each detection
@@ -623,6 +627,40 @@ class _Rows:
         a, self._a = self._a, None
         a.resize((self.n, *a.shape[1:]), refcheck=False)
         return a
+
+
+def _scene_targets(scene, targets: dict) -> list[str]:
+    """The classes of `targets` (room type -> classes) that episodes in `scene` may ask for:
+    its room type's, or in a house those of each of its rooms' types in the taxonomy's order,
+    a class as often as its types list it (as `taxonomy.targets_of` gives `Scene.targets`,
+    which `ObjectNavEnv` draws from)."""
+    if not scene.is_house:
+        return list(targets.get(scene.room_type, ()))
+    types = {room.room_type for room in scene.rooms}
+    return [c for t in TARGETS if t in types for c in targets.get(t, ())]
+
+
+def _any_house(scenes) -> bool:
+    """Whether any of `scenes` (names or paths) is a house: a set's room by its declaration,
+    another scene by its manifest (read, not its MJCF)."""
+    import json
+
+    from cirn_mj.world.scene import HOUSE, resolve_scene
+    from cirn_mj.world.scene_sets import find_room
+
+    for name in scenes:
+        room = find_room(str(name))
+        if room is not None:
+            if room.room_type == HOUSE:
+                return True
+            continue
+        try:
+            manifest = json.loads(resolve_scene(name).with_suffix(".json").read_text())
+        except (OSError, ValueError, CirnError):
+            continue  # loading the scene's cache says what is wrong with it
+        if isinstance(manifest, dict) and manifest.get("room_type") == HOUSE:
+            return True
+    return False
 
 
 def _index_dtype(n: int):
