@@ -265,3 +265,47 @@ def test_every_room_is_reachable_on_a_sample_of_seeds():
                 assert inside.any()
         finally:
             views.close()
+
+
+@pytest.mark.scenegen
+def test_the_vector_env_replays_a_house_as_the_single_env(house, navcache_dir):
+    """`VectorObjectNavEnv` over a house: targets drawn among all its rooms' types, and every
+    observation, reward and ending equal to `ObjectNavEnv`'s on the same episodes."""
+    from cirn_mj.envs.env import ObjectNavEnv
+    from cirn_mj.envs.vector_env import VectorObjectNavEnv
+    from cirn_mj.nav.navcache import load_scene_cache
+    from cirn_mj.spec.taxonomy import VOCABULARY
+
+    _, _, scene, _ = house
+    name = str(scene.xml_path)
+    load_scene_cache(name, navcache_dir)  # built here unless an earlier test saved it
+    n, steps = 24, 40
+    vec = VectorObjectNavEnv([name], n, max_steps=30, seed=1, cache_directory=navcache_dir)
+    obs0, _ = vec.reset()
+    drawn = {VOCABULARY[vec.target_classes[t]] for t in vec.target}
+    assert drawn <= set(scene.targets) and len(drawn) >= 4
+    assert vec._per_target.shape[1] > 6  # wider than a room's columns
+    starts = [(VOCABULARY[vec.target_classes[vec.target[i]]], int(vec.state[i])) for i in range(n)]
+    rng = np.random.default_rng(0)
+    actions = np.where(rng.random((steps, n)) < 0.05, 5, rng.integers(0, 5, size=(steps, n)))
+    record = [vec.step(a) for a in actions]
+    single = ObjectNavEnv([name], mode="cached", max_steps=30, cache_directory=navcache_dir)
+    k, compared = vec.max_detections, 0
+    for i, (target, state) in enumerate(starts):
+        _, local = vec.local_state(state)
+        pose = single.scene_cache(name).graph.pose_of(local)
+        obs, _ = single.reset(options={"scene": name, "target": target, "start": pose})
+        assert np.array_equal(obs["boxes"][:k], obs0["boxes"][i])
+        for t in range(steps):
+            obs, reward, term, trunc, info = single.step(int(actions[t, i]))
+            v_obs, v_reward, v_term, v_trunc, v_info = record[t]
+            assert (reward, term, trunc, info["success"]) == \
+                pytest.approx((v_reward[i], v_term[i], v_trunc[i], v_info["success"][i]))
+            compared += 1
+            if term or trunc:
+                break
+            for key in ("count", "class_id", "instance", "pixels", "distance", "target", "boxes"):
+                expected = obs[key][:k] if np.ndim(obs[key]) else obs[key]
+                assert np.array_equal(expected, v_obs[key][i]), key
+    single.close()
+    assert compared > 300
