@@ -16,10 +16,12 @@ camera machinery (`mujoco.Renderer`, collision checks).
 `SceneRenderer.detect` is the fast path used by the environment. The scene is static, so
 `mjv_updateScene` runs once; each view then only overwrites the scene's GL camera, renders
 segment ids with `mjr_render`, reads the pixels into a preallocated buffer and maps ids to
-instance indices through a lookup table, without `MjData` or kinematics. Two speed-ups
+instance indices through a lookup table, without `MjData` or kinematics. Three speed-ups
 leave every id as it was (`optimise=False` turns them off, for the tests that say so):
-geoms wholly outside the view are left out of the render (`_FrustumCull`), and the pass
-draws into a framebuffer of its own, sized and formatted for ids (`_SegmentTarget`).
+geoms wholly outside the view are left out of the render (`_FrustumCull`), in a house so are
+those that no line of sight reaches past its walls (`_HouseRooms`; `cull_rooms=False` keeps
+the frustum alone), and the pass draws into a framebuffer of its own, sized and formatted for
+ids (`_SegmentTarget`).
 """
 
 from __future__ import annotations
@@ -167,7 +169,8 @@ class _FrustumCull:
     It writes the `segid` field of the scene's mjvGeom structs in place, through a strided
     view, in one compiled pass per view (`cull_kernel.hide_outside`): a Python loop over
     geoms would cost more than culling saves. `of` checks that layout against the bindings
-    and returns None (no culling) if it does not hold.
+    and returns None (no culling) if it does not hold. In a house, `cull_rooms` adds the
+    walls' culling (`_HouseRooms`) to the same pass.
     """
 
     PAD_RELATIVE, PAD_METRES = 1e-3, 1e-2
