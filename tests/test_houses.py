@@ -309,3 +309,23 @@ def test_the_vector_env_replays_a_house_as_the_single_env(house, navcache_dir):
                 assert np.array_equal(expected, v_obs[key][i]), key
     single.close()
     assert compared > 300
+
+
+@pytest.mark.scenegen
+def test_a_house_after_rooms_widens_the_table_and_leaves_the_rooms_alone(house, navcache_dir):
+    """Rooms first, then a house: the per-target table grows columns for the house, and the
+    rooms' rows are those of an env over the rooms alone (padding after them)."""
+    from cirn_mj.envs.vector_env import VectorObjectNavEnv
+    from cirn_mj.nav.navcache import load_scene_cache
+
+    _, _, scene, _ = house
+    room, name = "bathroom_test_00", str(scene.xml_path)
+    load_scene_cache(name, navcache_dir)
+    alone = VectorObjectNavEnv([room], 4, seed=0, cache_directory=navcache_dir)
+    mixed = VectorObjectNavEnv([room, name], 4, seed=0, cache_directory=navcache_dir)
+    n, width = alone._per_target.shape
+    assert mixed._per_target.shape[1] > width
+    assert np.array_equal(mixed._per_target[:n, :width]["dist"], alone._per_target["dist"])
+    assert np.array_equal(mixed._per_target[:n, :width]["best"], alone._per_target["best"])
+    assert np.all(mixed._per_target[:n, width:]["dist"] == -1)
+    assert np.array_equal(mixed._column[0], alone._column[0])

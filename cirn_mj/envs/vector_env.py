@@ -172,11 +172,9 @@ class VectorObjectNavEnv(VectorEnv):
     def _build_tables(self, targets: dict, max_steps, cache_directory) -> list[list[tuple]]:
         """Every scene's rows of the flat tables, one cache at a time (kept only as the compact
         rows: thousands of rooms fit); each scene's episode draws (target, first start, starts)."""
-        # A room's columns are its room type's distinct targets: as wide as the widest type;
-        # a house's, those of its rooms' types: as wide as all of them, where there is one.
+        # A room's columns are its room type's distinct targets: as wide as the widest type
+        # (a house's, those of its rooms' types: `_add_scene` widens the table for it).
         n_columns = max(len({CLASS_ID[c] for c in cs}) for cs in targets.values())
-        if _any_house(self.scenes):
-            n_columns = max(n_columns, len({CLASS_ID[c] for cs in targets.values() for c in cs}))
         self._column = np.full((len(self.scenes), len(self.target_classes)), -1, dtype=np.int8)
         best_dtype = _index_dtype(len(VOCABULARY))
         self._cells, self._instance_class, self._n_instances = [], [], []
@@ -215,6 +213,12 @@ class VectorObjectNavEnv(VectorEnv):
         rows.records.add(self._detection_rows(cls, inst, boxes, pixels, distance))
         rows.counts.add(counts.astype(np.uint8))  # at most MAX_DETECTIONS (48) a view
         allowed = [t for t in _scene_targets(cache.scene, targets) if CLASS_ID[t] in g.instance_class]
+        width = len({CLASS_ID[t] for t in allowed})
+        if width > rows.n_columns:  # a house asks for more classes than any room type
+            fill = np.zeros((), dtype=rows.per_target.dtype)
+            fill["dist"], fill["best"] = UNREACHABLE, len(VOCABULARY)
+            rows.per_target.widen(width, fill)
+            rows.n_columns = width
         dist = np.full((n, rows.n_columns), UNREACHABLE, dtype=np.int32)
         best = np.full((n, rows.n_columns), len(VOCABULARY), dtype=rows.best_dtype)
         state_of = np.repeat(np.arange(n), counts)  # the state of each detection
@@ -622,6 +626,17 @@ class _Rows:
         self._a[self.n:need] = rows
         self.n = need
 
+    @property
+    def dtype(self) -> np.dtype:
+        return self._a.dtype
+
+    def widen(self, width: int, fill) -> None:
+        """A (rows, columns) table made `width` columns wide, the new columns `fill`."""
+        wide = np.empty((len(self._a), width), dtype=self._a.dtype)
+        wide[:, :self._a.shape[1]] = self._a
+        wide[:, self._a.shape[1]:] = fill
+        self._a = wide
+
     def array(self) -> np.ndarray:
         """The rows, as one array of exactly `n` (the table is handed over)."""
         a, self._a = self._a, None
@@ -638,29 +653,6 @@ def _scene_targets(scene, targets: dict) -> list[str]:
         return list(targets.get(scene.room_type, ()))
     types = {room.room_type for room in scene.rooms}
     return [c for t in TARGETS if t in types for c in targets.get(t, ())]
-
-
-def _any_house(scenes) -> bool:
-    """Whether any of `scenes` (names or paths) is a house: a set's room by its declaration,
-    another scene by its manifest (read, not its MJCF)."""
-    import json
-
-    from cirn_mj.world.scene import HOUSE, resolve_scene
-    from cirn_mj.world.scene_sets import find_room
-
-    for name in scenes:
-        room = find_room(str(name))
-        if room is not None:
-            if room.room_type == HOUSE:
-                return True
-            continue
-        try:
-            manifest = json.loads(resolve_scene(name).with_suffix(".json").read_text())
-        except (OSError, ValueError, CirnError):
-            continue  # loading the scene's cache says what is wrong with it
-        if isinstance(manifest, dict) and manifest.get("room_type") == HOUSE:
-            return True
-    return False
 
 
 def _index_dtype(n: int):
