@@ -42,7 +42,11 @@ from cirn_mj.spec.taxonomy import CLASS_ID, targets_of
 from cirn_mj.world.scene import HOUSE
 
 HOUSE_VERSION = "0.1.0"
-MAX_ATTEMPTS = 8
+# Attempts are drawn in order and the first that passes is the house, so raising this only
+# gives a house to seeds that had none (no house's bytes change): at 8, about one seed in
+# 80 failed them all (house seed 407011 of the `houses` set), about half of all attempts
+# failing furnishing or validation.
+MAX_ATTEMPTS = 24
 ROOM_ATTEMPTS = 20
 STAGES = ("spec", "plan", "style")
 
