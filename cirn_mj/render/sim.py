@@ -16,10 +16,12 @@ camera machinery (`mujoco.Renderer`, collision checks).
 `SceneRenderer.detect` is the fast path used by the environment. The scene is static, so
 `mjv_updateScene` runs once; each view then only overwrites the scene's GL camera, renders
 segment ids with `mjr_render`, reads the pixels into a preallocated buffer and maps ids to
-instance indices through a lookup table, without `MjData` or kinematics. Two speed-ups
+instance indices through a lookup table, without `MjData` or kinematics. Three speed-ups
 leave every id as it was (`optimise=False` turns them off, for the tests that say so):
-geoms wholly outside the view are left out of the render (`_FrustumCull`), and the pass
-draws into a framebuffer of its own, sized and formatted for ids (`_SegmentTarget`).
+geoms wholly outside the view are left out of the render (`_FrustumCull`), in a house so are
+those that no line of sight reaches past its walls (`_HouseRooms`; `cull_rooms=False` keeps
+the frustum alone), and the pass draws into a framebuffer of its own, sized and formatted for
+ids (`_SegmentTarget`).
 """
 
 from __future__ import annotations
@@ -167,13 +169,14 @@ class _FrustumCull:
     It writes the `segid` field of the scene's mjvGeom structs in place, through a strided
     view, in one compiled pass per view (`cull_kernel.hide_outside`): a Python loop over
     geoms would cost more than culling saves. `of` checks that layout against the bindings
-    and returns None (no culling) if it does not hold.
+    and returns None (no culling) if it does not hold. In a house, `cull_rooms` adds the
+    walls' culling (`_HouseRooms`) to the same pass.
     """
 
     PAD_RELATIVE, PAD_METRES = 1e-3, 1e-2
 
     def __init__(self, segid: np.ndarray, pos: np.ndarray, radii: np.ndarray,
-                 tangents: np.ndarray):
+                 tangents: np.ndarray, near: float = 0.0):
         from cirn_mj.render.cull_kernel import hide_outside  # numba, with the first renderer
 
         self._hide_outside = hide_outside
@@ -181,12 +184,34 @@ class _FrustumCull:
         self._radii = radii
         # tan of the right, left, top and bottom half-angles
         self._tangents = np.asarray(tangents, dtype=np.float64)
+        self.near = float(near)
+        # In a house, `rooms` (`_HouseRooms`) also leaves out the geoms the view cannot see
+        # past the walls; `_geom_rooms` holds each geom's rooms (a bit mask; -1: never left
+        # out) and `_reached` the plan directions along which the view reaches into each
+        # room, written per view.
+        self.rooms: _HouseRooms | None = None
+        self._geom_rooms = np.full(len(segid), -1, dtype=np.int64)
+        self._reached = np.ones((1, 1), dtype=np.bool_)  # read only for geoms in rooms
+        self._faces = _no_faces()
         self.refresh()
 
     def refresh(self) -> None:
-        """Read the geoms' positions and segids again (after mjv_updateScene)."""
+        """Read the geoms' positions and segids again (after mjv_updateScene), and the rooms
+        they lie in (an object the agent pushed may have changed rooms)."""
         self._shown = self._segid.copy()
         self._centers = self._pos.astype(np.float64)
+        if self.rooms is not None:
+            self._geom_rooms = self.rooms.geom_rooms()
+            self._reached = self.rooms.directions()
+            self._faces = self.rooms.faces()
+
+    def cull_rooms(self, rooms: _HouseRooms | None) -> None:
+        """Leave out the geoms of the rooms a view cannot see into (None: no longer)."""
+        self.rooms = rooms
+        self._geom_rooms = np.full(len(self._shown), -1, dtype=np.int64)
+        self._reached = np.ones((1, 1), dtype=np.bool_)  # read only for geoms in rooms
+        self._faces = _no_faces()
+        self.refresh()
 
     @classmethod
     def of(cls, model: mujoco.MjModel, scn: mujoco.MjvScene) -> _FrustumCull | None:
@@ -220,7 +245,7 @@ class _FrustumCull:
         half = cam.frustum_width or 0.5 * (cam.frustum_top - cam.frustum_bottom)
         tangents = np.array([cam.frustum_center + half, half - cam.frustum_center,
                              cam.frustum_top, -cam.frustum_bottom]) / cam.frustum_near
-        return cls(segid, pos, radii, tangents)
+        return cls(segid, pos, radii, tangents, cam.frustum_near)
 
     @staticmethod
     def _radius(model: mujoco.MjModel, geom) -> float:
@@ -245,13 +270,226 @@ class _FrustumCull:
         return max(r, float(geom.modelrbound))
 
     def hide_outside(self, pos: np.ndarray, forward: np.ndarray, up: np.ndarray) -> None:
-        """Set segid -1 on the geoms outside the view from `pos` (the rest as they were)."""
+        """Set segid -1 on the geoms outside the view from `pos`, and on those of the rooms
+        it cannot see into (the rest as they were)."""
+        if self.rooms is not None:
+            self.rooms.see(pos, forward, up, self._tangents, self.near, self._reached)
         self._hide_outside(self._segid, self._shown, self._centers, self._radii,
-                           self._tangents, pos, forward, up)
+                           self._tangents, pos, forward, up, self._geom_rooms, self._reached,
+                           self._faces)
 
     def restore(self) -> None:
         """Every segid as mjv_updateScene set it (for anyone reading the scene later)."""
         self._segid[:] = self._shown
+
+
+class _HouseRooms:
+    """Visibility through a house's walls (portal culling): from a view, the geoms that no
+    line of sight can reach past the walls are left out of the segmentation pass, as those
+    outside the frustum are.
+
+    A house's rooms are rectangles (cells up to the walls' centre lines) that tile its
+    outline; walls run from floor to ceiling and meet without gaps, the outer walls are closed
+    (the front door fills its opening, windows are not cut), so a line of sight passes from a
+    room into another only through a doorway (an open-plan side is one as long as the side),
+    or through a wall whose near face the near plane clips (MuJoCo draws front faces only).
+    `cull_kernel.visible_rooms` follows the frustum's plan directions from the eye's room
+    through those passages into each room and the outside; a geom is left out when no
+    direction toward its bounding sphere reaches any of the rooms (or the outside) that its
+    bounding box overlaps (or, for a box reaching out of the rooms, into the outer walls,
+    comes within `OUTER_PAD` of). Any doubt (a room that is no rectangle, a doorway between rooms
+    that share no side) means no room culling at all: `of` returns None.
+    """
+
+    # Interior walls are 0.08 m thick (`house_plan.INTERIOR_WALL`): the near plane can clip
+    # one once it comes within half of that of the wall's centre line. Twice that here.
+    WALL_REACH = 0.08
+    PASS_DISTANCE = 0.1  # an eye this close to a passage sees through it in every direction
+    PORTAL_PAD = 0.02  # metres added to a doorway at both ends
+    BOX_PAD = 0.01  # metres added to a geom's bounding box
+    OUTER_PAD = 0.15  # a geom in the outer walls (0.1 m) belongs to the rooms this close
+    # The kinds whose drawn faces are known here (`cull_kernel._edge_on` must see them all):
+    # a box's six, a mesh's own. MuJoCo's tessellation of the round kinds is its own, so
+    # those are left to the frustum.
+    _KINDS = {int(mujoco.mjtGeom.mjGEOM_BOX): 0, int(mujoco.mjtGeom.mjGEOM_MESH): 1}
+
+    def __init__(self, cells: np.ndarray, portals: list[tuple], model: mujoco.MjModel,
+                 data: mujoco.MjData, objids: np.ndarray):
+        from cirn_mj.render.cull_kernel import N_BINS, visible_rooms  # numba, with a renderer
+
+        self._visible_rooms, self._n_bins = visible_rooms, N_BINS
+        self.cells, self.n_rooms = cells, len(cells)
+        # (segment, room a, room b, always): doorways, then every room's sides (passages only
+        # where the near plane may clip them), to each room sharing them and to the outside.
+        portals = portals + [(seg, a, b, False) for seg, a, b in _sides(cells)]
+        self.portals = np.array([p[0] for p in portals], dtype=np.float64).reshape(-1, 4)
+        self.portal_rooms = np.array([p[1:3] for p in portals], dtype=np.int64).reshape(-1, 2)
+        self.portal_always = np.array([p[3] for p in portals], dtype=np.bool_)
+        self._model, self._data = model, data
+        # scene geom -> model geom id, or -1 (not a geom, or of a kind never left out here)
+        self._objids = np.array([i if i >= 0 and int(model.geom_type[i]) in self._KINDS else -1
+                                 for i in objids], dtype=np.intp)
+        self._kinds = np.array([self._KINDS[int(model.geom_type[i])] if i >= 0 else -1
+                                for i in self._objids], dtype=np.int64)
+        self._planes = _face_planes(model, self._objids)
+        self._objids[self._planes[0] < 0] = -1  # a mesh with a face of no area: never left out
+
+    @classmethod
+    def of(cls, scene: Scene, model: mujoco.MjModel, data: mujoco.MjData,
+           scn: mujoco.MjvScene) -> _HouseRooms | None:
+        if not scene.is_house or not scene.rooms or len(scene.rooms) > 60:
+            return None
+        cells = []
+        for room in scene.rooms:
+            poly = np.asarray(room.polygon, dtype=np.float64)
+            x0, y0 = poly.min(axis=0)
+            x1, y1 = poly.max(axis=0)
+            corners = {(x0, y0), (x1, y0), (x1, y1), (x0, y1)}
+            if len(poly) != 4 or {tuple(p) for p in poly} != corners:
+                return None
+            cells.append((x0, y0, x1, y1))
+        cells = np.array(cells, dtype=np.float64)
+        index = {room.name: k for k, room in enumerate(scene.rooms)}
+        portals = []
+        for door in scene.doorways:
+            a, b = index[door.rooms[0]], index[door.rooms[1]]
+            segment = _doorway_segment(cells[a], cells[b], door, cls.PORTAL_PAD)
+            if segment is None:
+                return None
+            portals.append((segment, a, b, True))
+        objids = np.array([scn.geoms[i].objid if scn.geoms[i].objtype == mujoco.mjtObj.mjOBJ_GEOM
+                           else -1 for i in range(scn.ngeom)], dtype=np.intp)
+        return cls(cells, portals, model, data, objids)
+
+    def geom_rooms(self) -> np.ndarray:
+        """(scene geoms,) int64 bit masks: the rooms whose cells each geom's world bounding
+        box (from `MjData` as it is now) overlaps, and bit `n_rooms`, the outside, where it
+        is not wholly inside the cells; -1 for geoms without a box (never left out)."""
+        out = np.full(len(self._objids), -1, dtype=np.int64)
+        drawn = np.flatnonzero(self._objids >= 0)
+        ids = self._objids[drawn]
+        mat = self._data.geom_xmat[ids].reshape(-1, 3, 3)
+        box = self._model.geom_aabb[ids]  # centre and half sizes in the geom's frame
+        centre = self._data.geom_xpos[ids] + np.einsum("nij,nj->ni", mat, box[:, :3])
+        half = np.einsum("nij,nj->ni", np.abs(mat), box[:, 3:]) + self.BOX_PAD
+        common = self._overlaps(centre[:, :2], half[:, :2])  # (n, R, 2)
+        # The cells tile the house without overlapping: the box is inside them when its
+        # overlaps add up to its own area.
+        covered = common.prod(axis=2).sum(axis=1) >= (2 * half[:, :2]).prod(axis=1) * (1 - 1e-9)
+        # What is not inside lies in the outer walls (the front door, set back in its
+        # opening): a line of sight reaches it from the rooms beside them, or from outside.
+        near = np.all(self._overlaps(centre[:, :2], half[:, :2] + self.OUTER_PAD) > 0, axis=2)
+        overlap = np.all(common > 0, axis=2) | (near & ~covered[:, None])
+        masks = (overlap.astype(np.int64) << np.arange(self.n_rooms, dtype=np.int64)).sum(axis=1)
+        out[drawn] = masks | (~covered).astype(np.int64) << self.n_rooms
+        return out
+
+    def _overlaps(self, centre: np.ndarray, half: np.ndarray) -> np.ndarray:
+        """(n, R, 2): how far each box (plan centre and half sizes) and each cell overlap
+        along x and y (0 where they do not)."""
+        lo, hi = (centre - half)[:, None], (centre + half)[:, None]
+        return np.clip(np.minimum(hi, self.cells[None, :, 2:]) -
+                       np.maximum(lo, self.cells[None, :, :2]), 0.0, None)
+
+    def faces(self) -> tuple:
+        """`cull_kernel.hide_outside`'s `faces`: each scene geom's frame (origin, rotation;
+        from `MjData` as it is now), kind, box half sizes and its mesh's face planes."""
+        ids = np.maximum(self._objids, 0)
+        frames = np.concatenate([self._data.geom_xpos[ids], self._data.geom_xmat[ids]], axis=1)
+        start, count, planes = self._planes
+        return (np.ascontiguousarray(frames), self._kinds, self._model.geom_size[ids].copy(),
+                np.maximum(start, 0), count, planes)
+
+    def directions(self) -> np.ndarray:
+        """A (rooms + the outside, `cull_kernel.N_BINS`) array for `see` to write."""
+        return np.ones((self.n_rooms + 1, self._n_bins), dtype=np.bool_)
+
+    def see(self, pos, forward, up, tangents, near: float, reached: np.ndarray) -> None:
+        """Write into `reached` the plan directions along which the view might reach into
+        each room and the outside (`cull_kernel.visible_rooms`)."""
+        self._visible_rooms(pos, forward, up, tangents, near, self.cells, self.portals,
+                            self.portal_rooms, self.portal_always, self.WALL_REACH,
+                            self.PASS_DISTANCE, reached)
+
+
+def _no_faces() -> tuple:
+    """`cull_kernel.hide_outside`'s `faces` where no geom is left out by room (never read)."""
+    return (np.zeros((1, 12)), np.full(1, -1, dtype=np.int64), np.zeros((1, 3)),
+            np.zeros(1, dtype=np.int64), np.zeros(1, dtype=np.int64), np.zeros((1, 4)))
+
+
+def _face_planes(model: mujoco.MjModel, objids: np.ndarray) -> tuple:
+    """(start, count, planes): per scene geom, the rows of `planes` ((F, 4): unit normal and
+    offset in the geom's frame) holding its mesh's faces (count 0 for other geoms; start -1
+    for a mesh with a face of no area, which is edge-on from everywhere)."""
+    start = np.zeros(len(objids), dtype=np.int64)
+    count = np.zeros(len(objids), dtype=np.int64)
+    rows, by_mesh = [], {}
+    for g, i in enumerate(objids):
+        if i < 0 or model.geom_type[i] != mujoco.mjtGeom.mjGEOM_MESH:
+            continue
+        mesh = int(model.geom_dataid[i])
+        if mesh not in by_mesh:
+            adr, num = model.mesh_faceadr[mesh], model.mesh_facenum[mesh]
+            vert = model.mesh_vert[model.mesh_vertadr[mesh]:][model.mesh_face[adr:adr + num]]
+            normal = np.cross(vert[:, 1] - vert[:, 0], vert[:, 2] - vert[:, 0]).astype(np.float64)
+            length = np.linalg.norm(normal, axis=1)
+            if np.any(length < 1e-12):
+                by_mesh[mesh] = None
+            else:
+                normal /= length[:, None]
+                offset = np.einsum("fi,fi->f", normal, vert[:, 0])
+                by_mesh[mesh] = (sum(len(r) for r in rows), num)
+                rows.append(np.concatenate([normal, offset[:, None]], axis=1))
+        found = by_mesh[mesh]
+        start[g], count[g] = (-1, 0) if found is None else found
+    planes = np.concatenate(rows) if rows else np.zeros((1, 4))
+    return start, count, np.ascontiguousarray(planes, dtype=np.float64)
+
+
+def _sides(cells: np.ndarray) -> list[tuple]:
+    """(segment, room, other) for every side of every cell (R, 4: x0, y0, x1, y1): to the
+    outside (index R) whole, and to each other cell along the part of it they share."""
+    out = []
+    n = len(cells)
+    for r, (x0, y0, x1, y1) in enumerate(cells):
+        for seg in ((x0, y0, x1, y0), (x1, y0, x1, y1), (x0, y1, x1, y1), (x0, y0, x0, y1)):
+            out.append((seg, r, n))
+        for s in range(r + 1, n):
+            shared = _shared_side(cells[r], cells[s])
+            if shared is not None:
+                out.append((shared, r, s))
+    return out
+
+
+def _shared_side(a: np.ndarray, b: np.ndarray) -> tuple | None:
+    """The segment (x0, y0, x1, y1) along which cells `a` and `b` touch, or None."""
+    for k in (0, 1):  # k = 0: on a line x = const, running along y; 1: y = const, along x
+        if abs(a[2 + k] - b[k]) < 1e-6 or abs(b[2 + k] - a[k]) < 1e-6:
+            line = a[2 + k] if abs(a[2 + k] - b[k]) < 1e-6 else a[k]
+            lo, hi = max(a[1 - k], b[1 - k]), min(a[3 - k], b[3 - k])
+            if hi - lo <= 1e-6:
+                return None
+            return (line, lo, line, hi) if k == 0 else (lo, line, hi, line)
+    return None
+
+
+def _doorway_segment(a: np.ndarray, b: np.ndarray, door, pad: float) -> tuple | None:
+    """A doorway as a segment on the side rooms `a` and `b` (cells) share, `pad` longer at
+    both ends (an open-plan one: the whole shared part), or None when they share no side or
+    the doorway is not on it."""
+    shared = _shared_side(a, b)
+    if shared is None:
+        return None
+    k = 0 if shared[0] == shared[2] else 1  # as in `_shared_side`
+    line, lo, hi = shared[k], shared[1 - k], shared[3 - k]
+    if abs(door.position[k] - line) > 1e-3:
+        return None
+    if not door.open_plan:
+        centre = door.position[1 - k]
+        lo, hi = centre - door.width / 2, centre + door.width / 2
+    lo, hi = lo - pad, hi + pad
+    return (line, lo, line, hi) if k == 0 else (lo, line, hi, line)
 
 
 class _SegmentTarget:
@@ -417,7 +655,7 @@ class SceneRenderer:
     def __init__(self, scene: Scene | str | os.PathLike, size: int = IMAGE_SIZE,
                  min_pixels: int = MIN_PIXELS, model: mujoco.MjModel | None = None,
                  data: mujoco.MjData | None = None, optimise: bool = True,
-                 image_size: int | None = None):
+                 image_size: int | None = None, cull_rooms: bool = True):
         if int(size) < 1 or (image_size is not None and int(image_size) < 1):
             raise CirnError(f"image size {size!r} must be a positive number of pixels")
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
@@ -466,10 +704,14 @@ class SceneRenderer:
                            for eye in (self._seg_scene.camera[0], self._seg_scene.camera[1]))
         self._segid_to_shifted = self._segment_lookup()
         # `optimise` (the default) turns on the speed-ups that leave every id as it was:
-        # frustum culling and a framebuffer of the segmentation pass's own (`_FrustumCull`,
+        # frustum culling, in a house room culling as well (`cull_rooms`, `_HouseRooms`),
+        # and a framebuffer of the segmentation pass's own (`_FrustumCull`,
         # `_SegmentTarget`). False renders as before them; the tests compare the two.
         self.optimise = bool(optimise)
         self._cull = _FrustumCull.of(self.model, self._seg_scene) if self.optimise else None
+        if self._cull is not None and cull_rooms:  # a house: rooms behind walls too
+            self._cull.cull_rooms(_HouseRooms.of(self.scene, self.model, self.data,
+                                                 self._seg_scene))
         self._colour = _ColourView(self.model, self.data, self._option, self._camera, maxgeom,
                                    self.image_size, self._con)
 
