@@ -11,13 +11,20 @@ def add_commands(sub) -> None:
     from cirn_mj.train.config import defaults
 
     d = defaults()
-    t = sub.add_parser("train", help="train CIRN or SSNet on a suite (batched actor-critic)")
-    t.add_argument("--agent", required=True, help="cirn or ssnet")
+    t = sub.add_parser("train", help="train CIRN or SSNet on a suite (batched actor-critic), or cirn-il by imitation")
+    t.add_argument("--agent", required=True, help="cirn or ssnet (A2C), or cirn-il (imitation, then fine-tuning)")
     t.add_argument("--suite", required=True, help="a suite name (see `cirn-mj suites`)")
     t.add_argument("--episodes", type=int, default=d["episodes"], help="training episodes (the paper's 900k)")
     t.add_argument("--seed", type=int, default=d["seed"])
     t.add_argument("--out", help="run folder (default $CIRN_MJ_CACHE/runs/<agent>-<suite>-seed<k>)")
     t.add_argument("--resume", action="store_true", help="continue the run in --out from its last checkpoint")
+    t.add_argument("--method", default=d["method"],
+                   help="a2c (default; cirn and ssnet), or for cirn-il: bc (behaviour cloning of the graph "
+                        "teacher), dagger (the student drives, the teacher labels) or finetune (A2C from --init)")
+    t.add_argument("--init", default=d["init"], metavar="CHECKPOINT",
+                   help="with --method finetune: the imitation checkpoint (a cirn-il run's best.pt) to start from")
+    t.add_argument("--beta-episodes", type=int, default=d["beta_episodes"],
+                   help="dagger: training episodes over which the teacher's share of the actions falls from 1 to 0")
     t.add_argument("--also-select-for", nargs="+", default=[], metavar="SUITE",
                    help="suites that train alike (the same train rooms, classes and network, e.g. "
                         "cross-kitchen-living_room beside cross-kitchen-bedroom): the one run also keeps the "
@@ -68,7 +75,7 @@ def _per_agent(key: str) -> str:
 # The `train` flags that are TrainConfig fields of the same name.
 CONFIG_FLAGS = ("episodes", "seed", "num_envs", "rollout", "lr", "entropy_coef", "eval_every", "threads",
                 "train_scenes", "val_scenes", "val_episodes", "scene_set",
-                "perception")
+                "perception", "method", "init", "beta_episodes")
 
 
 def _cmd_train(args) -> None:
@@ -77,7 +84,7 @@ def _cmd_train(args) -> None:
 
     suite = load_suite(args.suite)  # an unknown suite fails before anything is built
     cfg = TrainConfig(agent=args.agent, suite=suite.name, **{k: getattr(args, k) for k in CONFIG_FLAGS})
-    out = Path(args.out) if args.out else default_run_dir(cfg.agent, cfg.suite, cfg.seed)
+    out = Path(args.out) if args.out else default_run_dir(cfg.agent, cfg.suite, cfg.seed, cfg.method)
     twins = {load_suite(name).name: out.parent / f"{cfg.agent}-{name}-seed{cfg.seed}"
              for name in args.also_select_for}
     result = train(cfg, out=out, resume=args.resume, twins=twins)

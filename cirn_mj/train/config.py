@@ -3,11 +3,20 @@ command line reads its defaults here without importing torch (`cirn-mj --help` s
 
 from __future__ import annotations
 
-from dataclasses import MISSING, dataclass, fields
+from dataclasses import MISSING, asdict, dataclass, fields
 
 from cirn_mj.core.errors import CirnError
 
-LEARNED_AGENTS = ("cirn", "ssnet")
+LEARNED_AGENTS = ("cirn", "ssnet", "cirn-il")
+# How a run learns (`cirn_mj.train.imitation` for all but a2c): "a2c", the paper's actor-critic
+# from scratch; "bc", behaviour cloning on the graph teacher's rollouts; "dagger", the student
+# drives (mixed with the teacher, beta decaying from 1) and the teacher labels every state;
+# "finetune", the same A2C from an imitation checkpoint (`init`).
+METHODS = ("a2c", "bc", "dagger", "finetune")
+IMITATION_AGENTS = ("cirn-il",)  # the agents the imitation methods train
+# Settings only imitation runs have: an a2c run's records leave them out at their defaults,
+# so its config.json and checkpoints hold what they held before these existed.
+IMITATION_FIELDS = ("method", "init", "beta_episodes")
 PAPER_EPISODES = 900_000  # the paper's training budget, the shipped models'
 
 # The settings chosen on val for each agent (README, "Learning rate"): CIRN's learning rate on
@@ -16,6 +25,9 @@ PAPER_EPISODES = 900_000  # the paper's training budget, the shipped models'
 AGENT_DEFAULTS = {
     "cirn": {"lr": 3e-4, "entropy_coef": 0.01},
     "ssnet": {"lr": 1e-3, "entropy_coef": 0.03},
+    # cirn-il: CIRN's network by imitation; its rate chosen on zs-18-4 val (docs/training.md,
+    # "Imitation"); the entropy weight is the A2C fine-tuning's (imitation has no entropy term).
+    "cirn-il": {"lr": 1e-3, "entropy_coef": 0.01},
 }
 
 
@@ -57,10 +69,17 @@ class TrainConfig:
     # What the agent observes while training and at selection (`cirn_mj.robustness.perception`:
     # "gt", or "noisy:S" for the robustness track's noise-aware model); val runs under it too.
     perception: str = "gt"
+    # How it learns (METHODS); `init`: the imitation checkpoint a "finetune" run starts from;
+    # `beta_episodes`: DAgger's mixing schedule, the teacher's share of the actions falling
+    # linearly from 1 to 0 over that many training episodes.
+    method: str = "a2c"
+    init: str | None = None
+    beta_episodes: int = 200_000
 
     def __post_init__(self):
         if self.agent not in LEARNED_AGENTS:
             raise CirnError(f"unknown agent to train {self.agent!r}; allowed: {', '.join(LEARNED_AGENTS)}")
+        self._check_method()
         for key, value in AGENT_DEFAULTS[self.agent].items():
             if getattr(self, key) is None:
                 setattr(self, key, value)
@@ -79,6 +98,32 @@ class TrainConfig:
         as_perception(self.perception)  # an unknown model or severity fails here
         if not self.entropy_coef >= 0:
             raise CirnError(f"entropy weight must be zero or positive, got {self.entropy_coef!r}")
+
+    def _check_method(self) -> None:
+        if self.method not in METHODS:
+            raise CirnError(f"unknown training method {self.method!r}; allowed: {', '.join(METHODS)}")
+        if self.method == "a2c" and self.agent in IMITATION_AGENTS:
+            raise CirnError(f"agent {self.agent!r} learns by imitation; train it with --method bc, dagger "
+                            "or finetune (A2C from scratch is agent 'cirn')")
+        if self.method != "a2c" and self.agent not in IMITATION_AGENTS:
+            raise CirnError(f"method {self.method!r} trains {', '.join(IMITATION_AGENTS)} (the paper's CIRN "
+                            f"network by imitation), not {self.agent!r}; use --agent cirn-il")
+        if (self.method == "finetune") != (self.init is not None):
+            raise CirnError("--init CHECKPOINT goes with --method finetune, and finetune needs it "
+                            "(the imitation checkpoint it starts from)")
+        if isinstance(self.beta_episodes, bool) or not isinstance(self.beta_episodes, int) or self.beta_episodes < 1:
+            raise CirnError(f"beta_episodes must be a positive integer, got {self.beta_episodes!r}")
+
+    def record(self) -> dict:
+        """The config as saved (config.json, checkpoints): every field, except the imitation
+        settings of an a2c run (`IMITATION_FIELDS`), which read back as their defaults."""
+        record = asdict(self)
+        if self.method == "a2c":
+            defaults_ = {f.name: f.default for f in fields(self)}
+            for key in IMITATION_FIELDS:
+                if record[key] == defaults_[key]:
+                    del record[key]
+        return record
 
     def changed(self, saved: dict, may_differ=("episodes", "eval_every")) -> list[str]:
         """The settings of this config that differ from a saved run's (`saved`: its config

@@ -49,17 +49,21 @@ from cirn_mj.train.config import TrainConfig
 CURVE_EVERY_S = 30.0  # the least wall time between two drawings of curve.png during a run
 
 
-def default_run_dir(agent: str, suite: str, seed: int) -> Path:
+def default_run_dir(agent: str, suite: str, seed: int, method: str = "a2c") -> Path:
+    """`runs/<agent>-<suite>-seed<k>` in the data folder; an imitation method's run (which
+    a fine-tuning run of the same agent starts from) has `-<method>` after it."""
     from cirn_mj.core.paths import cache_dir
 
-    return cache_dir() / "runs" / f"{agent}-{suite}-seed{seed}"
+    tag = "" if method == "a2c" else f"-{method}"
+    return cache_dir() / "runs" / f"{agent}-{suite}-seed{seed}{tag}"
 
 
 def _agent_class(name: str):
     from cirn_mj.agents.cirn import CirnAgent
+    from cirn_mj.agents.cirn_il import CirnILAgent
     from cirn_mj.agents.ssnet import SSNetAgent
 
-    return {"cirn": CirnAgent, "ssnet": SSNetAgent}[name]
+    return {"cirn": CirnAgent, "ssnet": SSNetAgent, "cirn-il": CirnILAgent}[name]
 
 
 @dataclass
@@ -241,7 +245,7 @@ class Trainer:
     def _snapshot(self) -> dict:
         env = self.env
         return {
-            "agent": self.cfg.agent, "suite": self.suite.name, "config": asdict(self.cfg),
+            "agent": self.cfg.agent, "suite": self.suite.name, "config": self.cfg.record(),
             "network": self.agent.network_config(), "weights": self.net.state_dict(),
             "optimizer": self.optimizer.state_dict(),
             "rng": {"torch": self.generator.get_state(),
@@ -296,12 +300,16 @@ class Trainer:
             self.first = np.ones(self.cfg.num_envs, dtype=bool)
             self._restore(record)
         else:
+            if self.cfg.init is not None:  # fine-tuning: the imitation weights (a resumed run has its own)
+                from cirn_mj.train.imitation import init_weights
+
+                self.net.load_state_dict(init_weights(self.cfg, self.agent))
             self.obs, _ = self.env.reset(seed=self.cfg.seed)
             self.recurrent = self.net.initial_state(self.cfg.num_envs)
             self.first = np.ones(self.cfg.num_envs, dtype=bool)
         # (rewritten on resume: a run resumed with a larger budget states the one it trains to)
         for selection in self.selections:
-            config = asdict(self.config_of(selection))
+            config = self.config_of(selection).record()
             atomic_write(selection.out / "config.json", (json.dumps(config, indent=1) + "\n").encode())
 
     def config_of(self, selection: _Selection) -> TrainConfig:
@@ -384,11 +392,7 @@ class Trainer:
         `last.pt`, the logs and the curves; returns the run's own log row."""
         from cirn_mj.agents.learned import save_checkpoint
 
-        s = self.stats
-        row = {"updates": s.updates, "episodes": s.episodes, "env_steps": s.env_steps,
-               "wall_s": round(s.wall_s, 1),
-               "train_SR": round(100.0 * float(np.mean(s.recent_success)), 2) if s.recent_success else 0.0,
-               "train_reward": round(float(np.mean(s.recent_reward)), 3) if s.recent_reward else 0.0}
+        row = self._row()
         for selection in self.selections:
             selected = {**row, **self.evaluate(selection)}
             selection.log.append(selected)
@@ -406,6 +410,14 @@ class Trainer:
             self.draw_curves()
         return self.log[-1]
 
+    def _row(self) -> dict:
+        """A log row's training columns (before the val ones)."""
+        s = self.stats
+        return {"updates": s.updates, "episodes": s.episodes, "env_steps": s.env_steps,
+                "wall_s": round(s.wall_s, 1),
+                "train_SR": round(100.0 * float(np.mean(s.recent_success)), 2) if s.recent_success else 0.0,
+                "train_reward": round(float(np.mean(s.recent_reward)), 3) if s.recent_reward else 0.0}
+
     def draw_curves(self) -> None:
         """Write every selection's `curve.png` from its log."""
         for selection in self.selections:
@@ -415,7 +427,7 @@ class Trainer:
     def training_info(self, row: dict, selection: _Selection | None = None) -> dict:
         info = {"episodes": row["episodes"], "env_steps": row["env_steps"], "updates": row["updates"],
                 "wall_s": row["wall_s"], "val_SR": row["val_SR"], "val_SPL": row["val_SPL"],
-                "config": asdict(self.config_of(selection or self.selections[0])), "machine": machine(),
+                "config": self.config_of(selection or self.selections[0]).record(), "machine": machine(),
                 "torch_threads": torch.get_num_threads()}
         if selection is not None and selection is not self.selections[0]:
             info["trained_with"] = self.suite.name  # one run for both (module docstring)
@@ -485,9 +497,17 @@ def _trained_with(folder: Path) -> str | None:
 def train(cfg: TrainConfig, out: Path | None = None, resume: bool = False, twins: dict | None = None,
           **kwargs) -> dict:
     """Train (or `resume`) one run in `out`; `twins`: {suite: folder} it also selects for."""
-    out = Path(out) if out else default_run_dir(cfg.agent, cfg.suite, cfg.seed)
+    out = Path(out) if out else default_run_dir(cfg.agent, cfg.suite, cfg.seed, cfg.method)
     check_run_folder(out, resume, (twins or {}).values())  # before anything is built
-    trainer = Trainer(cfg, out, twins=twins, **kwargs)
+    if cfg.method in ("bc", "dagger"):
+        from cirn_mj.train.imitation import ImitationTrainer as trainer_class
+    else:
+        trainer_class = Trainer
+        if cfg.init is not None and not resume:
+            from cirn_mj.train.imitation import check_init
+
+            check_init(cfg)  # a foreign checkpoint is refused before anything is built
+    trainer = trainer_class(cfg, out, twins=twins, **kwargs)
     trainer.start(resume=resume)
     result = trainer.run()
     result["out"] = str(out)
