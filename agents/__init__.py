@@ -26,7 +26,7 @@ motion model (`cirn_mj.robustness.motion`) a privileged agent also gets `task.pl
 returns the first action of a shortest path from the graph state nearest its true pose now
 (Done there when the true view would succeed): the replanning oracle's ceiling.
 
-Names (`load_agent_class`): a registered name (`random`, `oracle`, `ssnet`, `cirn`, and the
+Names (`load_agent_class`): a registered name (`random`, `oracle`, `ssnet`, `cirn`, `cirn-il`, and the
 heuristic references `spin` and `approach` of `heuristics.py`: entry points in the group
 `cirn_mj.agents`, where third-party packages register theirs the same way), `module:Class`,
 or `path/to/file.py:Class`.

@@ -68,7 +68,7 @@ def test_module_and_file_names(tmp_path):
 
 
 @pytest.mark.parametrize("name, message", [
-    ("nobody", "unknown agent 'nobody'; allowed: approach, cirn, oracle, random, spin, ssnet"),
+    ("nobody", "unknown agent 'nobody'; allowed: approach, cirn, cirn-il, oracle, random, spin, ssnet"),
     ("/no/such/file.py:X", "agent file '/no/such/file.py' does not exist"),
     ("no_such_module_xyz:X", "agent module 'no_such_module_xyz' is not importable"),
     ("cirn_mj.agents.oracle:Missing", "has no attribute 'Missing'"),

@@ -229,7 +229,7 @@ def test_the_checkpoints_table_replaces_its_own_in_a_file(tmp_path, capsys):
 def test_each_agent_trains_at_its_own_chosen_settings_unless_told():
     """The learning rate and entropy weight default per agent, to the values chosen on val."""
     from cirn_mj.agents.learned import CHECKPOINTS_DIR
-    from cirn_mj.train.config import AGENT_DEFAULTS, defaults
+    from cirn_mj.train.config import AGENT_DEFAULTS, chosen_settings, defaults
 
     assert (TrainConfig(agent="cirn", suite="zs-18-4").lr, TrainConfig(agent="cirn", suite="zs-18-4").entropy_coef) \
         == (3e-4, 0.01)
@@ -244,7 +244,8 @@ def test_each_agent_trains_at_its_own_chosen_settings_unless_told():
     for path in sorted(CHECKPOINTS_DIR.glob("*.pt")):
         record = torch.load(path, weights_only=True)
         config = record["training"]["config"]
-        assert {k: config[k] for k in AGENT_DEFAULTS[record["agent"]]} == AGENT_DEFAULTS[record["agent"]], path.name
+        chosen = chosen_settings(record["agent"], config.get("method", "a2c"))
+        assert {k: config[k] for k in chosen} == chosen, path.name
 
 
 KITCHEN = [SCENES["kitchen"]]

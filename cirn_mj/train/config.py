@@ -29,6 +29,14 @@ AGENT_DEFAULTS = {
     # "Imitation"); the entropy weight is the A2C fine-tuning's (imitation has no entropy term).
     "cirn-il": {"lr": 1e-3, "entropy_coef": 0.01},
 }
+# A method's own settings over the agent's: fine-tuning is CIRN's A2C, at CIRN's chosen rate
+# (not tuned apart; the imitation rate 1e-3 is for cross-entropy, not the actor-critic loss).
+METHOD_DEFAULTS = {"finetune": {"lr": 3e-4}}
+
+
+def chosen_settings(agent: str, method: str = "a2c") -> dict:
+    """The learning rate and entropy weight a run of `agent` by `method` takes unless told."""
+    return {**AGENT_DEFAULTS[agent], **METHOD_DEFAULTS.get(method, {})}
 
 
 @dataclass
@@ -80,7 +88,7 @@ class TrainConfig:
         if self.agent not in LEARNED_AGENTS:
             raise CirnError(f"unknown agent to train {self.agent!r}; allowed: {', '.join(LEARNED_AGENTS)}")
         self._check_method()
-        for key, value in AGENT_DEFAULTS[self.agent].items():
+        for key, value in chosen_settings(self.agent, self.method).items():
             if getattr(self, key) is None:
                 setattr(self, key, value)
         for key in ("episodes", "num_envs", "rollout", "eval_every"):

@@ -28,7 +28,10 @@ episodes at every checkpoint and writes each twin's `config.json`, `log.jsonl`, 
 which carries the twins' selection state too, stays in the run's own folder).
 
 A run's settings are a `TrainConfig` (`cirn_mj.train.config`); shipping its kept checkpoint
-is `cirn_mj.train.shipping`.
+is `cirn_mj.train.shipping`. Its `method` says how it learns: "a2c" is this module's loop;
+"bc" and "dagger" (agent cirn-il) imitate the navigation graph's teacher with the same
+machinery (`cirn_mj.train.imitation`, `cirn_mj.train.teacher`); "finetune" is this A2C
+started from an imitation checkpoint (`init`).
 """
 
 from __future__ import annotations
