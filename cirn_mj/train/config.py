@@ -7,13 +7,14 @@ from dataclasses import MISSING, asdict, dataclass, fields
 
 from cirn_mj.core.errors import CirnError
 
-LEARNED_AGENTS = ("cirn", "ssnet", "cirn-il")
+LEARNED_AGENTS = ("cirn", "ssnet")  # trained by A2C from scratch (what `cirn-mj reproduce` trains)
 # How a run learns (`cirn_mj.train.imitation` for all but a2c): "a2c", the paper's actor-critic
 # from scratch; "bc", behaviour cloning on the graph teacher's rollouts; "dagger", the student
 # drives (mixed with the teacher, beta decaying from 1) and the teacher labels every state;
 # "finetune", the same A2C from an imitation checkpoint (`init`).
 METHODS = ("a2c", "bc", "dagger", "finetune")
 IMITATION_AGENTS = ("cirn-il",)  # the agents the imitation methods train
+TRAINABLE_AGENTS = LEARNED_AGENTS + IMITATION_AGENTS
 # Settings only imitation runs have: an a2c run's records leave them out at their defaults,
 # so its config.json and checkpoints hold what they held before these existed.
 IMITATION_FIELDS = ("method", "init", "beta_episodes")
@@ -85,8 +86,8 @@ class TrainConfig:
     beta_episodes: int = 200_000
 
     def __post_init__(self):
-        if self.agent not in LEARNED_AGENTS:
-            raise CirnError(f"unknown agent to train {self.agent!r}; allowed: {', '.join(LEARNED_AGENTS)}")
+        if self.agent not in TRAINABLE_AGENTS:
+            raise CirnError(f"unknown agent to train {self.agent!r}; allowed: {', '.join(TRAINABLE_AGENTS)}")
         self._check_method()
         for key, value in chosen_settings(self.agent, self.method).items():
             if getattr(self, key) is None:
