@@ -13,7 +13,8 @@ from cirn_mj.agents.learned import read_checkpoint, save_checkpoint
 from cirn_mj.core.errors import CirnError
 from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY
 from cirn_mj.tasks import load_suite
-from cirn_mj.train.loop import TrainConfig, train
+from cirn_mj.train.config import TrainConfig
+from cirn_mj.train.imitation import train
 
 from conftest import SCENES, run_cli
 

@@ -80,7 +80,8 @@ CONFIG_FLAGS = ("episodes", "seed", "num_envs", "rollout", "lr", "entropy_coef",
 
 def _cmd_train(args) -> None:
     from cirn_mj.tasks import load_suite
-    from cirn_mj.train.loop import TrainConfig, default_run_dir, train
+    from cirn_mj.train.imitation import train
+    from cirn_mj.train.loop import TrainConfig, default_run_dir
 
     suite = load_suite(args.suite)  # an unknown suite fails before anything is built
     cfg = TrainConfig(agent=args.agent, suite=suite.name, **{k: getattr(args, k) for k in CONFIG_FLAGS})

@@ -17,7 +17,7 @@ The critic is fitted too, on the visited trajectories' returns (A2C's value targ
 rollout bootstrapped by the critic) but from the detached LSTM state: it does not touch the
 policy, and a fine-tuning run (`--method finetune --init CHECKPOINT`, the A2C of
 `cirn_mj.train.loop` starting from the imitation weights) starts with a critic of the policy
-it improves rather than a random one.
+it improves rather than a random one (`cirn_mj.train.finetune`).
 """
 
 from __future__ import annotations
@@ -27,32 +27,8 @@ import torch
 import torch.nn.functional as F
 
 from cirn_mj.core.errors import CirnError
-from cirn_mj.train.config import IMITATION_AGENTS, TrainConfig
+from cirn_mj.train.config import TrainConfig
 from cirn_mj.train.loop import Trainer
-
-
-def check_init(cfg: TrainConfig) -> dict:
-    """The record of a fine-tuning run's `init` checkpoint, refused in one sentence unless it
-    is an imitation checkpoint of the run's agent and suite."""
-    from cirn_mj.agents.learned import read_checkpoint
-
-    record = read_checkpoint(cfg.init)
-    if record.get("agent") not in IMITATION_AGENTS or record.get("agent") != cfg.agent:
-        raise CirnError(f"checkpoint {cfg.init!r} is a {record.get('agent')!r} checkpoint; fine-tuning "
-                        f"{cfg.agent!r} starts from one of {cfg.agent!r} (an imitation run's best.pt)")
-    if record.get("suite") != cfg.suite:
-        raise CirnError(f"checkpoint {cfg.init!r} was trained on suite {record.get('suite')!r}, not "
-                        f"{cfg.suite!r}; fine-tune from a checkpoint of the same suite")
-    return record
-
-
-def init_weights(cfg: TrainConfig, agent) -> dict:
-    """The float32 weights of `cfg.init`, checked against `agent`'s network."""
-    record = check_init(cfg)
-    if record.get("network") != agent.network_config():
-        raise CirnError(f"checkpoint {cfg.init!r} holds a network {record.get('network')!r}; "
-                        f"{cfg.agent} builds {agent.network_config()!r}")
-    return {k: v.to(torch.float32) for k, v in record["weights"].items()}
 
 
 class ImitationTrainer(Trainer):
@@ -138,3 +114,12 @@ def _value_loss(values, rewards, dones, bootstrap, gamma: float):
         R = rewards[t] + gamma * R * (1.0 - dones[t])
         loss = loss + 0.5 * (R - values[t]).pow(2).mean()
     return loss
+
+
+def train(cfg: TrainConfig, out=None, resume: bool = False, twins: dict | None = None, **kwargs) -> dict:
+    """Train (or resume) a run of any method: bc and dagger with the imitation trainer, a2c and
+    finetune with the A2C loop's (`cirn_mj.train.loop.train`, which takes the same arguments)."""
+    from cirn_mj.train import loop
+
+    trainer_class = ImitationTrainer if cfg.method in ("bc", "dagger") else None
+    return loop.train(cfg, out, resume=resume, twins=twins, trainer_class=trainer_class, **kwargs)

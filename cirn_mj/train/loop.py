@@ -304,7 +304,7 @@ class Trainer:
             self._restore(record)
         else:
             if self.cfg.init is not None:  # fine-tuning: the imitation weights (a resumed run has its own)
-                from cirn_mj.train.imitation import init_weights
+                from cirn_mj.train.finetune import init_weights
 
                 self.net.load_state_dict(init_weights(self.cfg, self.agent))
             self.obs, _ = self.env.reset(seed=self.cfg.seed)
@@ -498,18 +498,19 @@ def _trained_with(folder: Path) -> str | None:
 
 
 def train(cfg: TrainConfig, out: Path | None = None, resume: bool = False, twins: dict | None = None,
-          **kwargs) -> dict:
-    """Train (or `resume`) one run in `out`; `twins`: {suite: folder} it also selects for."""
+          trainer_class=None, **kwargs) -> dict:
+    """Train (or `resume`) one run in `out`; `twins`: {suite: folder} it also selects for.
+    `trainer_class`: the run's trainer, for a bc or dagger run the imitation one
+    (`cirn_mj.train.imitation.train` passes it)."""
     out = Path(out) if out else default_run_dir(cfg.agent, cfg.suite, cfg.seed, cfg.method)
+    trainer_class = trainer_class or Trainer
+    if cfg.method in ("bc", "dagger") and trainer_class is Trainer:
+        raise CirnError(f"a {cfg.method} run trains with cirn_mj.train.imitation.train, not the A2C loop's")
     check_run_folder(out, resume, (twins or {}).values())  # before anything is built
-    if cfg.method in ("bc", "dagger"):
-        from cirn_mj.train.imitation import ImitationTrainer as trainer_class
-    else:
-        trainer_class = Trainer
-        if cfg.init is not None and not resume:
-            from cirn_mj.train.imitation import check_init
+    if cfg.init is not None and not resume:
+        from cirn_mj.train.finetune import check_init
 
-            check_init(cfg)  # a foreign checkpoint is refused before anything is built
+        check_init(cfg)  # a foreign checkpoint is refused before anything is built
     trainer = trainer_class(cfg, out, twins=twins, **kwargs)
     trainer.start(resume=resume)
     result = trainer.run()
