@@ -209,6 +209,7 @@ def test_finetuning_starts_from_the_imitation_weights_and_refuses_foreign_ones(c
     (["--agent", "cirn", "--method", "dagger"], "method 'dagger' trains cirn-il"),
     (["--agent", "cirn-il", "--method", "finetune"], "--init CHECKPOINT goes with --method finetune"),
     (["--agent", "cirn-il", "--method", "dagger", "--beta-episodes", "0"], "beta_episodes must be a positive"),
+    (["--agent", "cirn-il", "--method", "dagger", "--student", "lazy"], "unknown student 'lazy'; allowed: sample"),
 ])
 def test_bad_imitation_input(args, message, tmp_path, capsys):
     result = run_cli(capsys, "train", "--suite", SUITE, *args, "--out", tmp_path / "run")
@@ -227,7 +228,7 @@ def test_an_a2c_run_records_what_it_recorded_before_the_methods():
 
     record = TrainConfig(agent="cirn", suite=SUITE).record()
     assert set(record) == {f.name for f in fields(TrainConfig)} - set(IMITATION_FIELDS)
-    assert set(small().record()) == set(record) | {"method", "init", "beta_episodes"}
+    assert set(small().record()) == set(record) | set(IMITATION_FIELDS)
     shipped = read_checkpoint(shipped_checkpoint("cirn", SUITE))["training"]["config"]
     assert set(shipped) <= set(record) and TrainConfig.from_json(shipped).method == "a2c"
     assert TrainConfig(agent="cirn", suite=SUITE, beta_episodes=7).record()["beta_episodes"] == 7

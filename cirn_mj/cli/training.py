@@ -23,6 +23,8 @@ def add_commands(sub) -> None:
                         "teacher), dagger (the student drives, the teacher labels) or finetune (A2C from --init)")
     t.add_argument("--init", default=d["init"], metavar="CHECKPOINT",
                    help="with --method finetune: the imitation checkpoint (a cirn-il run's best.pt) to start from")
+    t.add_argument("--student", default=d["student"],
+                   help="dagger: where the student drives, sample from its policy (default) or act greedily")
     t.add_argument("--beta-episodes", type=int, default=d["beta_episodes"],
                    help="dagger: training episodes over which the teacher's share of the actions falls from 1 to 0")
     t.add_argument("--also-select-for", nargs="+", default=[], metavar="SUITE",
@@ -75,7 +77,7 @@ def _per_agent(key: str) -> str:
 # The `train` flags that are TrainConfig fields of the same name.
 CONFIG_FLAGS = ("episodes", "seed", "num_envs", "rollout", "lr", "entropy_coef", "eval_every", "threads",
                 "train_scenes", "val_scenes", "val_episodes", "scene_set",
-                "perception", "method", "init", "beta_episodes")
+                "perception", "method", "init", "beta_episodes", "student")
 
 
 def _cmd_train(args) -> None:

@@ -17,7 +17,7 @@ IMITATION_AGENTS = ("cirn-il",)  # the agents the imitation methods train
 TRAINABLE_AGENTS = LEARNED_AGENTS + IMITATION_AGENTS
 # Settings only imitation runs have: an a2c run's records leave them out at their defaults,
 # so its config.json and checkpoints hold what they held before these existed.
-IMITATION_FIELDS = ("method", "init", "beta_episodes")
+IMITATION_FIELDS = ("method", "init", "beta_episodes", "student")
 PAPER_EPISODES = 900_000  # the paper's training budget, the shipped models'
 
 # The settings chosen on val for each agent (README, "Learning rate"): CIRN's learning rate on
@@ -84,6 +84,9 @@ class TrainConfig:
     method: str = "a2c"
     init: str | None = None
     beta_episodes: int = 200_000
+    # DAgger's student, where it drives: "sample" draws from its policy, "greedy" takes its most
+    # probable action (as it acts at evaluation).
+    student: str = "sample"
 
     def __post_init__(self):
         if self.agent not in TRAINABLE_AGENTS:
@@ -120,6 +123,8 @@ class TrainConfig:
         if (self.method == "finetune") != (self.init is not None):
             raise CirnError("--init CHECKPOINT goes with --method finetune, and finetune needs it "
                             "(the imitation checkpoint it starts from)")
+        if self.student not in ("sample", "greedy"):
+            raise CirnError(f"unknown student {self.student!r}; allowed: sample, greedy")
         if isinstance(self.beta_episodes, bool) or not isinstance(self.beta_episodes, int) or self.beta_episodes < 1:
             raise CirnError(f"beta_episodes must be a positive integer, got {self.beta_episodes!r}")
 

@@ -87,11 +87,15 @@ class ImitationTrainer(Trainer):
         self.stats.env_steps += cfg.rollout * cfg.num_envs
 
     def _mix(self, label: torch.Tensor, logits: torch.Tensor, beta: float) -> torch.Tensor:
-        """Each slot's action: the teacher's with probability beta, else the student's draw.
+        """Each slot's action: the teacher's with probability beta, else the student's (drawn
+        from its policy, or its most probable action with `student` "greedy").
         Nothing is drawn at beta 1 (bc), so a bc run's random stream is the env's alone."""
         if beta >= 1.0:
             return label
-        student = torch.multinomial(torch.softmax(logits, 1), 1, generator=self.generator).squeeze(1)
+        if self.cfg.student == "greedy":
+            student = logits.argmax(1)
+        else:
+            student = torch.multinomial(torch.softmax(logits, 1), 1, generator=self.generator).squeeze(1)
         teacher = torch.rand(len(label), generator=self.generator) < beta
         return torch.where(teacher, label, student)
 
