@@ -110,6 +110,24 @@ def test_no_unseen_class_and_no_val_or_test_room_reaches_a_batch(caches, tmp_pat
     assert "ToiletPaper" in present and "ToiletPaper" in suite.unseen  # there, but never a target
 
 
+def test_the_mixing_schedule_and_the_students_actions(caches, tmp_path):
+    from cirn_mj.train.imitation import ImitationTrainer
+
+    label = torch.zeros(2000, dtype=torch.long)
+    logits = torch.tensor([[0.0, 0.5, 0.2, 0.0, 0.0, 0.1]]).repeat(2000, 1)
+    sample = ImitationTrainer(small(), tmp_path / "s", progress=False)
+    assert torch.equal(sample._mix(label, logits, 1.0), label)
+    drawn = sample._mix(label, logits, 0.0)
+    assert (drawn == 1).float().mean() < 0.5 and len(set(drawn.tolist())) == 6  # drawn from the policy
+    half = sample._mix(label, logits, 0.5)
+    assert 0.5 < (half == 0).float().mean() < 0.7  # the teacher's half, and the student's zeros
+    greedy = ImitationTrainer(small(student="greedy"), tmp_path / "g", progress=False)
+    assert torch.equal(greedy._mix(label, logits, 0.0), torch.ones(2000, dtype=torch.long))
+    sample.stats.episodes = 1_200  # beta falls linearly over beta_episodes (1,500)
+    assert sample.beta() == pytest.approx(0.2)
+    assert ImitationTrainer(small(method="bc"), tmp_path / "b", progress=False).beta() == 1.0
+
+
 def test_the_teacher_refuses_unseen_classes_and_rooms_outside_training(caches, tmp_path):
     from cirn_mj.train.teacher import GraphTeacher
 
