@@ -13,9 +13,9 @@ from pathlib import Path
 from cirn_mj.scenegen.prepare import prepare_scenes
 
 
-def run_benchmark(out: str | Path = "results", agents=("random", "ssnet", "cirn"), suites=None,
-                  episodes: int | None = None, report: str | Path | None = "results/REPORT.md",
-                  test_set: str | None = None) -> dict:
+def run_benchmark(out: str | Path = "results", agents=("random", "spin", "approach", "ssnet", "cirn"),
+                  suites=None, episodes: int | None = None,
+                  report: str | Path | None = "results/REPORT.md", test_set: str | None = None) -> dict:
     """Run `agents` on `suites` (default: all six) into `out`; the report goes to `report`
     (None: no report). With `test_set` (e.g. test-400) the suites are evaluated on that scene
     set's test rooms, generated and cached first if they are not yet."""

@@ -105,10 +105,16 @@ def _add_report(sub) -> None:
     p.set_defaults(run=_cmd_report)
 
 
+BENCHMARK_AGENTS = ("random", "spin", "approach", "ssnet", "cirn")
+
+
 def _add_benchmark(sub) -> None:
     """`cirn-mj benchmark`: the main job."""
-    m = sub.add_parser("benchmark", help="the main job: random, SSNet and CIRN on every suite, tables printed")
-    m.add_argument("--agents", nargs="+", default=["random", "ssnet", "cirn"])
+    m = sub.add_parser("benchmark", help="the main job: random, the spin and approach references, SSNet "
+                                         "and CIRN on every suite, tables printed")
+    # The references cost seconds and belong beside every learned agent's number; frontier
+    # (online, minutes a suite) is asked for by name.
+    m.add_argument("--agents", nargs="+", default=list(BENCHMARK_AGENTS))
     m.add_argument("--suites", nargs="+", help="suites (default: all)")
     m.add_argument("--episodes", type=int, help="episodes per room type and group (default: all 250)")
     m.add_argument("--out", default="results", help="results folder (default: results)")
