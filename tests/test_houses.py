@@ -329,3 +329,30 @@ def test_a_house_after_rooms_widens_the_table_and_leaves_the_rooms_alone(house, 
     assert np.array_equal(mixed._per_target[:n, :width]["best"], alone._per_target["best"])
     assert np.all(mixed._per_target[:n, width:]["dist"] == -1)
     assert np.array_equal(mixed._column[0], alone._column[0])
+
+
+@pytest.mark.scenegen
+def test_the_runner_plays_house_episodes_batched_as_one_by_one(house, navcache_dir):
+    """The evaluation runner's batched engine over a house (targets keyed by the house's own
+    room type, as the runner keys its episodes') gives the single engine's records."""
+    from cirn_mj.agents.heuristics import ApproachAgent
+    from cirn_mj.envs.env import ObjectNavEnv
+    from cirn_mj.eval.runner import run_episodes, specs_for
+    from cirn_mj.nav.episodes import Episode
+    from cirn_mj.nav.navcache import load_scene_cache
+
+    _, _, scene, _ = house
+    name = str(scene.xml_path)
+    load_scene_cache(name, navcache_dir)
+    env = ObjectNavEnv([name], mode="cached", cache_directory=navcache_dir)
+    episodes = []
+    for k in range(8):
+        _, info = env.reset(seed=k)
+        episodes.append(Episode(name, info["target"], tuple(info["pose"]), info["optimal_length"]))
+    env.close()
+    specs = specs_for(episodes, "h")
+    runs = {engine: sorted((r.id, r.actions, r.end) for r in run_episodes(
+        ApproachAgent(), specs, max_steps=120, cache_directory=navcache_dir, engine=engine))
+        for engine in ("batched", "single")}
+    assert runs["batched"] == runs["single"] and len(runs["single"]) == 8
+    assert len({e.target for e in episodes}) >= 3

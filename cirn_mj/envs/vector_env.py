@@ -646,11 +646,15 @@ class _Rows:
 
 def _scene_targets(scene, targets: dict) -> list[str]:
     """The classes of `targets` (room type -> classes) that episodes in `scene` may ask for:
-    its room type's, or in a house those of each of its rooms' types in the taxonomy's order,
+    its room type's, or in a house those of each of its rooms' types in the taxonomy's order
+    (or those listed for "house", in that order),
     a class as often as its types list it (as `taxonomy.targets_of` gives `Scene.targets`,
     which `ObjectNavEnv` draws from)."""
     if not scene.is_house:
         return list(targets.get(scene.room_type, ()))
+    if scene.room_type in targets:  # keyed by the house itself (the runner's episodes' targets)
+        allowed = set(targets[scene.room_type])
+        return [c for c in scene.targets if c in allowed]
     types = {room.room_type for room in scene.rooms}
     return [c for t in TARGETS if t in types for c in targets.get(t, ())]
 
