@@ -100,3 +100,26 @@ def states_facing(graph, point, near: float = 0.35, far: float = 0.9, across: fl
         if near < along < far and abs(side) < across:
             found.append((along, s))
     return [s for _, s in sorted(found)]
+
+
+def replay_slot(single, record, actions, i: int, k: int) -> tuple[int, bool]:
+    """Step the single env (reset to slot i's episode) by slot i's actions and assert each
+    step equals `record` (the vector env's (obs, reward, term, trunc, info) per step), the
+    observations cut to the vector env's `k` detections. Returns the steps compared and
+    whether the episode ended."""
+    import numpy as np
+
+    compared = 0
+    for t in range(len(actions)):
+        obs, reward, term, trunc, info = single.step(int(actions[t, i]))
+        v_obs, v_reward, v_term, v_trunc, v_info = record[t]
+        assert (reward, term, trunc, info["success"]) == \
+            pytest.approx((v_reward[i], v_term[i], v_trunc[i], v_info["success"][i]))
+        compared += 1
+        if term or trunc:
+            return compared, True
+        for key in ("count", "class_id", "instance", "pixels", "distance", "target", "boxes"):
+            expected = obs[key][:k] if np.ndim(obs[key]) else obs[key]
+            assert np.array_equal(expected, v_obs[key][i]), key
+        assert not obs["count"] > k and np.all(obs["class_id"][k:] == -1)
+    return compared, False

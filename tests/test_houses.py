@@ -24,6 +24,8 @@ from cirn_mj.scenegen.house_plan import (DOOR_CLEARANCE, MAX_AREA, MAX_ROOMS, Ho
                                          plan_house, sample_spec, shared_wall)
 from cirn_mj.spec.rules import MOVE_AHEAD
 
+from conftest import replay_slot
+
 PLAN_SEEDS = range(150)
 HOUSE_SEED = 3  # a four-room house: the smallest to cache
 
@@ -296,17 +298,7 @@ def test_the_vector_env_replays_a_house_as_the_single_env(house, navcache_dir):
         pose = single.scene_cache(name).graph.pose_of(local)
         obs, _ = single.reset(options={"scene": name, "target": target, "start": pose})
         assert np.array_equal(obs["boxes"][:k], obs0["boxes"][i])
-        for t in range(steps):
-            obs, reward, term, trunc, info = single.step(int(actions[t, i]))
-            v_obs, v_reward, v_term, v_trunc, v_info = record[t]
-            assert (reward, term, trunc, info["success"]) == \
-                pytest.approx((v_reward[i], v_term[i], v_trunc[i], v_info["success"][i]))
-            compared += 1
-            if term or trunc:
-                break
-            for key in ("count", "class_id", "instance", "pixels", "distance", "target", "boxes"):
-                expected = obs[key][:k] if np.ndim(obs[key]) else obs[key]
-                assert np.array_equal(expected, v_obs[key][i]), key
+        compared += replay_slot(single, record, actions, i, k)[0]
     single.close()
     assert compared > 300
 

@@ -16,6 +16,7 @@ from cirn_mj.core.errors import CirnError
 from cirn_mj.nav.navcache import build_caches
 from cirn_mj.envs.vector_env import VectorObjectNavEnv
 from cirn_mj.spec.taxonomy import CLASS_ID, VOCABULARY
+from conftest import replay_slot
 
 SCENES = ["bathroom_test_00", "bathroom_test_01", "bedroom_test_02"]
 
@@ -45,20 +46,8 @@ def test_vector_env_replays_exactly_as_the_single_env(cache_dir, max_steps):
         obs, _ = single.reset(options={"scene": SCENES[scene], "target": VOCABULARY[target], "start": pose})
         assert obs["count"] == obs0["count"][i]
         assert np.array_equal(obs["boxes"][:k], obs0["boxes"][i])
-        for t in range(steps):
-            obs, reward, term, trunc, info = single.step(int(actions[t, i]))
-            v_obs, v_reward, v_term, v_trunc, v_info = record[t]
-            assert (reward, term, trunc, info["success"]) == \
-                pytest.approx((v_reward[i], v_term[i], v_trunc[i], v_info["success"][i]))
-            compared += 1
-            if term or trunc:
-                ended += 1
-                break
-            for key in ("count", "class_id", "instance", "pixels", "distance", "target"):
-                expected = obs[key][:k] if np.ndim(obs[key]) else obs[key]
-                assert np.array_equal(expected, v_obs[key][i]), key
-            assert np.array_equal(obs["boxes"][:k], v_obs["boxes"][i])
-            assert not obs["count"] > k and np.all(obs["class_id"][k:] == -1)
+        n, done = replay_slot(single, record, actions[:steps], i, k)
+        compared, ended = compared + n, ended + done
     assert compared > 500 and ended > 20
 
 
